@@ -1,0 +1,9 @@
+# The vtr command-line program: a thin edge over the core modules.
+file(GLOB vtr_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(vtr ${vtr_cli_sources})
+get_property(vtr_module_targets GLOBAL PROPERTY VTR_MODULE_TARGETS)
+find_package(spdlog REQUIRED)
+target_link_libraries(vtr PRIVATE ${vtr_module_targets} spdlog::spdlog vtr_compile_options)
+target_include_directories(vtr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vtr PRIVATE VTR_VERSION="${PROJECT_VERSION}")
+install(TARGETS vtr RUNTIME DESTINATION bin)

@@ -1,0 +1,21 @@
+// vtr: stereo visual teach & repeat. Parses flags, runs one subcommand, and
+// turns any error into a message and a non-zero exit.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vtr: stereo visual teach & repeat"};
+  app.set_version_flag("--version", VTR_VERSION);
+  app.require_subcommand(1);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "vtr: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,11 @@
+# Warnings and sanitizers for vtr targets (applied through vtr_compile_options()).
+add_library(vtr_compile_options INTERFACE)
+target_compile_options(vtr_compile_options INTERFACE -Wall -Wextra -Wpedantic)
+if(VTR_WERROR)
+  target_compile_options(vtr_compile_options INTERFACE -Werror)
+endif()
+if(VTR_SANITIZE)
+  target_compile_options(vtr_compile_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(vtr_compile_options INTERFACE -fsanitize=address,undefined)
+endif()
+install(TARGETS vtr_compile_options EXPORT vtrTargets)

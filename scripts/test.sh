@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Sets vtr up (packages + Release build) and runs every test. Usage: bash scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export MESA_SHADER_CACHE_DISABLE=true
+ctest --test-dir build/current --output-on-failure -j "$(nproc)" --timeout 900

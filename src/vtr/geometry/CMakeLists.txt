@@ -1,0 +1,1 @@
+vtr_add_module(geometry DEPS Eigen3::Eigen)

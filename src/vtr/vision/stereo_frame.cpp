@@ -1,0 +1,13 @@
+#include "vtr/vision/stereo_frame.hpp"
+
+namespace vtr::vision {
+
+const char* toString(FeatureType type) {
+  switch (type) {
+    case FeatureType::kOrb:
+      return "orb";
+  }
+  return "unknown";
+}
+
+}  // namespace vtr::vision

@@ -1,0 +1,36 @@
+#pragma once
+// StereoFrame: the unit that odometry, teach and repeat consume. One rectified
+// stereo pair reduced to stereo-matched keypoints, each with a descriptor, a
+// stereo observation (uL, v, d) and a 3D point in the left camera frame.
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vtr/camera/stereo_rig.hpp"
+#include "vtr/geometry/se3.hpp"
+
+namespace vtr::vision {
+
+enum class FeatureType : std::uint8_t { kOrb = 0 };
+
+const char* toString(FeatureType type);
+
+struct StereoFeature {
+  camera::StereoObservation obs;  ///< left pixel and disparity (subpixel)
+  geometry::Vec3 p_c;             ///< triangulated point, left camera frame
+  float response = 0.0f;          ///< detector score
+  std::uint8_t octave = 0;        ///< pyramid level the keypoint came from
+};
+
+struct StereoFrame {
+  double timestamp = 0.0;  ///< seconds
+  FeatureType feature_type = FeatureType::kOrb;
+  std::vector<StereoFeature> features;
+  /// One row per feature; CV_8U (binary, Hamming distance) for ORB.
+  cv::Mat descriptors;
+
+  std::size_t size() const { return features.size(); }
+};
+
+}  // namespace vtr::vision
