@@ -12,13 +12,19 @@ function(vtr_add_module name)
     list(REMOVE_ITEM sources ${tests})
   endif()
   set(target vtr_${name})
-  add_library(${target} STATIC ${sources})
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+    target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE vtr_compile_options)
+  else()  # header-only module
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
+  endif()
   add_library(vtr::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
-  target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-    $<INSTALL_INTERFACE:include>)
-  target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE vtr_compile_options)
   set_property(GLOBAL APPEND PROPERTY VTR_MODULE_TARGETS ${target})
   install(TARGETS ${target} EXPORT vtrTargets ARCHIVE DESTINATION lib)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/vtr/${name}

@@ -19,6 +19,7 @@ const char* toString(FeatureType type);
 struct StereoFeature {
   camera::StereoObservation obs;  ///< left pixel and disparity (subpixel)
   geometry::Vec3 p_c;             ///< triangulated point, left camera frame
+  geometry::Mat3 cov_c;           ///< first-order covariance of p_c (m^2)
   float response = 0.0f;          ///< detector score
   std::uint8_t octave = 0;        ///< pyramid level the keypoint came from
 };
@@ -29,6 +30,9 @@ struct StereoFrame {
   std::vector<StereoFeature> features;
   /// One row per feature; CV_8U (binary, Hamming distance) for ORB.
   cv::Mat descriptors;
+  /// The rectified left image (reference counted, not copied), for subpixel
+  /// refinement of matches; may be empty.
+  cv::Mat left_image;
 
   std::size_t size() const { return features.size(); }
 };

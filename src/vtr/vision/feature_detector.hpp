@@ -1,0 +1,36 @@
+#pragma once
+// Keypoints and descriptors behind one interface, so the feature type is a
+// configuration choice. Implementations: OrbDetector.
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vtr/vision/stereo_frame.hpp"
+
+namespace vtr::vision {
+
+class FeatureDetector {
+ public:
+  virtual ~FeatureDetector() = default;
+  /// Detects keypoints in an 8-bit grayscale image and describes them; one
+  /// descriptor row per keypoint.
+  virtual void detectAndDescribe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints,
+                                 cv::Mat& descriptors) = 0;
+  virtual FeatureType type() const = 0;
+  /// Scale between pyramid levels (octave o has scale factor^o).
+  virtual double scaleFactor() const = 0;
+};
+
+struct OrbConfig {
+  int max_features = 1500;   ///< detector candidates before bucketing
+  double scale_factor = 1.2;
+  int levels = 3;
+  int fast_threshold = 15;
+  int edge_threshold = 19;
+  int patch_size = 31;
+};
+
+std::unique_ptr<FeatureDetector> makeOrbDetector(const OrbConfig& config);
+
+}  // namespace vtr::vision

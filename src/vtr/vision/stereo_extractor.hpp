@@ -1,0 +1,61 @@
+#pragma once
+// The stereo front end: a rectified pair in, a StereoFrame out. Detects and
+// describes keypoints in both images, spreads the left ones over a grid,
+// matches them along epipolar rows and triangulates each match.
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "vtr/camera/stereo_rig.hpp"
+#include "vtr/vision/feature_detector.hpp"
+#include "vtr/vision/grid_bucketing.hpp"
+#include "vtr/vision/stereo_frame.hpp"
+#include "vtr/vision/patch_stereo_matcher.hpp"
+#include "vtr/vision/stereo_matcher.hpp"
+
+namespace vtr::vision {
+
+/// How left keypoints find their right-image match.
+enum class StereoMethod {
+  kPatch,       ///< SAD patch search along the row (PatchStereoMatcher), default
+  kDescriptor,  ///< keypoints + descriptors in both images (StereoMatcher)
+};
+
+struct StereoExtractorConfig {
+  FeatureType feature_type = FeatureType::kOrb;
+  OrbConfig orb;
+  GridConfig grid;
+  StereoMethod method = StereoMethod::kPatch;
+  PatchStereoConfig patch;
+  StereoMatchConfig stereo;
+  double pixel_sigma = 0.5;  ///< px, for the triangulation covariance
+};
+
+struct ExtractionTimes {
+  double detect_ms = 0.0;
+  double stereo_ms = 0.0;
+};
+
+class StereoExtractor {
+ public:
+  StereoExtractor(const camera::StereoRig& rig, const StereoExtractorConfig& config = {});
+
+  /// Throws std::invalid_argument when an image is empty, not 8-bit
+  /// grayscale, or of another size than the rig's.
+  StereoFrame extract(const cv::Mat& left, const cv::Mat& right, double timestamp,
+                      ExtractionTimes* times = nullptr);
+
+  const camera::StereoRig& rig() const { return rig_; }
+
+ private:
+  camera::StereoRig rig_;
+  StereoExtractorConfig config_;
+  std::vector<StereoMatch> matchPatches(const std::vector<cv::KeyPoint>& left_keypoints,
+                                        const cv::Mat& left, const cv::Mat& right) const;
+
+  std::unique_ptr<FeatureDetector> detector_;
+  StereoMatcher matcher_;
+  PatchStereoMatcher patch_matcher_;
+};
+
+}  // namespace vtr::vision
