@@ -1,0 +1,1 @@
+vtr_add_module(odometry DEPS vtr::vision vtr::geometry opencv_core opencv_features2d opencv_calib3d)

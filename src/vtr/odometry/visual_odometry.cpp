@@ -1,0 +1,148 @@
+#include "vtr/odometry/visual_odometry.hpp"
+
+#include <chrono>
+#include <random>
+
+#include "vtr/odometry/frame_matcher.hpp"
+#include "vtr/odometry/motion_ransac.hpp"
+#include "vtr/odometry/pose_refiner.hpp"
+
+namespace vtr::odometry {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+}  // namespace
+
+struct VisualOdometry::State {
+  camera::StereoRig rig;
+  OdometryConfig config;
+  std::mt19937 rng;
+  SubpixelTracker tracker;
+  std::size_t frame_index = 0;
+  std::uint64_t next_track = 1;
+  int consecutive_failures = 0;
+
+  vision::StereoFrame keyframe;
+  std::vector<TrackId> keyframe_ids;
+  geometry::Transform T_o_kf = geometry::Transform::Identity();
+  geometry::Transform T_o_prev = geometry::Transform::Identity();
+  geometry::Transform T_c_prev_velocity = geometry::Transform::Identity();
+
+  std::vector<TrackId> newIds(std::size_t n) {
+    std::vector<TrackId> ids(n);
+    for (auto& id : ids) id = TrackId{next_track++};
+    return ids;
+  }
+
+  void setKeyframe(const vision::StereoFrame& frame, const std::vector<TrackId>& ids,
+                   const geometry::Transform& T_o_c) {
+    keyframe = frame;
+    keyframe_ids = ids;
+    T_o_kf = T_o_c;
+  }
+
+  bool needsNewKeyframe(const geometry::Transform& T_c_kf, int inliers) const {
+    if (geometry::translationNorm(T_c_kf) >= config.keyframe_min_translation_m) return true;
+    if (geometry::rotationAngle(T_c_kf) >= config.keyframe_min_rotation_deg * kDegToRad)
+      return true;
+    return inliers < config.keyframe_min_match_fraction * double(keyframe.size());
+  }
+
+  std::optional<RansacResult> estimate(const std::vector<Correspondence>& cs,
+                                       const geometry::Transform& prior, FrameEstimate& out);
+};
+
+std::optional<RansacResult> VisualOdometry::State::estimate(const std::vector<Correspondence>& cs,
+                                                            const geometry::Transform& prior,
+                                                            FrameEstimate& out) {
+  const auto t0 = Clock::now();
+  const RansacConfig rc{config.ransac_iterations, config.ransac_threshold_px, config.min_inliers,
+                        0};
+  auto ransac = estimateMotionRansac(rig, cs, prior, rc, rng);
+  const auto t1 = Clock::now();
+  out.times.ransac_ms = ms(t0, t1);
+  if (!ransac) return std::nullopt;
+  const RefineConfig fc{config.refine_iterations, config.cauchy_scale_px, true, 1e-10};
+  for (int round = 0; round < 2; ++round) {
+    ransac->T_c_r = refinePose(rig, ransac->T_c_r, cs, ransac->inliers, fc).T_c_r;
+    ransac->inliers = inlierIndices(rig, ransac->T_c_r, cs, config.ransac_threshold_px);
+  }
+  out.times.refine_ms = ms(t1, Clock::now());
+  if (static_cast<int>(ransac->inliers.size()) < config.min_inliers) return std::nullopt;
+  return ransac;
+}
+
+VisualOdometry::VisualOdometry(const camera::StereoRig& rig, const OdometryConfig& config)
+    : state_(std::make_unique<State>()) {
+  camera::validateOrThrow(rig, "visual odometry");
+  state_->rig = rig;
+  state_->config = config;
+  state_->rng.seed(config.random_seed);
+}
+
+VisualOdometry::~VisualOdometry() = default;
+VisualOdometry::VisualOdometry(VisualOdometry&&) noexcept = default;
+VisualOdometry& VisualOdometry::operator=(VisualOdometry&&) noexcept = default;
+
+FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
+  State& s = *state_;
+  const auto t_start = Clock::now();
+  FrameEstimate out;
+  out.frame_index = s.frame_index++;
+  out.timestamp = frame.timestamp;
+  if (out.frame_index == 0) {
+    out.status = TrackingStatus::kFirstFrame;
+    out.track_ids = s.newIds(frame.size());
+    s.setKeyframe(frame, out.track_ids, out.T_o_c);
+    return out;
+  }
+  const geometry::Transform T_prev_kf = s.T_o_prev.inverse() * s.T_o_kf;
+  const geometry::Transform prior_T_c_kf = s.T_c_prev_velocity * T_prev_kf;
+  FrameMatchConfig mc{s.consecutive_failures > 0 ? s.config.search_radius_lost_px
+                                                 : s.config.search_radius_px,
+                      s.config.max_descriptor_distance, s.config.match_ratio, s.config.max_depth_m};
+  const auto t0 = Clock::now();
+  std::vector<Correspondence> cs = matchFrames(s.rig, s.keyframe, frame, prior_T_c_kf, mc);
+  if (s.config.subpixel_refinement)
+    refineCorrespondences(s.rig, s.keyframe.left_image, frame.left_image, s.tracker, cs);
+  out.times.match_ms = ms(t0, Clock::now());
+  out.matches = static_cast<int>(cs.size());
+
+  const std::optional<RansacResult> est = s.estimate(cs, prior_T_c_kf, out);
+  geometry::Transform T_c_kf = prior_T_c_kf;
+  out.track_ids.assign(frame.size(), TrackId{});
+  if (est) {
+    T_c_kf = est->T_c_r;
+    out.status = TrackingStatus::kTracked;
+    out.inliers = static_cast<int>(est->inliers.size());
+    for (int i : est->inliers) out.track_ids[cs[i].cur] = s.keyframe_ids[cs[i].ref];
+    s.consecutive_failures = 0;
+  } else {
+    out.status = TrackingStatus::kPredicted;
+    out.failure_reason = cs.size() < std::size_t(s.config.min_inliers)
+                             ? "too few matches (" + std::to_string(cs.size()) + ")"
+                             : "no consistent motion among " + std::to_string(cs.size()) +
+                                   " matches";
+    ++s.consecutive_failures;
+  }
+  for (auto& id : out.track_ids)
+    if (id.value == 0) id = TrackId{s.next_track++};
+
+  out.T_o_c = geometry::normalized(s.T_o_kf * T_c_kf.inverse());
+  out.T_prev_c = s.T_o_prev.inverse() * out.T_o_c;
+  if (est) s.T_c_prev_velocity = out.T_prev_c.inverse();
+  s.T_o_prev = out.T_o_c;
+  const bool reset = s.consecutive_failures >= 2;
+  if ((est && s.needsNewKeyframe(T_c_kf, out.inliers)) || reset) {
+    s.setKeyframe(frame, out.track_ids, out.T_o_c);
+  }
+  out.times.total_ms = ms(t_start, Clock::now());
+  return out;
+}
+
+}  // namespace vtr::odometry
