@@ -1,0 +1,129 @@
+#include "vtr/io/dataset_files.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "vtr/io/stereo_dataset.hpp"
+
+namespace vtr::io {
+
+namespace fs = std::filesystem;
+
+void requireDirectory(const fs::path& dir, const std::string& what) {
+  if (!fs::is_directory(dir)) {
+    throw DatasetError(dir.string() + ": " + what + " folder not found");
+  }
+}
+
+void requireFile(const fs::path& file, const std::string& what) {
+  if (!fs::is_regular_file(file)) {
+    throw DatasetError(file.string() + ": " + what + " file not found");
+  }
+}
+
+cv::Mat readGrayImage(const fs::path& file, cv::Size expected) {
+  requireFile(file, "image");
+  cv::Mat image;
+  try {
+    image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    throw DatasetError(file.string() + ": cannot decode image: " + e.what());
+  }
+  if (image.empty()) {
+    throw DatasetError(file.string() + ": unreadable or corrupt image");
+  }
+  if (!expected.empty() && image.size() != expected) {
+    std::ostringstream os;
+    os << file.string() << ": image is " << image.cols << "x" << image.rows
+       << " but the calibration says " << expected.width << "x" << expected.height;
+    throw DatasetError(os.str());
+  }
+  return image;
+}
+
+void checkRig(const camera::StereoRig& rig, const std::string& source) {
+  try {
+    camera::validateOrThrow(rig, source);
+  } catch (const std::invalid_argument& e) {
+    throw DatasetError(e.what());
+  }
+}
+
+bool parseNumbers(const std::string& text, std::vector<double>* out) {
+  out->clear();
+  std::string token;
+  std::istringstream is(text);
+  while (is >> token) {
+    std::size_t start = 0;
+    while (start < token.size()) {
+      std::size_t end = token.find(',', start);
+      if (end == std::string::npos) end = token.size();
+      if (end > start) {
+        double value = 0.0;
+        const char* first = token.data() + start;
+        const char* last = token.data() + end;
+        auto [ptr, ec] = std::from_chars(first, last, value);
+        if (ec != std::errc() || ptr != last) return false;
+        out->push_back(value);
+      }
+      start = end + 1;
+    }
+  }
+  return true;
+}
+
+std::string folderName(const fs::path& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+std::vector<std::string> readLines(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw DatasetError(file.string() + ": cannot open file");
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::map<std::string, std::vector<double>> readCalibText(const fs::path& file) {
+  requireFile(file, "calibration");
+  std::map<std::string, std::vector<double>> calib;
+  for (const std::string& line : readLines(file)) {
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::vector<double> values;
+    if (parseNumbers(line.substr(colon + 1), &values)) calib[line.substr(0, colon)] = values;
+  }
+  return calib;
+}
+
+std::vector<double> calibValue(const std::map<std::string, std::vector<double>>& calib,
+                               const std::string& key, std::size_t count, const fs::path& file) {
+  const auto it = calib.find(key);
+  if (it == calib.end()) {
+    throw DatasetError(file.string() + ": missing calibration key '" + key + "'");
+  }
+  if (it->second.size() != count) {
+    throw DatasetError(file.string() + ": calibration key '" + key + "' has " +
+                       std::to_string(it->second.size()) + " numbers, expected " +
+                       std::to_string(count));
+  }
+  return it->second;
+}
+
+geometry::Transform transformFromRowMajor(const std::vector<double>& m) {
+  geometry::Transform T = geometry::Transform::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = m[static_cast<std::size_t>(r * 4 + c)];
+  }
+  return T;
+}
+
+}  // namespace vtr::io

@@ -1,0 +1,48 @@
+#pragma once
+// Small checked file helpers shared by the dataset readers: each throws
+// DatasetError naming the file and the problem.
+#include <filesystem>
+#include <map>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "vtr/camera/stereo_rig.hpp"
+#include "vtr/geometry/se3.hpp"
+
+namespace vtr::io {
+
+/// Throws unless `dir` is an existing directory ("<dir>: <what> folder not found").
+void requireDirectory(const std::filesystem::path& dir, const std::string& what);
+/// Throws unless `file` is an existing regular file.
+void requireFile(const std::filesystem::path& file, const std::string& what);
+
+/// Reads an 8-bit gray image; throws when it is missing, unreadable or not
+/// `expected` pixels in size (an empty size skips the size check).
+cv::Mat readGrayImage(const std::filesystem::path& file, cv::Size expected);
+
+/// validateOrThrow() of the rig, as a DatasetError naming `source`.
+void checkRig(const camera::StereoRig& rig, const std::string& source);
+
+/// All whitespace- or comma-separated numbers of `text`, or nothing when a
+/// token is not a number.
+bool parseNumbers(const std::string& text, std::vector<double>* out);
+
+/// KITTI-style calibration text ("key: n1 n2 ..."), numeric values only;
+/// non-numeric entries (calib_time) are skipped.
+std::map<std::string, std::vector<double>> readCalibText(const std::filesystem::path& file);
+/// The `count` numbers of `key`; throws naming the file and the key.
+std::vector<double> calibValue(const std::map<std::string, std::vector<double>>& calib,
+                               const std::string& key, std::size_t count,
+                               const std::filesystem::path& file);
+
+/// Transform from a row-major 3x4 or 4x4 matrix (12 or 16 numbers).
+geometry::Transform transformFromRowMajor(const std::vector<double>& m);
+
+/// Last component of a folder path ("a/b/" -> "b").
+std::string folderName(const std::filesystem::path& dir);
+
+/// Lines of a text file (throws if it cannot be opened).
+std::vector<std::string> readLines(const std::filesystem::path& file);
+
+}  // namespace vtr::io
