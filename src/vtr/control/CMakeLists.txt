@@ -1,0 +1,1 @@
+vtr_add_module(control DEPS vtr::geometry Eigen3::Eigen)

@@ -1,0 +1,207 @@
+#include "vtr/navigation/route_manager.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace vtr::navigation {
+namespace {
+
+using control::Direction;
+
+std::string submapName(RouteSubmapId id) { return "submap " + std::to_string(id.value); }
+
+std::string formatMetres(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f m", value);
+  return buf;
+}
+
+std::string formatDegrees(double radians) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f deg", radians * 180.0 / std::numbers::pi);
+  return buf;
+}
+
+void validate(const RouteManagerConfig& c) {
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("route manager config: ") + name +
+                                  " must be a positive number");
+    }
+  };
+  positive(c.max_unlocalized_distance, "max_unlocalized_distance");
+  positive(c.max_lateral_error, "max_lateral_error");
+  positive(c.max_heading_error, "max_heading_error");
+  positive(c.end_tolerance, "end_tolerance");
+  if (c.search_window == 0) {
+    throw std::invalid_argument("route manager config: search_window must be at least 1");
+  }
+}
+
+}  // namespace
+
+RouteManager::RouteManager(std::vector<RouteSubmapId> route, Direction direction,
+                           RouteManagerConfig config)
+    : route_(std::move(route)), direction_(direction), config_(config) {
+  if (route_.empty()) throw std::invalid_argument("route manager: the route has no submaps");
+  validate(config_);
+  index_ = direction_ == Direction::kForward ? 0 : route_.size() - 1;
+  status_.submap = route_[index_];
+  status_.route_index = index_;
+}
+
+RouteSubmapId RouteManager::firstSubmap() const {
+  return direction_ == Direction::kForward ? route_.front() : route_.back();
+}
+
+void RouteManager::start(RouteSubmapId id, const std::vector<control::Pose2D>& path_p) {
+  if (started()) throw std::logic_error("RouteManager::start: the route has already started");
+  if (id != firstSubmap()) {
+    throw std::logic_error("RouteManager::start: expected " + submapName(firstSubmap()) + ", got " +
+                           submapName(id));
+  }
+  setPath(index_, path_p);
+}
+
+void RouteManager::setPath(std::size_t index, const std::vector<control::Pose2D>& path_p) {
+  // Built aside first: a bad path leaves the current one in place.
+  std::optional<control::ReferencePath> path;
+  try {
+    path.emplace(path_p);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(submapName(route_[index]) + ": " + e.what());
+  }
+  path_ = std::move(path);
+  index_ = index;
+  hint_.reset();
+  status_.state = RouteState::kFollowing;
+  status_.submap = route_[index_];
+  status_.route_index = index_;
+  status_.next.reset();
+}
+
+std::optional<std::size_t> RouteManager::nextIndex() const {
+  if (direction_ == Direction::kForward) {
+    if (index_ + 1 < route_.size()) return index_ + 1;
+    return std::nullopt;
+  }
+  if (index_ > 0) return index_ - 1;
+  return std::nullopt;
+}
+
+bool RouteManager::onLastSubmap() const { return !nextIndex().has_value(); }
+
+bool RouteManager::finished() const {
+  return status_.state == RouteState::kComplete || status_.state == RouteState::kStopped;
+}
+
+control::PathEnd RouteManager::currentPathEnd() const {
+  return onLastSubmap() ? control::PathEnd::kStop : control::PathEnd::kContinue;
+}
+
+const control::ReferencePath& RouteManager::currentPath() const {
+  if (!path_) throw std::logic_error("RouteManager::currentPath called before start");
+  return *path_;
+}
+
+void RouteManager::project(const control::Pose2D& pose_p) {
+  const control::PathProjection p = path_->project(pose_p, hint_, config_.search_window);
+  hint_ = p.segment;
+  status_.closest_pose = p.closest_pose;
+  status_.s = p.s;
+  status_.lateral_error = p.lateral_error;
+  status_.heading_error = p.heading_error;
+  status_.distance_to_path = p.distance_to_path;
+  status_.distance_to_path_end = direction_ == Direction::kForward ? path_->length() - p.s : p.s;
+}
+
+bool RouteManager::checkLimits() {
+  const std::string where = " on " + submapName(status_.submap);
+  if (status_.unlocalized_distance > config_.max_unlocalized_distance) {
+    makeStop(StopReason::kLocalizationLost,
+             "localization lost for " + formatMetres(status_.unlocalized_distance) + " (limit " +
+                 formatMetres(config_.max_unlocalized_distance) + ")" + where);
+    return false;
+  }
+  if (status_.distance_to_path > config_.max_lateral_error) {
+    makeStop(StopReason::kLateralError, formatMetres(status_.distance_to_path) +
+                                            " from the reference path (limit " +
+                                            formatMetres(config_.max_lateral_error) + ")" + where);
+    return false;
+  }
+  if (std::abs(status_.heading_error) > config_.max_heading_error) {
+    makeStop(StopReason::kHeadingError, "heading error " + formatDegrees(status_.heading_error) +
+                                            " (limit " + formatDegrees(config_.max_heading_error) +
+                                            ")" + where);
+    return false;
+  }
+  return true;
+}
+
+const RouteStatus& RouteManager::update(const RouteObservation& obs) {
+  if (!path_) throw std::logic_error("RouteManager::update called before start");
+  if (finished()) return status_;
+  if (!obs.pose_p.isFinite() || !(obs.distance_step >= 0.0) || !std::isfinite(obs.distance_step)) {
+    makeStop(StopReason::kInvalidPose, "non-finite pose or negative distance step fed in");
+    return status_;
+  }
+  status_.unlocalized_distance =
+      obs.localized ? 0.0 : status_.unlocalized_distance + obs.distance_step;
+  project(obs.pose_p);
+  if (!checkLimits()) return status_;
+  const bool arrived = status_.distance_to_path_end <= config_.end_tolerance;
+  const std::optional<std::size_t> next = nextIndex();
+  if (!next) {
+    if (arrived) status_.state = RouteState::kComplete;
+    return status_;
+  }
+  if (status_.state == RouteState::kHandoffDue && arrived) {
+    makeStop(StopReason::kHandoffNotDone, "reached the end of " + submapName(status_.submap) +
+                                              " before " + submapName(route_[*next]) +
+                                              " was handed over");
+    return status_;
+  }
+  const double middle = 0.5 * path_->length();
+  const bool past_middle =
+      direction_ == Direction::kForward ? status_.s >= middle : status_.s <= middle;
+  if (past_middle) {
+    status_.state = RouteState::kHandoffDue;
+    status_.next = route_[*next];
+  }
+  return status_;
+}
+
+void RouteManager::completeHandoff(RouteSubmapId id, const std::vector<control::Pose2D>& path_p) {
+  if (finished()) return;
+  if (status_.state != RouteState::kHandoffDue || !status_.next) {
+    throw std::logic_error("RouteManager::completeHandoff: no handoff is due");
+  }
+  if (id != *status_.next) {
+    throw std::logic_error("RouteManager::completeHandoff: expected " + submapName(*status_.next) +
+                           ", got " + submapName(id));
+  }
+  setPath(*nextIndex(), path_p);
+}
+
+void RouteManager::stop(std::string why) {
+  if (finished()) return;
+  makeStop(StopReason::kRequested, std::move(why));
+}
+
+void RouteManager::makeStop(StopReason reason, std::string message) {
+  status_.state = RouteState::kStopped;
+  status_.stop_reason = reason;
+  status_.message = std::move(message);
+  status_.next.reset();
+}
+
+control::VelocityCommand RouteManager::gate(const control::VelocityCommand& command) const {
+  if (!started() || finished()) return {};
+  return command;
+}
+
+}  // namespace vtr::navigation
