@@ -7,3 +7,10 @@ target_link_libraries(vtr PRIVATE ${vtr_module_targets} spdlog::spdlog vtr_compi
 target_include_directories(vtr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vtr PRIVATE VTR_VERSION="${PROJECT_VERSION}")
 install(TARGETS vtr RUNTIME DESTINATION bin)
+
+if(VTR_BUILD_TESTS)
+  # Bad input through the CLI: clear messages and a non-zero exit, never a crash.
+  add_test(NAME Cli.BadInput
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_bad_input_test.sh $<TARGET_FILE:vtr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+endif()

@@ -5,4 +5,7 @@
 
 namespace vtr::cli {
 
+void addOdometryCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
+
 }  // namespace vtr::cli

@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   CLI::App app{"vtr: stereo visual teach & repeat"};
   app.set_version_flag("--version", VTR_VERSION);
   app.require_subcommand(1);
+  vtr::cli::addOdometryCommand(app);
+  vtr::cli::addEvalCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

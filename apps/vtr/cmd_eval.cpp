@@ -1,0 +1,112 @@
+// vtr eval: drift of an estimated trajectory against a dataset's ground truth
+// (eval/drift.hpp: KITTI segment errors, final position error, ATE).
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "vtr/eval/drift.hpp"
+#include "vtr/io/stereo_dataset.hpp"
+#include "vtr/io/trajectory_io.hpp"
+
+namespace vtr::cli {
+namespace {
+
+using Poses = std::vector<std::optional<geometry::Transform>>;
+
+struct EvalOptions {
+  std::string estimate, dataset, format;
+  std::vector<double> lengths{10.0, 20.0, 50.0};
+  std::size_t step = 1;
+};
+
+io::TrajectoryFormat resolveFormat(const EvalOptions& opt) {
+  if (!opt.format.empty()) return io::parseTrajectoryFormat(opt.format);
+  const auto detected = io::detectTrajectoryFormat(opt.estimate);
+  if (!detected) {
+    throw std::runtime_error(opt.estimate +
+                             ": cannot detect the trajectory format (first data line needs 12 "
+                             "numbers for kitti or 8 for tum); pass --format");
+  }
+  return *detected;
+}
+
+/// Index of the dataset frame at time t (within half a frame interval), if any.
+std::optional<std::size_t> frameAt(const io::StereoDataset& ds, double t) {
+  const std::size_t n = ds.size();
+  const double half = n > 1 ? 0.5 * (ds.timestamp(n - 1) - ds.timestamp(0)) / double(n - 1) : 0.0;
+  std::size_t lo = 0, hi = n;  // first frame with timestamp >= t
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    (ds.timestamp(mid) < t ? lo = mid + 1 : hi = mid);
+  }
+  for (std::size_t k : {lo, lo - 1}) {
+    if (k < n && std::abs(ds.timestamp(k) - t) <= half) return k;
+  }
+  return std::nullopt;
+}
+
+Poses associate(const std::vector<io::StampedPose>& est, const io::StereoDataset& ds,
+                io::TrajectoryFormat format, const std::string& file) {
+  Poses out(ds.size());
+  if (est.size() == ds.size()) {
+    for (std::size_t i = 0; i < est.size(); ++i) out[i] = est[i].T;
+    return out;
+  }
+  std::ostringstream why;
+  why << file << ": " << est.size() << " poses but dataset " << ds.name() << " has " << ds.size()
+      << " frames";
+  if (format == io::TrajectoryFormat::kKitti) throw std::runtime_error(why.str());
+  for (const io::StampedPose& p : est) {
+    const auto k = frameAt(ds, p.t);
+    if (!k) {
+      why << ", and pose time " << std::to_string(p.t) << " matches no frame time";
+      throw std::runtime_error(why.str());
+    }
+    out[*k] = p.T;
+  }
+  return out;
+}
+
+void runEval(const EvalOptions& opt) {
+  const io::TrajectoryFormat format = resolveFormat(opt);
+  const auto estimate = io::readTrajectory(opt.estimate, format);
+  const auto dataset = io::openDataset(opt.dataset);
+  const auto gt = dataset->groundTruth();
+  if (!gt)
+    throw std::runtime_error(opt.dataset + ": dataset has no ground truth to evaluate against");
+  const Poses est = associate(estimate, *dataset, format, opt.estimate);
+  eval::DriftConfig config;
+  config.segment_lengths = opt.lengths;
+  config.start_step = opt.step;
+  const eval::DriftReport report =
+      eval::evaluateDrift(gt->T_w_c, est, gt->translation_only, config);
+  std::cout << "estimate: " << opt.estimate << " (" << io::toString(format) << ", "
+            << estimate.size() << " poses)\n"
+            << "dataset:  " << dataset->name() << " (" << dataset->layout()
+            << "), ground truth: " << gt->source << "\n"
+            << eval::formatDriftReport(report);
+}
+
+}  // namespace
+
+void addEvalCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Drift of an estimated trajectory against ground truth");
+  auto opt = std::make_shared<EvalOptions>();
+  cmd->add_option("--estimate", opt->estimate, "Estimated left-camera trajectory file")->required();
+  cmd->add_option("--dataset", opt->dataset, "Dataset folder with ground truth")->required();
+  cmd->add_option("--format", opt->format, "kitti or tum (default: detected from the file)")
+      ->check(CLI::IsMember({"kitti", "tum"}));
+  cmd->add_option("--lengths", opt->lengths, "Segment lengths in metres")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--step", opt->step, "Segment start every N frames (KITTI uses 10)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->callback([opt] { runEval(*opt); });
+}
+
+}  // namespace vtr::cli

@@ -1,0 +1,35 @@
+// vtr odometry: stereo visual odometry over a dataset, one left-camera pose
+// per frame (first pose identity) in KITTI or TUM format.
+#include <iostream>
+
+#include "commands.hpp"
+#include "odometry_runner.hpp"
+#include "vtr/io/stereo_dataset.hpp"
+#include "vtr/io/trajectory_io.hpp"
+
+namespace vtr::cli {
+
+void addOdometryCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("odometry", "Stereo visual odometry over a dataset");
+  struct Options {
+    std::string dataset, out, format = "kitti";
+    std::size_t max_frames = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("--dataset", opt->dataset, "Dataset folder (KITTI raw, Karlsruhe, EuRoC, vtr)")
+      ->required();
+  cmd->add_option("--out", opt->out, "Output trajectory file")->required();
+  cmd->add_option("--format", opt->format, "kitti (12 numbers per line) or tum")
+      ->check(CLI::IsMember({"kitti", "tum"}));
+  cmd->add_option("--max-frames", opt->max_frames, "Process at most this many frames (0: all)");
+  cmd->callback([opt] {
+    const auto format = io::parseTrajectoryFormat(opt->format);
+    const auto dataset = io::openDataset(opt->dataset);
+    const OdometryRun run = runOdometry(*dataset, opt->max_frames, true);
+    io::writeTrajectory(opt->out, run.poses, format);
+    std::cout << formatOdometrySummary(*dataset, run);
+    std::cout << "wrote " << run.poses.size() << " poses to " << opt->out << "\n";
+  });
+}
+
+}  // namespace vtr::cli

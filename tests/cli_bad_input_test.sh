@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# CLI bad-input checks: each case must exit non-zero (not crash) with a message
+# naming the file and the problem. Usage: cli_bad_input_test.sh VTR_BINARY SHARED_DATA_DIR
+set -u
+VTR="$1"
+KITTI="$2/kitti-raw-2011_09_26_drive_0001/2011_09_26_drive_0001_sync"
+WORK=$(mktemp -d /tmp/vtr-cli-test.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+passed=0
+failed=0
+
+# expect NAME PATTERN... -- ARGS: vtr ARGS must exit 1 and print every PATTERN.
+expect() {
+  local name="$1"; shift
+  local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+  shift
+  local out code
+  out=$("$VTR" "$@" 2>&1); code=$?
+  local ok=1
+  [ "$code" -eq 1 ] || { echo "FAIL $name: exit code $code (want 1)"; ok=0; }
+  for p in "${patterns[@]}"; do
+    grep -qF -- "$p" <<<"$out" || { echo "FAIL $name: message lacks '$p': $out"; ok=0; }
+  done
+  if [ $ok -eq 1 ]; then passed=$((passed + 1)); echo "ok   $name: $out" | head -1;
+  else failed=$((failed + 1)); fi
+}
+
+# A small dataset in vtr layout from three real KITTI frames.
+make_dataset() {
+  local dir="$1" fx="$2" baseline="$3" width="${4:-1242}"
+  mkdir -p "$dir/left" "$dir/right"
+  for i in 0 1 2; do
+    cp "$KITTI/image_00/data/000000000$i.png" "$dir/left/00000$i.png"
+    cp "$KITTI/image_01/data/000000000$i.png" "$dir/right/00000$i.png"
+    echo "0.$i" >> "$dir/times.txt"
+  done
+  cat > "$dir/rig.yaml" <<YAML
+vtr_stereo_rig: 1
+image: {width: $width, height: 375}
+intrinsics: {fx: $fx, fy: 721.5377, cx: 609.5593, cy: 172.854}
+baseline: $baseline
+YAML
+}
+
+make_dataset "$WORK/good" 721.5377 0.5372
+if "$VTR" odometry --dataset "$WORK/good" --out "$WORK/out.txt" >/dev/null 2>&1 &&
+   [ "$(wc -l < "$WORK/out.txt")" -eq 3 ]; then
+  passed=$((passed + 1)); echo "ok   good dataset: 3 poses written"
+else
+  failed=$((failed + 1)); echo "FAIL good dataset did not run"
+fi
+
+expect "missing folder" "$WORK/nothing-here" -- odometry --dataset "$WORK/nothing-here" --out "$WORK/o.txt"
+
+make_dataset "$WORK/missing-frame" 721.5377 0.5372
+rm "$WORK/missing-frame/left/000001.png"
+expect "missing left frame" "left/right count mismatch" -- odometry --dataset "$WORK/missing-frame" --out "$WORK/o.txt"
+rm "$WORK/missing-frame/right/000001.png"
+expect "missing frame" "000001" -- odometry --dataset "$WORK/missing-frame" --out "$WORK/o.txt"
+
+make_dataset "$WORK/corrupt" 721.5377 0.5372
+head -c 5000 /dev/urandom > "$WORK/corrupt/right/000002.png"
+expect "unreadable image" "000002.png" -- odometry --dataset "$WORK/corrupt" --out "$WORK/o.txt"
+
+make_dataset "$WORK/size" 721.5377 0.5372 640
+expect "image size mismatch" "1242x375" "640x375" -- odometry --dataset "$WORK/size" --out "$WORK/o.txt"
+
+make_dataset "$WORK/negative-f" -721.5377 0.5372
+expect "negative focal length" "rig.yaml" "fx" -- odometry --dataset "$WORK/negative-f" --out "$WORK/o.txt"
+
+make_dataset "$WORK/zero-b" 721.5377 0.0
+expect "zero baseline" "rig.yaml" "baseline" -- odometry --dataset "$WORK/zero-b" --out "$WORK/o.txt"
+
+expect "eval: missing estimate" "$WORK/none.txt" -- eval --estimate "$WORK/none.txt" --dataset "$WORK/good"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
