@@ -22,9 +22,11 @@ struct OdometryConfig {
   double cauchy_scale_px = 1.0;
   /// Keyframe policy: keep the keyframe while motion is below these and
   /// enough of its features are still matched.
-  double keyframe_min_translation_m = 0.0;
-  double keyframe_min_rotation_deg = 0.0;
-  double keyframe_min_match_fraction = 0.5;
+  /// (A slow rover moves a few cm per frame: chaining every frame would add
+  /// the noise of each tiny step; a car moves ~1 m and makes every frame a keyframe.)
+  double keyframe_min_translation_m = 0.25;
+  double keyframe_min_rotation_deg = 3.0;
+  double keyframe_min_match_fraction = 0.3;
   /// Points farther than this (depth, m) are not used for motion estimation.
   double max_depth_m = 80.0;
   /// Refine matched positions to subpixel against the keyframe image (KLT).
