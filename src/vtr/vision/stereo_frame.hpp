@@ -18,8 +18,8 @@ const char* toString(FeatureType type);
 
 struct StereoFeature {
   camera::StereoObservation obs;  ///< left pixel and disparity (subpixel)
-  geometry::Vec3 p_c;             ///< triangulated point, left camera frame
-  geometry::Mat3 cov_c;           ///< first-order covariance of p_c (m^2)
+  geometry::Vec3 p_c = geometry::Vec3::Zero();  ///< triangulated point, left camera frame
+  geometry::Mat3 cov_c = geometry::Mat3::Zero();  ///< covariance of p_c (m^2), first order
   float response = 0.0f;          ///< detector score
   std::uint8_t octave = 0;        ///< pyramid level the keypoint came from
 };

@@ -1,0 +1,2 @@
+vtr_add_module(map DEPS vtr::geometry vtr::vision vtr::odometry SQLite::SQLite3 Eigen3::Eigen
+               PkgConfig::CAIRO)

@@ -1,0 +1,113 @@
+#include "vtr/map/map_metadata.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace vtr::map {
+namespace {
+
+std::string exact(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+const std::string& require(const std::map<std::string, std::string>& rows, const std::string& key) {
+  const auto it = rows.find(key);
+  if (it == rows.end()) throw std::invalid_argument("metadata key '" + key + "' is missing");
+  return it->second;
+}
+
+std::vector<double> numbers(const std::map<std::string, std::string>& rows, const std::string& key,
+                            std::size_t count) {
+  const std::string& text = require(rows, key);
+  std::vector<double> values;
+  const char* p = text.data();
+  const char* end = text.data() + text.size();
+  while (p < end) {
+    while (p < end && *p == ' ') ++p;
+    if (p == end) break;
+    double v = 0.0;
+    const auto result = std::from_chars(p, end, v);
+    if (result.ec != std::errc() || !std::isfinite(v))
+      throw std::invalid_argument("metadata key '" + key + "' is not a list of numbers: " + text);
+    values.push_back(v);
+    p = result.ptr;
+  }
+  if (values.size() != count)
+    throw std::invalid_argument("metadata key '" + key + "' has " + std::to_string(values.size()) +
+                                " numbers, expected " + std::to_string(count));
+  return values;
+}
+
+double number(const std::map<std::string, std::string>& rows, const std::string& key) {
+  return numbers(rows, key, 1).front();
+}
+
+}  // namespace
+
+std::map<std::string, std::string> toKeyValues(const MapMetadata& m) {
+  std::map<std::string, std::string> rows;
+  rows["rig.fx"] = exact(m.rig.fx);
+  rows["rig.fy"] = exact(m.rig.fy);
+  rows["rig.cx"] = exact(m.rig.cx);
+  rows["rig.cy"] = exact(m.rig.cy);
+  rows["rig.baseline"] = exact(m.rig.baseline);
+  rows["rig.width"] = std::to_string(m.rig.width);
+  rows["rig.height"] = std::to_string(m.rig.height);
+  std::ostringstream T;
+  for (int i = 0; i < 16; ++i) T << (i > 0 ? " " : "") << exact(m.T_v_c.matrix()(i / 4, i % 4));
+  rows["T_v_c"] = T.str();
+  rows["feature_type"] = vision::toString(m.feature_type);
+  rows["descriptor_bytes"] = std::to_string(m.descriptor_bytes);
+  rows["config"] = m.config;
+  rows["created_utc"] = m.created_utc;
+  rows["source"] = m.source;
+  rows["state"] = m.state;
+  rows["completed_utc"] = m.completed_utc;
+  return rows;
+}
+
+MapMetadata fromKeyValues(const std::map<std::string, std::string>& rows) {
+  MapMetadata m;
+  m.rig.fx = number(rows, "rig.fx");
+  m.rig.fy = number(rows, "rig.fy");
+  m.rig.cx = number(rows, "rig.cx");
+  m.rig.cy = number(rows, "rig.cy");
+  m.rig.baseline = number(rows, "rig.baseline");
+  m.rig.width = static_cast<int>(number(rows, "rig.width"));
+  m.rig.height = static_cast<int>(number(rows, "rig.height"));
+  const std::vector<double> T = numbers(rows, "T_v_c", 16);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m.T_v_c.matrix()(r, c) = T[static_cast<std::size_t>(4 * r + c)];
+  const std::string& type = require(rows, "feature_type");
+  if (type != vision::toString(vision::FeatureType::kOrb))
+    throw std::invalid_argument("metadata key 'feature_type' is '" + type + "', expected 'orb'");
+  m.feature_type = vision::FeatureType::kOrb;
+  m.descriptor_bytes = static_cast<int>(number(rows, "descriptor_bytes"));
+  if (m.descriptor_bytes < 1 || m.descriptor_bytes > 256)
+    throw std::invalid_argument("metadata key 'descriptor_bytes' must be in [1, 256]");
+  m.config = require(rows, "config");
+  m.created_utc = require(rows, "created_utc");
+  m.source = require(rows, "source");
+  m.state = require(rows, "state");
+  const auto completed = rows.find("completed_utc");
+  if (completed != rows.end()) m.completed_utc = completed->second;
+  return m;
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+}  // namespace vtr::map

@@ -1,0 +1,136 @@
+#include "vtr/map/map_schema.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "vtr/map/map_store.hpp"
+
+namespace vtr::map::schema {
+namespace {
+
+constexpr const char* kTables = R"sql(
+CREATE TABLE meta (
+  key   TEXT PRIMARY KEY NOT NULL,
+  value TEXT NOT NULL
+) WITHOUT ROWID;
+CREATE TABLE submaps (
+  id                    INTEGER PRIMARY KEY,
+  path_length_m         REAL    NOT NULL,
+  pose_count            INTEGER NOT NULL,
+  landmark_count        INTEGER NOT NULL,
+  descriptor_bytes      INTEGER NOT NULL,
+  plane_method          INTEGER NOT NULL,
+  plane_nx              REAL    NOT NULL,
+  plane_ny              REAL    NOT NULL,
+  plane_nz              REAL    NOT NULL,
+  plane_b               REAL    NOT NULL,
+  plane_weighted        INTEGER NOT NULL,
+  plane_weight_sum      REAL    NOT NULL,
+  T_m_p                 BLOB    NOT NULL,
+  T_o_m                 BLOB    NOT NULL,
+  poses                 BLOB    NOT NULL,
+  landmark_positions    BLOB    NOT NULL,
+  landmark_descriptors  BLOB    NOT NULL,
+  landmark_observations BLOB    NOT NULL
+);
+CREATE TABLE edges (
+  from_id   INTEGER NOT NULL REFERENCES submaps(id),
+  to_id     INTEGER NOT NULL REFERENCES submaps(id),
+  T_from_to BLOB    NOT NULL,
+  PRIMARY KEY (from_id, to_id)
+) WITHOUT ROWID;
+CREATE INDEX edges_by_to ON edges(to_id);
+)sql";
+
+std::uint32_t bigEndian32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& problem) {
+  throw MapStoreError("map store " + file.string() + ": " + problem);
+}
+
+}  // namespace
+
+void createTables(SqliteDb& db) {
+  db.exec("PRAGMA application_id = " + std::to_string(kMapApplicationId));
+  db.exec("PRAGMA user_version = " + std::to_string(kMapFormatVersion));
+  db.exec(kTables);
+}
+
+void checkFileHeader(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail(file, "does not exist");
+  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "is not a regular file");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) fail(file, "cannot read its size: " + ec.message());
+  if (size == 0) fail(file, "is empty (not a vtr map store)");
+  unsigned char header[100] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(header), sizeof(header));
+  if (!in || std::memcmp(header, "SQLite format 3", 16) != 0)
+    fail(file, "is not a vtr map store (not an SQLite database)");
+  std::uint32_t page_size = (std::uint32_t{header[16]} << 8) | header[17];
+  if (page_size == 1) page_size = 65536;
+  const std::uint32_t pages = bigEndian32(header + 28);
+  // The in-header page count is valid when "version-valid-for" equals the change counter.
+  const bool count_valid = bigEndian32(header + 92) == bigEndian32(header + 24) && pages > 0;
+  const std::uint64_t expected = std::uint64_t{pages} * page_size;
+  if (count_valid && size < expected)
+    fail(file, "is truncated (" + std::to_string(size) + " bytes, its header says " +
+                   std::to_string(expected) + ")");
+}
+
+void checkIdentity(SqliteDb& db) {
+  const std::int64_t app = db.queryInt("PRAGMA application_id");
+  if (app != kMapApplicationId) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(app));
+    db.fail(std::string("is not a vtr map store (application_id ") + text +
+            ", expected 0x76747231)");
+  }
+  const std::int64_t version = db.queryInt("PRAGMA user_version");
+  if (version != kMapFormatVersion)
+    db.fail("has map format version " + std::to_string(version) + ", this build reads version " +
+            std::to_string(kMapFormatVersion));
+  const std::string check = db.queryText("PRAGMA quick_check");
+  if (check != "ok") db.fail("is corrupt (quick_check: " + check + ")");
+  for (const char* table : {"meta", "submaps", "edges"}) {
+    const std::int64_t found = db.queryInt(
+        std::string("SELECT count(*) FROM sqlite_master WHERE type='table' AND name='") + table +
+        "'");
+    if (found != 1) db.fail(std::string("has no table '") + table + "'");
+  }
+}
+
+MapMetadata readMetadata(SqliteDb& db) {
+  std::map<std::string, std::string> rows;
+  SqliteStatement select(db, "SELECT key, value FROM meta");
+  while (select.step()) rows[select.columnText(0)] = select.columnText(1);
+  if (rows["format"] != "vtr-map") db.fail("meta table has no format = 'vtr-map' row");
+  try {
+    return fromKeyValues(rows);
+  } catch (const std::invalid_argument& e) {
+    db.fail(e.what());
+  }
+}
+
+void writeMetadata(SqliteDb& db, const MapMetadata& metadata) {
+  SqliteStatement insert(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?1, ?2)");
+  auto rows = toKeyValues(metadata);
+  rows["format"] = "vtr-map";
+  rows["format_version"] = std::to_string(kMapFormatVersion);
+  for (const auto& [key, value] : rows) {
+    insert.bind(1, key);
+    insert.bind(2, value);
+    insert.run();
+  }
+}
+
+}  // namespace vtr::map::schema

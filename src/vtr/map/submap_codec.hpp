@@ -1,0 +1,50 @@
+#pragma once
+// The row layout of a submap in the store (docs/map-format.md): scalar columns
+// and little-endian BLOBs. decodeSubmap checks every size against the counts
+// and every number for finiteness, and throws std::invalid_argument naming
+// the column and the problem; the store adds the file and the submap id.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "vtr/map/submap.hpp"
+
+namespace vtr::map {
+
+/// Bytes per reference pose in `poses`: T_p_v (12 float64: row-major C, then r),
+/// timestamp (float64), frame index (int64).
+inline constexpr std::size_t kPoseRecordBytes = 14 * 8;
+/// Bytes of a transform BLOB (T_m_p, T_o_m, T_from_to): 12 float64.
+inline constexpr std::size_t kTransformBytes = 12 * 8;
+
+struct SubmapRecord {
+  std::int64_t id = 0;
+  double path_length_m = 0.0;
+  std::int64_t pose_count = 0;
+  std::int64_t landmark_count = 0;
+  std::int64_t descriptor_bytes = 0;
+  std::int64_t plane_method = 0;
+  double plane_n[3] = {0.0, 0.0, 1.0};
+  double plane_b = 0.0;
+  std::int64_t plane_weighted = 0;
+  double plane_weight_sum = 0.0;
+  std::span<const std::uint8_t> T_m_p, T_o_m, poses, positions, descriptors, observations;
+};
+
+/// A record and the buffers its spans point into.
+struct EncodedSubmap {
+  SubmapRecord record;
+  std::vector<std::uint8_t> T_m_p, T_o_m, poses, positions, descriptors, observations;
+};
+
+EncodedSubmap encodeSubmap(const Submap& submap);
+
+/// Decodes and validates a record (edges are not part of it).
+Submap decodeSubmap(const SubmapRecord& record);
+
+std::vector<std::uint8_t> encodeTransform(const geometry::Transform& T);
+/// Throws std::invalid_argument (naming `column`) for a wrong size, non-finite
+/// numbers or a rotation that is not orthonormal.
+geometry::Transform decodeTransform(std::span<const std::uint8_t> blob, const char* column);
+
+}  // namespace vtr::map
