@@ -7,5 +7,8 @@ namespace vtr::cli {
 
 void addOdometryCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
+void addSimCommand(CLI::App& app);
+void addMapCommand(CLI::App& app);
+void addTeachCommand(CLI::App& app);
 
 }  // namespace vtr::cli

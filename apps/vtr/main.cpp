@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vtr::cli::addOdometryCommand(app);
   vtr::cli::addEvalCommand(app);
+  vtr::cli::addSimCommand(app);
+  vtr::cli::addMapCommand(app);
+  vtr::cli::addTeachCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,162 @@
+// vtr sim: the closed-loop rover simulator's front end.
+//   vtr sim record  --world paper-route --out DIR   teach pass as a vtr-layout dataset
+//   vtr sim preview --world paper-route --out DIR   top-down map and sample frames
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "vtr/geometry/rotations.hpp"
+#include "vtr/io/vtr_dataset.hpp"
+#include "vtr/sim/simulator.hpp"
+#include "vtr/sim/teach_pilot.hpp"
+#include "vtr/sim/top_down_map.hpp"
+#include "vtr/sim/world_file.hpp"
+
+namespace vtr::cli {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct SimOptions {
+  std::string world = "paper-route";
+  std::string out;
+  std::size_t frames = 0;  // 0: until the route ends (or --distance)
+  double distance = 0.0;
+  std::uint64_t seed = 1;
+  std::string changes = "none";
+  double rate = 10.0;
+  double speed = 0.5;
+  double start_lateral = 0.0;
+  double start_heading_deg = 0.0;
+  int samples = 6;
+};
+
+sim::SimulatorConfig simulatorConfig(const SimOptions& opt) {
+  if (!(opt.rate > 0.0 && opt.rate <= 100.0))
+    throw std::invalid_argument("--rate must be in (0, 100] frames per second");
+  sim::SimulatorConfig config;
+  config.seed = opt.seed;
+  config.appearance = sim::parseChanges(opt.changes, opt.seed);
+  return config;
+}
+
+std::size_t expectedFrames(const SimOptions& opt, const sim::Simulator& sim) {
+  if (opt.frames > 0) return opt.frames;
+  const double metres =
+      opt.distance > 0 ? std::min(opt.distance, sim.route().length()) : sim.route().length();
+  return static_cast<std::size_t>(metres / opt.speed * opt.rate * 1.05) + 1;
+}
+
+void record(const SimOptions& opt) {
+  sim::Simulator sim(sim::loadWorld(opt.world), simulatorConfig(opt));
+  sim.placeAtStart({0.0, opt.start_lateral, opt.start_heading_deg * kDeg});
+  sim::TeachPilotConfig pilot_config;
+  pilot_config.speed = opt.speed;
+  pilot_config.seed = opt.seed;
+  sim::TeachPilot pilot(sim.route(), pilot_config);
+  io::VtrDatasetWriter writer(opt.out, sim.camera().rig, sim.camera().T_v_c);
+  constexpr int kSubsteps = 5;
+  const double dt = 1.0 / (opt.rate * kSubsteps);
+  const std::size_t total = expectedFrames(opt, sim);
+  Progress progress("sim record " + opt.world, total);
+  double max_pitch = 0.0, max_roll = 0.0, odometer = 0.0;
+  std::size_t frame = 0;
+  for (bool done = false; !done && (opt.frames == 0 || frame < opt.frames); ++frame) {
+    const sim::StepResult r = sim.render();
+    writer.add(r.left, r.right, r.t, r.T_w_c, r.T_w_v);
+    const auto ypr = geometry::toYawPitchRoll(r.T_w_v.linear());
+    max_pitch = std::max(max_pitch, std::abs(ypr.pitch));
+    max_roll = std::max(max_roll, std::abs(ypr.roll));
+    for (int k = 0; k < kSubsteps && !done; ++k) {
+      const sim::PilotCommand cmd = pilot.command(sim.state(), dt);
+      done = cmd.done || (opt.distance > 0 && odometer >= opt.distance);
+      sim.advance(cmd.v, cmd.omega, dt);
+      odometer += std::abs(sim.state().v) * dt;
+    }
+    char extra[96];
+    std::snprintf(extra, sizeof(extra), "%.1f / %.1f m", pilot.progress(), sim.route().length());
+    progress.update(std::min(frame + 1, total - 1), extra);
+  }
+  progress.update(total, "done");
+  writer.finish();
+  std::printf(
+      "wrote %zu stereo frames to %s: %.1f m driven, max |pitch| %.1f deg, max |roll| %.1f deg\n",
+      frame, opt.out.c_str(), odometer, max_pitch / kDeg, max_roll / kDeg);
+}
+
+void preview(const SimOptions& opt) {
+  sim::Simulator sim(sim::loadWorld(opt.world), simulatorConfig(opt));
+  std::filesystem::create_directories(opt.out);
+  const std::string map_file = opt.out + "/map.png";
+  if (!cv::imwrite(map_file, sim::drawTopDownMap(sim.world())))
+    throw std::runtime_error(map_file + ": cannot write");
+  double max_pitch = 0.0, max_roll = 0.0;
+  for (const sim::AttitudeSample& a : sim::attitudeAlongRoute(sim.world(), sim::RoverConfig{})) {
+    max_pitch = std::max(max_pitch, std::abs(a.pitch));
+    max_roll = std::max(max_roll, std::abs(a.roll));
+  }
+  const int n = std::max(1, opt.samples);
+  for (int i = 0; i < n; ++i) {
+    const double s = sim.route().length() * (i + 0.5) / n;
+    sim.placeAtStart({s, 0.0, 0.0});
+    const sim::StepResult r = sim.render();
+    cv::Mat pair;
+    cv::hconcat(r.left, r.right, pair);
+    char name[64];
+    std::snprintf(name, sizeof(name), "/sample_%02d_s%03d.png", i, static_cast<int>(s));
+    cv::imwrite(opt.out + name, pair);
+  }
+  std::printf(
+      "%s: route %.1f m, max |pitch| %.1f deg, max |roll| %.1f deg; wrote %s and %d samples\n",
+      sim.world().spec().name.c_str(), sim.route().length(), max_pitch / kDeg, max_roll / kDeg,
+      map_file.c_str(), n);
+}
+
+void addCommonOptions(CLI::App* cmd, SimOptions* opt) {
+  cmd->add_option(
+         "--world", opt->world,
+         "World: a built-in name (paper-route), a .yaml file, or generated:<metres>[:<seed>]")
+      ->capture_default_str();
+  cmd->add_option("--out", opt->out, "Output folder")->required();
+  cmd->add_option("--seed", opt->seed, "Seed for noise, slip, weaving and changes")
+      ->capture_default_str();
+  cmd->add_option(
+         "--changes", opt->changes,
+         "Appearance changes: comma list of lighting,gravel,objects,blur,lowlight (or none)")
+      ->capture_default_str();
+}
+
+}  // namespace
+
+void addSimCommand(CLI::App& app) {
+  auto* sim = app.add_subcommand("sim", "Closed-loop rover simulator (record, preview)");
+  sim->require_subcommand(1);
+  auto opt = std::make_shared<SimOptions>();
+  auto* rec = sim->add_subcommand("record",
+                                  "Drive the world's route with the teach pilot and "
+                                  "write a vtr-layout stereo dataset with ground truth");
+  addCommonOptions(rec, opt.get());
+  auto* frames = rec->add_option("--frames", opt->frames, "Stop after this many frames");
+  rec->add_option("--distance", opt->distance, "Stop after driving this many metres")
+      ->excludes(frames);
+  rec->add_option("--rate", opt->rate, "Frames per second of simulated time")
+      ->capture_default_str();
+  rec->add_option("--speed", opt->speed, "Pilot cruise speed, m/s")->capture_default_str();
+  rec->add_option("--start-lateral", opt->start_lateral,
+                  "Start offset to the left of the route, m");
+  rec->add_option("--start-heading", opt->start_heading_deg, "Start heading offset, degrees");
+  rec->callback([opt] { record(*opt); });
+  auto* pre = sim->add_subcommand("preview", "Write a top-down map and sample stereo frames (PNG)");
+  addCommonOptions(pre, opt.get());
+  pre->add_option("--samples", opt->samples, "Number of sample frames")->capture_default_str();
+  pre->callback([opt] { preview(*opt); });
+}
+
+}  // namespace vtr::cli

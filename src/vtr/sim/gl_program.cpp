@@ -1,0 +1,123 @@
+#include "vtr/sim/gl_program.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace vtr::sim {
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_albedo;
+layout(location = 3) in float a_indoor;
+layout(location = 4) in int a_material;
+uniform mat4 u_clip_from_model;
+uniform vec3 u_origin;
+out vec2 v_uv;
+out vec3 v_normal;
+out float v_albedo;
+out float v_indoor;
+flat out int v_material;
+void main() {
+  vec3 p = a_pos + u_origin;
+  vec3 n = abs(a_normal);
+  v_uv = n.z > 0.7 ? p.xy : (n.x > n.y ? p.yz : p.xz);
+  v_normal = a_normal;
+  v_albedo = a_albedo;
+  v_indoor = a_indoor;
+  v_material = a_material;
+  gl_Position = u_clip_from_model * vec4(a_pos, 1.0);
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec2 v_uv;
+in vec3 v_normal;
+in float v_albedo;
+in float v_indoor;
+flat in int v_material;
+uniform sampler2DArray u_textures;
+uniform vec3 u_sun_dir;
+uniform float u_sun;
+uniform float u_ambient;
+uniform float u_indoor;
+uniform float u_exposure;
+uniform float u_noise_sigma;
+uniform uint u_seed;
+uniform float u_inv_fine;
+uniform float u_inv_coarse;
+uniform int u_num_shifts;
+uniform vec4 u_shift_rect[4];
+uniform vec2 u_shift_offset[4];
+layout(location = 0) out vec4 frag;
+
+uint hash(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
+  return x;
+}
+float gaussianNoise() {
+  uint h = hash(uint(gl_FragCoord.x) + 4096u * uint(gl_FragCoord.y) + 0x9e3779b9u * u_seed);
+  uint g = hash(h ^ 0x5bd1e995u);
+  float s = float(h & 0xffffu) + float(h >> 16) + float(g & 0xffffu) + float(g >> 16);
+  return (s / 65535.0 - 2.0) * 1.7320508;
+}
+void main() {
+  vec2 uv = v_uv;
+  for (int i = 0; i < u_num_shifts; ++i) {
+    vec4 r = u_shift_rect[i];
+    if (uv.x >= r.x && uv.y >= r.y && uv.x <= r.z && uv.y <= r.w) uv += u_shift_offset[i];
+  }
+  float layer = float(v_material);
+  float fine = texture(u_textures, vec3(uv * u_inv_fine, layer)).r;
+  vec2 uv2 = mat2(0.7986, 0.6018, -0.6018, 0.7986) * uv * u_inv_coarse + vec2(0.37, 0.61);
+  float coarse = texture(u_textures, vec3(uv2, layer)).r;
+  float reflectance = v_albedo * (0.6 * fine + 0.4 * coarse);
+  vec3 n = normalize(v_normal);
+  float outdoor = u_ambient + u_sun * max(dot(n, u_sun_dir), 0.0);
+  float indoor = u_indoor * (0.8 + 0.2 * n.z);
+  float value = u_exposure * reflectance * mix(outdoor, indoor, v_indoor);
+  if (u_noise_sigma > 0.0) value += u_noise_sigma * gaussianNoise() / 255.0;
+  frag = vec4(clamp(value, 0.0, 1.0));
+}
+)";
+
+std::uint32_t compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+    throw std::runtime_error(std::string("sim renderer: shader compile failed: ") + log);
+  }
+  return shader;
+}
+
+}  // namespace
+
+std::uint32_t buildSceneProgram() {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[2048] = {};
+    glGetProgramInfoLog(program, sizeof(log), nullptr, log);
+    throw std::runtime_error(std::string("sim renderer: shader link failed: ") + log);
+  }
+  return program;
+}
+
+}  // namespace vtr::sim

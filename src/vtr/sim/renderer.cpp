@@ -1,0 +1,268 @@
+#include "vtr/sim/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "vtr/sim/egl_context.hpp"
+#include "vtr/sim/gl_program.hpp"
+#include "vtr/sim/projection.hpp"
+#include "vtr/sim/texture_baker.hpp"
+
+namespace vtr::sim {
+namespace {
+
+struct GpuMesh {
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLuint ibo = 0;
+  GLsizei index_count = 0;
+  geometry::Vec3 origin_w;
+  geometry::Vec3 centre_w;
+  double radius = 0.0;
+};
+
+void setAttribute(GLuint index, GLint count, std::size_t offset) {
+  glEnableVertexAttribArray(index);
+  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offset));
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RendererConfig config;
+  EglContext context;
+  GLuint program = 0;
+  GLuint textures = 0;
+  GLuint fbo = 0;
+  GLuint color = 0;
+  GLuint depth = 0;
+  std::map<MeshHandle, GpuMesh> meshes;
+  MeshHandle next_handle = 1;
+  std::size_t last_triangles = 0;
+
+  explicit Impl(const RendererConfig& c) : config(c) {
+    program = buildSceneProgram();
+    createTextures();
+    createFramebuffer();
+  }
+
+  ~Impl() {
+    for (auto& [handle, mesh] : meshes) destroy(mesh);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteRenderbuffers(1, &color);
+    glDeleteRenderbuffers(1, &depth);
+    glDeleteTextures(1, &textures);
+    glDeleteProgram(program);
+  }
+
+  void createTextures() {
+    const int n = config.texture_size;
+    const int layers = static_cast<int>(Material::kCount);
+    glGenTextures(1, &textures);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, textures);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, n, n, layers, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const std::vector<cv::Mat> baked = bakeAllMaterialTextures({n, config.texture_seed});
+    for (int layer = 0; layer < layers; ++layer) {
+      glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, n, n, 1, GL_RED, GL_UNSIGNED_BYTE,
+                      baked[layer].data);
+    }
+    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
+
+  void createFramebuffer() {
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    // Twice as wide: a stereo pair is drawn side by side in one pass.
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, 2 * config.width, config.height);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 2 * config.width, config.height);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("sim renderer: framebuffer incomplete");
+  }
+
+  void checkSize(const camera::StereoRig& rig) const;
+  void beginFrame(const Lighting& lighting, const FrameEffects& effects);
+  void drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c, std::uint32_t seed,
+                int x_offset);
+  cv::Mat readBack(int width, int height) const;
+
+  static void destroy(GpuMesh& mesh) {
+    glDeleteVertexArrays(1, &mesh.vao);
+    glDeleteBuffers(1, &mesh.vbo);
+    glDeleteBuffers(1, &mesh.ibo);
+  }
+
+  // Sphere outside the view frustum (or beyond far) of a camera at T_c_w.
+  bool culled(const GpuMesh& mesh, const geometry::Transform& T_c_w,
+              const camera::StereoRig& rig) const {
+    const geometry::Vec3 c = T_c_w * mesh.centre_w;
+    const double r = mesh.radius;
+    if (c.z() < -r || c.z() - r > config.far) return true;
+    const double half_x = std::atan(std::max(rig.cx + 1, rig.width - rig.cx) / rig.fx);
+    const double half_y = std::atan(std::max(rig.cy + 1, rig.height - rig.cy) / rig.fy);
+    const double off_x = std::abs(c.x()) * std::cos(half_x) - c.z() * std::sin(half_x);
+    const double off_y = std::abs(c.y()) * std::cos(half_y) - c.z() * std::sin(half_y);
+    return off_x > r || off_y > r;
+  }
+
+  void setLighting(const Lighting& l, const FrameEffects& e) {
+    const geometry::Vec3 sun = l.sun_direction_w.normalized();
+    glUniform3f(glGetUniformLocation(program, "u_sun_dir"), float(sun.x()), float(sun.y()),
+                float(sun.z()));
+    glUniform1f(glGetUniformLocation(program, "u_sun"), float(l.sun));
+    glUniform1f(glGetUniformLocation(program, "u_ambient"), float(l.ambient));
+    glUniform1f(glGetUniformLocation(program, "u_indoor"), float(l.indoor));
+    glUniform1f(glGetUniformLocation(program, "u_exposure"), float(l.exposure));
+    glUniform1f(glGetUniformLocation(program, "u_noise_sigma"), float(e.noise_sigma));
+    glUniform1f(glGetUniformLocation(program, "u_inv_fine"), float(1.0 / config.fine_scale));
+    glUniform1f(glGetUniformLocation(program, "u_inv_coarse"), float(1.0 / config.coarse_scale));
+    glUniform1i(glGetUniformLocation(program, "u_textures"), 0);
+    const int n = static_cast<int>(std::min<std::size_t>(4, e.texture_shifts.size()));
+    glUniform1i(glGetUniformLocation(program, "u_num_shifts"), n);
+    for (int i = 0; i < n; ++i) {
+      const TextureShift& s = e.texture_shifts[i];
+      const std::string idx = "[" + std::to_string(i) + "]";
+      glUniform4f(glGetUniformLocation(program, ("u_shift_rect" + idx).c_str()), float(s.x_min),
+                  float(s.y_min), float(s.x_max), float(s.y_max));
+      glUniform2f(glGetUniformLocation(program, ("u_shift_offset" + idx).c_str()), float(s.dx),
+                  float(s.dy));
+    }
+  }
+};
+
+Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Renderer::~Renderer() = default;
+
+Renderer::MeshHandle Renderer::upload(const Mesh& mesh) {
+  GpuMesh gpu;
+  gpu.origin_w = mesh.origin_w;
+  std::tie(gpu.centre_w, gpu.radius) = mesh.boundingSphere();
+  gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+  glGenVertexArrays(1, &gpu.vao);
+  glBindVertexArray(gpu.vao);
+  glGenBuffers(1, &gpu.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+  glBufferData(GL_ARRAY_BUFFER, mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(),
+               GL_STATIC_DRAW);
+  glGenBuffers(1, &gpu.ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  setAttribute(0, 3, offsetof(Vertex, x));
+  setAttribute(1, 3, offsetof(Vertex, nx));
+  setAttribute(2, 1, offsetof(Vertex, albedo));
+  setAttribute(3, 1, offsetof(Vertex, indoor));
+  glEnableVertexAttribArray(4);
+  glVertexAttribIPointer(4, 1, GL_INT, sizeof(Vertex),
+                         reinterpret_cast<const void*>(offsetof(Vertex, material)));
+  glBindVertexArray(0);
+  const MeshHandle handle = impl_->next_handle++;
+  impl_->meshes.emplace(handle, gpu);
+  return handle;
+}
+
+void Renderer::release(MeshHandle handle) {
+  auto it = impl_->meshes.find(handle);
+  if (it == impl_->meshes.end()) return;
+  Impl::destroy(it->second);
+  impl_->meshes.erase(it);
+}
+
+std::size_t Renderer::meshCount() const { return impl_->meshes.size(); }
+std::size_t Renderer::lastTriangleCount() const { return impl_->last_triangles; }
+const RendererConfig& Renderer::config() const { return impl_->config; }
+
+void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
+  if (rig.width == config.width && rig.height == config.height) return;
+  throw std::invalid_argument("sim renderer: rig is " + std::to_string(rig.width) + "x" +
+                              std::to_string(rig.height) + " but the renderer was made for " +
+                              std::to_string(config.width) + "x" + std::to_string(config.height));
+}
+
+void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& effects) {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  const float sky = static_cast<float>(std::clamp(lighting.sky, 0.0, 1.0));
+  glClearColor(sky, sky, sky, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(program);
+  setLighting(lighting, effects);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, textures);
+  last_triangles = 0;
+}
+
+void Renderer::Impl::drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
+                              std::uint32_t seed, int x_offset) {
+  glViewport(x_offset, 0, rig.width, rig.height);
+  glUniform1ui(glGetUniformLocation(program, "u_seed"), seed);
+  const geometry::Transform T_c_w = T_w_c.inverse();
+  const Eigen::Matrix4d P = clipFromCamera(rig, config.near, config.far);
+  const GLint loc_clip = glGetUniformLocation(program, "u_clip_from_model");
+  const GLint loc_origin = glGetUniformLocation(program, "u_origin");
+  // Front to back, so early depth rejection skips hidden fragments.
+  std::vector<std::pair<double, const GpuMesh*>> visible;
+  for (const auto& [handle, mesh] : meshes) {
+    if (!culled(mesh, T_c_w, rig))
+      visible.emplace_back((T_c_w * mesh.centre_w).norm() - mesh.radius, &mesh);
+  }
+  std::sort(visible.begin(), visible.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [distance, mesh] : visible) {
+    geometry::Transform T_w_m = geometry::Transform::Identity();
+    T_w_m.translation() = mesh->origin_w;
+    const Eigen::Matrix4f M = (P * (T_c_w * T_w_m).matrix()).cast<float>();
+    glUniformMatrix4fv(loc_clip, 1, GL_FALSE, M.data());
+    glUniform3f(loc_origin, float(mesh->origin_w.x()), float(mesh->origin_w.y()),
+                float(mesh->origin_w.z()));
+    glBindVertexArray(mesh->vao);
+    glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, nullptr);
+    last_triangles += mesh->index_count / 3;
+  }
+  glBindVertexArray(0);
+}
+
+cv::Mat Renderer::Impl::readBack(int width, int height) const {
+  cv::Mat image(height, width, CV_8UC1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RED, GL_UNSIGNED_BYTE, image.data);
+  return image;
+}
+
+cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
+                         const Lighting& lighting, const FrameEffects& effects) {
+  impl_->checkSize(rig);
+  impl_->beginFrame(lighting, effects);
+  impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
+  return impl_->readBack(rig.width, rig.height);
+}
+
+StereoImages Renderer::renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
+                                    const Lighting& lighting, const FrameEffects& effects) {
+  impl_->checkSize(rig);
+  impl_->beginFrame(lighting, effects);
+  impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
+  impl_->drawView(rig, rightCameraPose(rig, T_w_c), effects.noise_seed + 1, rig.width);
+  const cv::Mat both = impl_->readBack(2 * rig.width, rig.height);
+  return {both.colRange(0, rig.width).clone(), both.colRange(rig.width, 2 * rig.width).clone()};
+}
+
+}  // namespace vtr::sim

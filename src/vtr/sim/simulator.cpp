@@ -1,0 +1,102 @@
+#include "vtr/sim/simulator.hpp"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "vtr/sim/projection.hpp"
+
+namespace vtr::sim {
+
+Simulator::Simulator(WorldSpec spec, SimulatorConfig config) : config_(std::move(config)) {
+  camera::validateOrThrow(config_.camera.rig, "simulator camera");
+  config_.camera = applyAppearance(config_.camera, config_.appearance);
+  effects_.texture_shifts = gravelShifts(spec, config_.appearance);
+  effects_.noise_sigma = config_.camera.noise_sigma;
+  world_ = std::make_unique<World>(applyAppearance(std::move(spec), config_.appearance));
+  config_.renderer.width = config_.camera.rig.width;
+  config_.renderer.height = config_.camera.rig.height;
+  renderer_ = std::make_unique<Renderer>(config_.renderer);
+  streamer_ = std::make_unique<SceneStreamer>(*world_, *renderer_, config_.streamer);
+  config_.rover.seed = config_.seed * 31 + 7;
+  const World* w = world_.get();
+  rover_ = std::make_unique<Rover>(config_.rover,
+                                   [w](double x, double y) { return w->groundHeight(x, y); });
+  placeAtStart();
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::placeAtStart(const StartOffset& offset) {
+  const RoutePoint p = route().at(offset.along);
+  place(p.x - std::sin(p.heading) * offset.lateral, p.y + std::cos(p.heading) * offset.lateral,
+        p.heading + offset.heading);
+}
+
+void Simulator::place(double x, double y, double yaw) {
+  rover_->place(x, y, yaw);
+  previous_ = rover_->state();
+  previous_t_ = t_;
+}
+
+void Simulator::advance(double v, double omega, double dt) {
+  rover_->step(v, omega, dt);
+  t_ += dt;
+}
+
+StepResult Simulator::step(double v, double omega, double dt) {
+  advance(v, omega, dt);
+  return render();
+}
+
+geometry::Transform Simulator::interpolatedPose(double fraction) const {
+  const RoverState& now = rover_->state();
+  const double x = previous_.x + fraction * (now.x - previous_.x);
+  const double y = previous_.y + fraction * (now.y - previous_.y);
+  const double yaw = previous_.yaw + fraction * std::remainder(now.yaw - previous_.yaw, 2 * M_PI);
+  return settleOnGround([this](double a, double b) { return world_->groundHeight(a, b); }, x, y,
+                        yaw, config_.rover.wheelbase, config_.rover.track);
+}
+
+StereoImages Simulator::renderPair(const geometry::Transform& T_w_c, std::uint32_t seed) {
+  effects_.noise_seed = seed;
+  return renderer_->renderStereo(config_.camera.rig, T_w_c, world_->spec().lighting, effects_);
+}
+
+StepResult Simulator::render() {
+  StepResult r;
+  r.t = t_;
+  r.T_w_v = rover_->pose();
+  r.T_w_c = r.T_w_v * config_.camera.T_v_c;
+  streamer_->update(r.T_w_c.translation());
+  const camera::StereoRig& rig = config_.camera.rig;
+  const std::uint32_t seed = static_cast<std::uint32_t>(config_.seed * 1000003u + 2u * frame_++);
+  const int n = config_.camera.blur_subframes;
+  const double since_last = t_ - previous_t_;
+  if (config_.camera.exposure_time <= 0.0 || since_last <= 0.0 || n < 2) {
+    previous_ = rover_->state();
+    previous_t_ = t_;
+    StereoImages pair = renderPair(r.T_w_c, seed);
+    r.left = std::move(pair.left);
+    r.right = std::move(pair.right);
+    return r;
+  }
+  // Motion blur: average sub-frames spread over the exposure before now,
+  // interpolating between the state at the previous frame and now.
+  const double span = std::min(1.0, config_.camera.exposure_time / since_last);
+  cv::Mat acc_l = cv::Mat::zeros(rig.height, rig.width, CV_32F);
+  cv::Mat acc_r = acc_l.clone();
+  for (int k = 0; k < n; ++k) {
+    const double fraction = 1.0 - span * k / (n - 1);
+    const geometry::Transform T_w_c = interpolatedPose(fraction) * config_.camera.T_v_c;
+    const StereoImages pair = renderPair(T_w_c, seed + 7919u * k);
+    cv::accumulate(pair.left, acc_l);
+    cv::accumulate(pair.right, acc_r);
+  }
+  acc_l.convertTo(r.left, CV_8U, 1.0 / n);
+  acc_r.convertTo(r.right, CV_8U, 1.0 / n);
+  previous_ = rover_->state();
+  previous_t_ = t_;
+  return r;
+}
+
+}  // namespace vtr::sim

@@ -1,0 +1,25 @@
+#pragma once
+// Reading worlds: a YAML world file (format in docs/simulator.md and
+// config/worlds/paper-route.yaml), a built-in world by name (a file in
+// config/worlds), or "generated:<metres>[:<seed>]" for a procedural route.
+// Errors name the file and the key that is wrong.
+#include <string>
+
+#include "vtr/sim/world.hpp"
+
+namespace vtr::sim {
+
+/// Loads a world file; throws std::invalid_argument naming `path` and the key.
+WorldSpec loadWorldFile(const std::string& path);
+
+/// "paper-route" (any file in the built-in worlds folder, without .yaml),
+/// a path to a .yaml file, or "generated:2000" / "generated:2000:7".
+WorldSpec loadWorld(const std::string& name);
+
+/// Folder holding the built-in world files.
+std::string builtInWorldsDir();
+
+Material parseMaterial(const std::string& name, const std::string& where);
+const char* materialName(Material m);
+
+}  // namespace vtr::sim

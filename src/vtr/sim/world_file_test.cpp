@@ -1,0 +1,97 @@
+// Every shipped world loads; bad world files fail with the file and the key.
+#include "vtr/sim/world_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "vtr/sim/route_generator.hpp"
+#include "vtr/sim/top_down_map.hpp"
+
+namespace vtr::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(WorldFile, EveryShippedWorldLoadsAndHasARoute) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(VTR_SOURCE_DIR "/config/worlds")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const World world(loadWorldFile(entry.path().string()));
+    EXPECT_GT(world.route().length(), 10.0) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 1);
+}
+
+TEST(WorldFile, PaperRouteMatchesTheBrief) {
+  const World world(loadWorldFile(VTR_SOURCE_DIR "/config/worlds/paper-route.yaml"));
+  EXPECT_GE(world.route().length(), 100.0);
+  EXPECT_LE(world.route().length(), 200.0);
+  const RoutePoint start = world.route().at(0.0);
+  const RoutePoint end = world.route().at(world.route().length());
+  EXPECT_TRUE(world.indoor(start.x, start.y));
+  EXPECT_TRUE(world.indoor(end.x, end.y));
+  EXPECT_GT(start.z, 0.9);  // on the raised platform
+  double max_pitch = 0.0, max_roll = 0.0;
+  for (const AttitudeSample& a : attitudeAlongRoute(world, RoverConfig{})) {
+    max_pitch = std::max(max_pitch, std::abs(a.pitch));
+    max_roll = std::max(max_roll, std::abs(a.roll));
+  }
+  EXPECT_GE(max_pitch, 25.0 * kDeg);
+  EXPECT_GE(max_roll, 25.0 * kDeg);
+  EXPECT_LE(std::max(max_pitch, max_roll), 30.0 * kDeg);
+}
+
+TEST(WorldFile, BadFilesNameTheFileAndTheKey) {
+  const std::string missing_route = writeTemp("vtr_world_bad1.yaml", "vtr_world: 1\nname: x\n");
+  try {
+    loadWorldFile(missing_route);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(missing_route), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("route.waypoints"), std::string::npos);
+  }
+  const std::string bad_material = writeTemp(
+      "vtr_world_bad2.yaml",
+      "vtr_world: 1\nterrain: {default_material: lava}\nroute: {waypoints: [[0,0],[5,0]]}\n");
+  EXPECT_THROW(loadWorldFile(bad_material), std::invalid_argument);
+  EXPECT_THROW(loadWorldFile("/nonexistent/world.yaml"), std::invalid_argument);
+  EXPECT_THROW(loadWorld("no-such-world"), std::invalid_argument);
+  EXPECT_THROW(loadWorld("generated:abc"), std::invalid_argument);
+}
+
+TEST(RouteGenerator, LengthAndSeedAreHonoured) {
+  const World a(loadWorld("generated:500:3"));
+  const World b(loadWorld("generated:500:3"));
+  const World c(loadWorld("generated:500:4"));
+  EXPECT_NEAR(a.route().length(), 500.0, 25.0);
+  EXPECT_EQ(a.route().points().back().x, b.route().points().back().x);
+  EXPECT_NE(a.route().points().back().x, c.route().points().back().x);
+  double max_tilt = 0.0;
+  for (const AttitudeSample& s : attitudeAlongRoute(a, RoverConfig{}, 0.25))
+    max_tilt = std::max({max_tilt, std::abs(s.pitch), std::abs(s.roll)});
+  EXPECT_GT(max_tilt, 10.0 * kDeg);
+  EXPECT_LT(max_tilt, 30.0 * kDeg);
+}
+
+TEST(Route, ProjectionGivesArcLengthAndSignedLateralOffset) {
+  const Route route({{0, 0}, {10, 0}, {20, 0}});
+  EXPECT_NEAR(route.length(), 20.0, 1e-6);
+  const RouteProjection left = route.project(7.0, 0.4);
+  EXPECT_NEAR(left.s, 7.0, 1e-6);
+  EXPECT_NEAR(left.lateral, 0.4, 1e-6);
+  EXPECT_NEAR(route.project(12.0, -0.3).lateral, -0.3, 1e-6);
+  EXPECT_NEAR(route.at(12.5).x, 12.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace vtr::sim
