@@ -1,0 +1,41 @@
+#pragma once
+// Tuning of localization against a submap (design.md 4), with the defaults
+// used everywhere. "Normal" values apply while tracking (the VO-propagated
+// prior is good to centimetres); the relocalize_* values after a dropout,
+// when the prior has drifted: a wider search, a wider gate and more inliers.
+#include <optional>
+#include <string>
+
+#include "vtr/localization/landmark_matcher.hpp"
+#include "vtr/localization/landmark_ransac.hpp"
+
+namespace vtr::localization {
+
+struct LocalizationConfig {
+  LandmarkMatchConfig match;                  ///< search_radius_px for normal mode
+  /// Tried first while tracking (0 = off); the normal radius if it fails.
+  double narrow_search_radius_px = 10.0;
+  /// Re-match around the estimate in this window (0 = off), with all landmarks.
+  double final_search_radius_px = 5.0;
+  /// Landmarks matched in the first (narrow, normal or relocalizing) search,
+  /// evenly spread (0 = all); the re-match uses all of them.
+  int search_max_candidates = 800;
+  double relocalize_search_radius_px = 100.0;
+  LandmarkRansacConfig ransac;
+  int refine_iterations = 10;                 ///< final one-sided Gauss-Newton
+  double cauchy_scale_px = 1.0;
+  int min_inliers = 20;
+  int relocalize_min_inliers = 40;
+  double max_rms_px = 2.0;                    ///< RMS of |(u, v, uR) residual| on inliers
+  /// Largest accepted correction of the prior (translation, rotation).
+  double gate_m = 0.4;
+  double gate_deg = 5.0;
+  double relocalize_gate_m = 2.0;
+  double relocalize_gate_deg = 20.0;
+  unsigned seed = 42;                         ///< RANSAC samples (reseeded per frame)
+};
+
+/// Describes the first bad value ("gate_m must be > 0, got -1"), or nothing.
+std::optional<std::string> validationError(const LocalizationConfig& config);
+
+}  // namespace vtr::localization

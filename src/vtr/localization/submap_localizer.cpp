@@ -1,0 +1,205 @@
+#include "vtr/localization/submap_localizer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+#include "vtr/localization/landmark_matcher.hpp"
+#include "vtr/localization/landmark_ransac.hpp"
+#include "vtr/odometry/pose_refiner.hpp"
+
+namespace vtr::localization {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string submapName(const map::Submap& submap) {
+  return "submap " + std::to_string(submap.id.value);
+}
+
+std::string format(const char* pattern, double a, double b) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b);
+  return buffer;
+}
+
+std::string countReason(const char* what, int have, int of, int need) {
+  return std::to_string(have) + " " + what + " of " + std::to_string(of) + " (need " +
+         std::to_string(need) + ")";
+}
+
+// Final refinement: Gauss-Newton on the RANSAC inliers, then once more on the
+// inliers of the refined pose (which may pick up matches RANSAC missed).
+odometry::RefineResult refine(const camera::StereoRig& rig, const LocalizationConfig& cfg,
+                              const geometry::Transform& T_c_m,
+                              const std::vector<odometry::Correspondence>& cs,
+                              std::vector<int>& inliers) {
+  const odometry::RefineConfig rc{cfg.refine_iterations, cfg.cauchy_scale_px, false, 1e-10};
+  odometry::RefineResult r = odometry::refinePose(rig, T_c_m, cs, inliers, rc);
+  std::vector<int> again = oneSidedInliers(rig, r.T_c_r, cs, cfg.ransac.threshold_px);
+  if (again.size() >= inliers.size() && again != inliers) {
+    inliers = std::move(again);
+    r = odometry::refinePose(rig, r.T_c_r, cs, inliers, rc);
+  }
+  return r;
+}
+
+}  // namespace
+
+SubmapLocalizer::SubmapLocalizer(const camera::StereoRig& rig, const LocalizationConfig& config)
+    : rig_(rig), config_(config) {
+  camera::validateOrThrow(rig, "SubmapLocalizer");
+  if (const auto error = validationError(config))
+    throw std::invalid_argument("localization config: " + *error);
+}
+
+void SubmapLocalizer::setSubmap(std::shared_ptr<const map::Submap> submap) {
+  if (submap && submap->landmarkCount() > 0) {
+    const cv::Mat& d = submap->descriptors;
+    if (d.rows != static_cast<int>(submap->landmarkCount()) || d.type() != CV_8UC1 ||
+        d.cols % 8 != 0 || d.cols == 0)
+      throw std::invalid_argument(
+          "SubmapLocalizer: " + submapName(*submap) + " has " +
+          std::to_string(submap->landmarkCount()) + " landmarks but descriptors of " +
+          std::to_string(d.rows) + " x " + std::to_string(d.cols) +
+          " (need one CV_8U row per landmark, a multiple of 8 bytes wide)");
+  }
+  submap_ = std::move(submap);
+}
+
+SubmapLocalizer::Mode SubmapLocalizer::mode(bool relocalizing) const {
+  if (relocalizing)
+    return {true, config_.relocalize_search_radius_px, config_.relocalize_min_inliers,
+            config_.relocalize_gate_m, config_.relocalize_gate_deg};
+  return {false, config_.match.search_radius_px, config_.min_inliers, config_.gate_m,
+          config_.gate_deg};
+}
+
+LocalizationResult SubmapLocalizer::localize(const vision::StereoFrame& frame,
+                                             const geometry::Transform& T_m_c_prior,
+                                             bool relocalizing) const {
+  const auto start = std::chrono::steady_clock::now();
+  LocalizationResult result;
+  result.T_m_c = T_m_c_prior;
+  if (!submap_) {
+    result.reason = "no submap loaded";
+  } else if (frame.size() == 0) {
+    result.reason = "empty frame (no features)";
+  } else if (submap_->landmarkCount() == 0) {
+    result.reason = submapName(*submap_) + " has no landmarks";
+  } else {
+    if (frame.descriptors.cols != submap_->descriptors.cols ||
+        frame.descriptors.rows != static_cast<int>(frame.size()))
+      throw std::invalid_argument(
+          "SubmapLocalizer: frame descriptors are " + std::to_string(frame.descriptors.cols) +
+          " bytes wide (" + std::to_string(frame.descriptors.rows) + " rows for " +
+          std::to_string(frame.size()) + " features), " + submapName(*submap_) + "'s " +
+          std::to_string(submap_->descriptors.cols));
+    estimate(frame, mode(relocalizing), result);
+  }
+  result.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
+                               LocalizationResult& result) const {
+  const double narrow = config_.narrow_search_radius_px;
+  if (!m.relocalizing && narrow > 0.0 && narrow < m.radius_px) {
+    LocalizationResult first = result;
+    solve(frame, narrow, m, first);
+    if (first.localized) {
+      result = std::move(first);
+      return;
+    }
+  }
+  solve(frame, m.radius_px, m, result);
+}
+
+void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, const Mode& m,
+                            LocalizationResult& result) const {
+  const geometry::Transform T_c_m_prior = result.T_m_c.inverse();
+  Fit fit = matchAndFit(frame, T_c_m_prior, radius_px);
+  result.candidates = fit.candidates;
+  result.matches = static_cast<int>(fit.cs.size());
+  result.inliers = static_cast<int>(fit.inliers.size());
+  if (result.matches < m.min_inliers) {
+    result.reason = countReason("matches", result.matches, result.candidates, m.min_inliers) +
+                    " candidate landmarks";
+    return;
+  }
+  if (result.inliers < m.min_inliers) {
+    result.reason = countReason("RANSAC inliers", result.inliers, result.matches, m.min_inliers) +
+                    " matches";
+    return;
+  }
+  rematchAndRefine(frame, fit);
+  const geometry::Transform T_m_c = fit.T_c_m.inverse();
+  const geometry::Transform correction = result.T_m_c.inverse() * T_m_c;
+  result.matches = static_cast<int>(fit.cs.size());
+  result.inliers = static_cast<int>(fit.inliers.size());
+  result.rms_px = fit.rms_px;
+  result.quality = static_cast<double>(result.inliers) / result.matches;
+  result.correction_m = correction.translation().norm();
+  result.correction_deg = geometry::rotationAngle(correction) * kRadToDeg;
+  result.reason = gateReason(result, m);
+  if (!result.reason.empty()) return;
+  result.localized = true;
+  result.T_m_c = T_m_c;
+}
+
+SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& frame,
+                                                  const geometry::Transform& T_c_m_prior,
+                                                  double radius_px) const {
+  LandmarkMatchConfig match = config_.match;
+  match.search_radius_px = radius_px;
+  if (config_.final_search_radius_px > 0.0) match.max_candidates = config_.search_max_candidates;
+  LandmarkMatches lm = matchLandmarks(rig_, *submap_, frame, T_c_m_prior, match);
+  Fit fit;
+  fit.candidates = lm.candidates;
+  fit.cs = std::move(lm.correspondences);
+  fit.T_c_m = T_c_m_prior;
+  if (fit.cs.size() < 3) return fit;
+  std::mt19937 rng(config_.seed);
+  LandmarkRansacResult ransac = estimateLandmarkPose(rig_, fit.cs, T_c_m_prior, config_.ransac, rng);
+  fit.inliers = std::move(ransac.inliers);
+  fit.T_c_m = ransac.T_c_m;
+  return fit;
+}
+
+// Matches again around the RANSAC estimate in a small window (the wide first
+// search loses matches to the ratio test among its many neighbours), keeps
+// whichever set has more inliers and refines the pose on it.
+void SubmapLocalizer::rematchAndRefine(const vision::StereoFrame& frame, Fit& fit) const {
+  if (config_.final_search_radius_px > 0.0) {
+    LandmarkMatchConfig match = config_.match;
+    match.search_radius_px = config_.final_search_radius_px;
+    match.max_candidates = 0;
+    LandmarkMatches lm = matchLandmarks(rig_, *submap_, frame, fit.T_c_m, match);
+    std::vector<int> inliers =
+        oneSidedInliers(rig_, fit.T_c_m, lm.correspondences, config_.ransac.threshold_px);
+    if (inliers.size() > fit.inliers.size()) {
+      fit.cs = std::move(lm.correspondences);
+      fit.inliers = std::move(inliers);
+    }
+  }
+  const odometry::RefineResult refined = refine(rig_, config_, fit.T_c_m, fit.cs, fit.inliers);
+  fit.T_c_m = refined.T_c_r;
+  fit.rms_px = refined.rms_px;
+}
+
+std::string SubmapLocalizer::gateReason(const LocalizationResult& r, const Mode& m) const {
+  if (r.inliers < m.min_inliers)
+    return countReason("inliers", r.inliers, r.matches, m.min_inliers) + " matches";
+  if (r.rms_px > config_.max_rms_px)
+    return format("rms %.2f px exceeds %.2f px", r.rms_px, config_.max_rms_px);
+  if (r.correction_m > m.gate_m)
+    return format("correction %.2f m exceeds gate %.2f m", r.correction_m, m.gate_m);
+  if (r.correction_deg > m.gate_deg)
+    return format("correction %.2f deg exceeds gate %.2f deg", r.correction_deg, m.gate_deg);
+  return {};
+}
+
+}  // namespace vtr::localization

@@ -1,0 +1,102 @@
+#pragma once
+// Localization of one stereo frame against the landmarks of the submap in
+// memory (design.md 4, paper section III-B): the pose of the current left
+// camera c in the submap frame m, T_m_c, from the VO-propagated prior.
+//
+//   prior T_m_c --> project landmarks p_m into c --> guided descriptor matching
+//        (landmark_matcher.hpp: radius, Hamming, ratio test, mutual best) of
+//        up to search_max_candidates landmarks
+//   --> 3-point LO-RANSAC, one-sided (landmark_ransac.hpp)
+//   --> match all landmarks again around the estimate in a small window and
+//        keep that set when it has more inliers
+//   --> one-sided Gauss-Newton on the inliers: minimise over T_c_m
+//        sum_i rho(|s(T_c_m p_m,i) - y_c,i|^2), s = stereo projection (u, v, uR),
+//        rho = Cauchy (odometry::refinePose, symmetric = false)
+//   --> gate: accept only if inliers >= min, rms <= max and the correction
+//        |log(T_m_c_prior^-1 T_m_c)| is inside the gate (wider when relocalizing).
+//
+// While tracking, a narrow search (narrow_search_radius_px) is tried first and
+// the normal one only when it does not localize: a good prior costs little.
+// A rejected frame keeps the prior (localized = false with a reason), so a bad
+// localization never jumps the pose; the caller carries on with VO alone and
+// sets `relocalizing` until a frame is accepted again.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vtr/camera/stereo_rig.hpp"
+#include "vtr/geometry/se3.hpp"
+#include "vtr/localization/localization_config.hpp"
+#include "vtr/map/submap.hpp"
+#include "vtr/odometry/correspondence.hpp"
+#include "vtr/vision/stereo_frame.hpp"
+
+namespace vtr::localization {
+
+struct LocalizationResult {
+  bool localized = false;
+  std::string reason;  ///< why not, when not localized
+  /// The estimate when localized, otherwise the prior.
+  geometry::Transform T_m_c = geometry::Transform::Identity();
+  int candidates = 0;  ///< landmarks predicted inside the image
+  int matches = 0;     ///< descriptor matches
+  int inliers = 0;     ///< matches consistent with the estimate
+  double rms_px = 0.0;   ///< RMS of the inliers' |(u, v, uR) residual|
+  double quality = 0.0;  ///< inlier share: inliers / matches, in [0, 1]
+  /// Size of the correction of the prior, T_m_c_prior^-1 T_m_c (also filled
+  /// when the gate rejected it).
+  double correction_m = 0.0;
+  double correction_deg = 0.0;
+  double time_ms = 0.0;
+};
+
+class SubmapLocalizer {
+ public:
+  /// Throws std::invalid_argument for an unusable rig or config.
+  explicit SubmapLocalizer(const camera::StereoRig& rig, const LocalizationConfig& config = {});
+
+  /// Swaps the landmark set. Throws std::invalid_argument naming the submap
+  /// when its landmarks and descriptors do not fit together.
+  void setSubmap(std::shared_ptr<const map::Submap> submap);
+  const map::Submap* submap() const { return submap_.get(); }
+  const LocalizationConfig& config() const { return config_; }
+
+  /// T_m_c_prior: predicted pose of the current left camera in the submap
+  /// frame. relocalizing: after a dropout (wider search and gate, more
+  /// inliers needed). Throws std::invalid_argument when the frame's
+  /// descriptors differ in width from the submap's.
+  LocalizationResult localize(const vision::StereoFrame& frame,
+                              const geometry::Transform& T_m_c_prior,
+                              bool relocalizing = false) const;
+
+ private:
+  struct Mode {
+    bool relocalizing;
+    double radius_px;
+    int min_inliers;
+    double gate_m;
+    double gate_deg;
+  };
+  Mode mode(bool relocalizing) const;
+  void estimate(const vision::StereoFrame& frame, const Mode& mode,
+                LocalizationResult& result) const;
+  void solve(const vision::StereoFrame& frame, double radius_px, const Mode& mode,
+             LocalizationResult& result) const;
+  struct Fit {
+    int candidates = 0;
+    std::vector<odometry::Correspondence> cs;
+    std::vector<int> inliers;
+    geometry::Transform T_c_m = geometry::Transform::Identity();
+    double rms_px = 0.0;
+  };
+  Fit matchAndFit(const vision::StereoFrame& frame, const geometry::Transform& T_c_m_prior,
+                  double radius_px) const;
+  void rematchAndRefine(const vision::StereoFrame& frame, Fit& fit) const;
+  std::string gateReason(const LocalizationResult& result, const Mode& mode) const;
+
+  camera::StereoRig rig_;
+  LocalizationConfig config_;
+  std::shared_ptr<const map::Submap> submap_;
+};
+
+}  // namespace vtr::localization
