@@ -1,0 +1,85 @@
+#pragma once
+// The teach pass (design.md sections 1 and 3): per frame, the caller's stereo
+// front end and visual odometry hand over a StereoFrame and its FrameEstimate;
+// the pipeline feeds the SubmapBuilder and writes each submap to the route's
+// MapStore the moment it is finished, so only the submap being built is in
+// memory and a killed teach keeps every finished submap. finish() flushes the
+// last partial submap, marks the store complete and sums up the run.
+//
+//   StereoFrame + FrameEstimate ──> SubmapBuilder ──> finished Submap ──> MapStore
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "vtr/map/map_store.hpp"
+#include "vtr/map/submap_builder.hpp"
+#include "vtr/navigation/stage_stats.hpp"
+#include "vtr/odometry/frame_estimate.hpp"
+#include "vtr/vision/stereo_frame.hpp"
+
+namespace vtr::navigation {
+
+struct TeachConfig {
+  map::SubmapBuilderConfig builder;
+};
+
+struct StageSummary {
+  std::string name;
+  std::size_t frames = 0;
+  double mean_ms = 0.0;
+  double median_ms = 0.0;
+  double p95_ms = 0.0;
+  double max_ms = 0.0;
+};
+
+struct TeachSummary {
+  std::filesystem::path store;
+  std::size_t frames = 0;
+  double length_m = 0.0;  ///< vehicle path length from odometry
+  std::size_t submaps = 0;
+  std::size_t landmarks = 0;        ///< summed over submaps (overlap counts twice)
+  std::size_t fallback_planes = 0;  ///< submaps whose plane fell back to the vehicle poses
+  std::int64_t bytes = 0;           ///< store file size
+  double mb_per_km = 0.0;
+  std::vector<StageSummary> stages;  ///< caller stages first, then "submap builder", "map store"
+};
+
+/// The summary as a few human-readable lines.
+std::string formatTeachSummary(const TeachSummary& summary);
+
+class TeachPipeline {
+ public:
+  /// Creates the route's store (refused if it exists, unless `replace`). The
+  /// metadata's T_v_c is the camera mount; an empty metadata.config is filled
+  /// with the builder config as JSON.
+  TeachPipeline(const std::filesystem::path& store_file, map::MapMetadata metadata,
+                const TeachConfig& config = {}, bool replace = false);
+
+  /// Feeds one frame; returns the id of the submap written during it, if any.
+  std::optional<map::SubmapId> process(const vision::StereoFrame& frame,
+                                       const odometry::FrameEstimate& estimate);
+
+  /// Adds a stage timed by the caller (e.g. "extract", "odometry") to the summary.
+  void recordStage(const std::string& name, double ms);
+
+  /// Flushes the last submap, marks the store complete and returns the summary.
+  TeachSummary finish();
+
+  std::size_t submapsWritten() const { return summary_.submaps; }
+  double lengthM() const { return summary_.length_m; }
+
+ private:
+  void write(const map::Submap& submap);
+
+  map::MapStore store_;
+  map::SubmapBuilder builder_;
+  geometry::Transform T_c_v_;
+  std::optional<geometry::Vec3> last_r_o_v_;
+  TeachSummary summary_;
+  std::vector<std::string> caller_stage_order_;
+  std::map<std::string, StageStats> stages_;
+  bool finished_ = false;
+};
+
+}  // namespace vtr::navigation
