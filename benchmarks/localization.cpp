@@ -42,7 +42,8 @@ vision::StereoFrame frameWithClutter(const Scene& map_scene, const geometry::Tra
   return f;
 }
 
-void syntheticRun(const localization::LocalizationConfig& config, int landmarks, bool relocalizing) {
+void syntheticRun(const localization::LocalizationConfig& config, int landmarks,
+                  bool relocalizing) {
   const Scene scene = makeScene(landmarks, 17);
   localization::SubmapLocalizer localizer(testRig(), config);
   localizer.setSubmap(submapFromScene(scene));
@@ -62,12 +63,13 @@ void syntheticRun(const localization::LocalizationConfig& config, int landmarks,
     features += int(f.size());
     inliers += r.inliers;
   }
-  std::printf("synthetic 640x480, %4d landmarks, %4d features/frame, %-12s: localize ms median %.2f "
-              "p95 %.2f max %.2f (thread CPU ms median %.2f p95 %.2f) | localized %d/100, mean "
-              "inliers %d\n",
-              landmarks, features / 100, relocalizing ? "relocalizing" : "tracking",
-              percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 1.0), percentile(cpu, 0.5),
-              percentile(cpu, 0.95), localized, inliers / 100);
+  std::printf(
+      "synthetic 640x480, %4d landmarks, %4d features/frame, %-12s: localize ms median %.2f "
+      "p95 %.2f max %.2f (thread CPU ms median %.2f p95 %.2f) | localized %d/100, mean "
+      "inliers %d\n",
+      landmarks, features / 100, relocalizing ? "relocalizing" : "tracking", percentile(ms, 0.5),
+      percentile(ms, 0.95), percentile(ms, 1.0), percentile(cpu, 0.5), percentile(cpu, 0.95),
+      localized, inliers / 100);
 }
 
 void kittiRun(const localization::LocalizationConfig& config) {
@@ -82,7 +84,8 @@ void kittiRun(const localization::LocalizationConfig& config) {
   std::size_t landmarks = 0;
   for (const auto& s : submaps) landmarks += s->landmarkCount();
   std::printf("KITTI %s: %zu submaps from the even frames, %zu landmarks/submap\n",
-              data->name().c_str(), submaps.size(), landmarks / std::max<std::size_t>(1, submaps.size()));
+              data->name().c_str(), submaps.size(),
+              landmarks / std::max<std::size_t>(1, submaps.size()));
   const auto gt = data->groundTruth();
   for (const double gain : {1.0, 0.6}) {
     RepeatOptions options;
@@ -102,11 +105,12 @@ void kittiRun(const localization::LocalizationConfig& config) {
         error.push_back(
             ((T_w_m->inverse() * *T_w_c).translation() - rf.result.T_m_c.translation()).norm());
     }
-    std::printf("  odd frames, brightness x%.1f: localize ms median %.2f p95 %.2f max %.2f | "
-                "localized %d/%zu, mean inliers %zu, error vs submap GT m median %.3f p95 %.3f\n",
-                gain, percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 1.0), localized,
-                frames.size(), inliers / std::max<std::size_t>(1, frames.size()),
-                percentile(error, 0.5), percentile(error, 0.95));
+    std::printf(
+        "  odd frames, brightness x%.1f: localize ms median %.2f p95 %.2f max %.2f | "
+        "localized %d/%zu, mean inliers %zu, error vs submap GT m median %.3f p95 %.3f\n",
+        gain, percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 1.0), localized,
+        frames.size(), inliers / std::max<std::size_t>(1, frames.size()), percentile(error, 0.5),
+        percentile(error, 0.95));
   }
 }
 
@@ -118,12 +122,17 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
-    if (arg == "--radius" && has_value) config.match.search_radius_px = std::stod(argv[++i]);
-    else if (arg == "--max-distance" && has_value) config.match.max_distance = std::stoi(argv[++i]);
-    else if (arg == "--ratio" && has_value) config.match.ratio = std::stod(argv[++i]);
-    else if (arg == "--no-kitti") kitti = false;
+    if (arg == "--radius" && has_value)
+      config.match.search_radius_px = std::stod(argv[++i]);
+    else if (arg == "--max-distance" && has_value)
+      config.match.max_distance = std::stoi(argv[++i]);
+    else if (arg == "--ratio" && has_value)
+      config.match.ratio = std::stod(argv[++i]);
+    else if (arg == "--no-kitti")
+      kitti = false;
     else {
-      std::fprintf(stderr, "usage: %s [--radius PX] [--max-distance BITS] [--ratio R] [--no-kitti]\n",
+      std::fprintf(stderr,
+                   "usage: %s [--radius PX] [--max-distance BITS] [--ratio R] [--no-kitti]\n",
                    argv[0]);
       return 1;
     }

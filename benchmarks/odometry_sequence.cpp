@@ -71,10 +71,11 @@ void benchmark(const std::filesystem::path& dir) {
   }
   CALLGRIND_STOP_INSTRUMENTATION;
   const std::size_t n = images.size();
-  std::printf("== %s (%s, %dx%d): %zu frames, %.0f stereo points and %.0f inliers per frame, "
-              "%zu predicted\n",
-              dataset->name().c_str(), dataset->layout().c_str(), dataset->rig().width,
-              dataset->rig().height, n, double(points) / n, double(inliers) / n, predicted);
+  std::printf(
+      "== %s (%s, %dx%d): %zu frames, %.0f stereo points and %.0f inliers per frame, "
+      "%zu predicted\n",
+      dataset->name().c_str(), dataset->layout().c_str(), dataset->rig().width,
+      dataset->rig().height, n, double(points) / n, double(inliers) / n, predicted);
   printStage("detect (ORB)", detect);
   printStage("stereo match", stereo);
   printStage("frame match", match);

@@ -42,15 +42,13 @@ bool sameRig(const StereoRig& a, const StereoRig& b, double tol) {
   auto close = [tol](double x, double y) {
     return std::abs(x - y) <= tol * std::max({1.0, std::abs(x), std::abs(y)});
   };
-  return a.width == b.width && a.height == b.height && close(a.fx, b.fx) &&
-         close(a.fy, b.fy) && close(a.cx, b.cx) && close(a.cy, b.cy) &&
-         close(a.baseline, b.baseline);
+  return a.width == b.width && a.height == b.height && close(a.fx, b.fx) && close(a.fy, b.fy) &&
+         close(a.cx, b.cx) && close(a.cy, b.cy) && close(a.baseline, b.baseline);
 }
 
 StereoObservation project(const StereoRig& rig, const geometry::Vec3& p_c) {
   const double inv_z = 1.0 / p_c.z();
-  return {rig.fx * p_c.x() * inv_z + rig.cx, rig.fy * p_c.y() * inv_z + rig.cy,
-          rig.fb() * inv_z};
+  return {rig.fx * p_c.x() * inv_z + rig.cx, rig.fy * p_c.y() * inv_z + rig.cy, rig.fb() * inv_z};
 }
 
 geometry::Vec3 triangulate(const StereoRig& rig, const StereoObservation& obs) {

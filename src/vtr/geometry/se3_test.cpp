@@ -37,8 +37,8 @@ TEST(Se3, CompositionMatchesMatrixProduct) {
   const Transform T_b_c = expSE3(randomTwist(rng, 1.0));
   const Vec3 p_c(0.3, -1.2, 4.0);
   const Vec3 p_a = (T_a_b * T_b_c) * p_c;
-  const Vec3 expected = T_a_b.linear() * (T_b_c.linear() * p_c + T_b_c.translation()) +
-                        T_a_b.translation();
+  const Vec3 expected =
+      T_a_b.linear() * (T_b_c.linear() * p_c + T_b_c.translation()) + T_a_b.translation();
   EXPECT_LT((p_a - expected).norm(), 1e-12);
   EXPECT_LT(((T_a_b * T_a_b.inverse()).matrix() - Eigen::Matrix4d::Identity()).norm(), 1e-12);
 }

@@ -61,7 +61,8 @@ std::vector<double> teachDrift(const io::StereoDataset& data, const Submaps& sub
   const geometry::Transform T_c0_w = gt->T_w_c.at(0)->inverse();
   std::vector<double> out;
   for (const auto& s : submaps) {
-    const auto& T_w_m = gt->T_w_c.at(2 * static_cast<std::size_t>(s->reference.front().frame_index));
+    const auto& T_w_m =
+        gt->T_w_c.at(2 * static_cast<std::size_t>(s->reference.front().frame_index));
     if (T_w_m) out.push_back(((T_c0_w * *T_w_m).translation() - s->T_o_m.translation()).norm());
   }
   return out;
@@ -79,12 +80,12 @@ void print(const char* name, const Figures& f, const std::vector<RepeatFrame>& f
   std::cout << std::fixed << std::setprecision(3) << "[" << name << "] frames " << frames.size()
             << ", localized " << 100.0 * f.localized_share << " %, mean candidates "
             << candidates / n << " matches " << matches / n << " inliers " << inliers / n
-            << " rms px " << rms / n << "\n  global error m: median "
-            << percentile(f.global_m, 0.5) << " p95 " << percentile(f.global_m, 0.95) << " max "
-            << percentile(f.global_m, 1.0) << "\n  local error m:  median "
-            << percentile(f.local_m, 0.5) << " p95 " << percentile(f.local_m, 0.95) << " max "
-            << percentile(f.local_m, 1.0) << "\n  localize ms: median " << percentile(f.ms, 0.5)
-            << " p95 " << percentile(f.ms, 0.95) << "\n";
+            << " rms px " << rms / n << "\n  global error m: median " << percentile(f.global_m, 0.5)
+            << " p95 " << percentile(f.global_m, 0.95) << " max " << percentile(f.global_m, 1.0)
+            << "\n  local error m:  median " << percentile(f.local_m, 0.5) << " p95 "
+            << percentile(f.local_m, 0.95) << " max " << percentile(f.local_m, 1.0)
+            << "\n  localize ms: median " << percentile(f.ms, 0.5) << " p95 "
+            << percentile(f.ms, 0.95) << "\n";
   for (const RepeatFrame& rf : frames)
     if (!rf.result.localized)
       std::cout << "  frame " << rf.dataset_index << " not localized: " << rf.result.reason << "\n";

@@ -20,8 +20,8 @@ namespace vtr::localization {
 
 struct LandmarkMatchConfig {
   double search_radius_px = 30.0;
-  int max_distance = 64;          ///< Hamming, of 256 bits for ORB
-  double ratio = 0.85;            ///< best < ratio * second best
+  int max_distance = 64;  ///< Hamming, of 256 bits for ORB
+  double ratio = 0.85;    ///< best < ratio * second best
   double min_depth_m = 0.5;
   double max_depth_m = 60.0;
   /// A feature's disparity must be within gate_px + gate_ratio * d_pred of

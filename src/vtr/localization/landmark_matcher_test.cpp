@@ -15,11 +15,12 @@ TEST(FeatureGrid, FindsExactlyTheFeaturesWithinTheRadius) {
   const Scene scene = makeScene(2000, 2);
   const vision::StereoFrame frame = observe(scene, truePose(), 0.0, 1);
   const FeatureGrid grid(frame, 640, 480, 25.0);
-  for (const auto& [u, v, radius] : {std::tuple{100.0, 100.0, 30.0}, {620.0, 470.0, 60.0},
-                                     {-10.0, 240.0, 40.0}, {320.0, 240.0, 7.0}}) {
+  for (const auto& [u, v, radius] : {std::tuple{100.0, 100.0, 30.0},
+                                     {620.0, 470.0, 60.0},
+                                     {-10.0, 240.0, 40.0},
+                                     {320.0, 240.0, 7.0}}) {
     std::size_t expected = 0, found = 0;
-    for (const auto& f : frame.features)
-      expected += std::hypot(f.obs.u - u, f.obs.v - v) <= radius;
+    for (const auto& f : frame.features) expected += std::hypot(f.obs.u - u, f.obs.v - v) <= radius;
     grid.forEachWithin(u, v, radius, [&](const FeatureGrid::Entry&) { ++found; });
     EXPECT_EQ(found, expected) << u << " " << v << " " << radius;
   }
@@ -34,8 +35,9 @@ TEST(LandmarkMatcher, MatchesVisibleLandmarksToTheirOwnFeatures) {
   EXPECT_GT(m.candidates, static_cast<int>(frame.size()) * 9 / 10);
   EXPECT_GT(m.correspondences.size(), frame.size() * 9 / 10);
   for (const auto& c : m.correspondences) {
-    EXPECT_EQ(vision::hammingDistance(submap->descriptors.ptr(c.ref),
-                                      frame.descriptors.ptr(c.cur), 32), 0);
+    EXPECT_EQ(
+        vision::hammingDistance(submap->descriptors.ptr(c.ref), frame.descriptors.ptr(c.cur), 32),
+        0);
     EXPECT_TRUE(c.p_r.isApprox(scene.p_w[static_cast<std::size_t>(c.ref)], 1e-5));
   }
 }

@@ -11,7 +11,8 @@ namespace {
 
 using odometry::Correspondence;
 
-bool rigidSample(const Correspondence& a, const Correspondence& b, const LandmarkRansacConfig& cfg) {
+bool rigidSample(const Correspondence& a, const Correspondence& b,
+                 const LandmarkRansacConfig& cfg) {
   const double d_m = (a.p_r - b.p_r).norm();
   const double d_c = (a.p_c - b.p_c).norm();
   return std::abs(d_m - d_c) <= cfg.rigidity_tol_m + cfg.rigidity_tol_ratio * d_m && d_m > 0.05;
@@ -117,9 +118,10 @@ LandmarkRansacResult estimateLandmarkPose(const camera::StereoRig& rig,
     if (!rigidSample(cs[i], cs[j], cfg) || !rigidSample(cs[j], cs[k], cfg) ||
         !rigidSample(cs[i], cs[k], cfg))
       continue;
-    const auto T = odometry::fitRigid({cs[i].p_r, cs[j].p_r, cs[k].p_r},
-                                      {cs[i].p_c, cs[j].p_c, cs[k].p_c});
-    if (T && search.consider(*T)) needed = iterationsFor(search.best().inliers.size(), cs.size(), cfg);
+    const auto T =
+        odometry::fitRigid({cs[i].p_r, cs[j].p_r, cs[k].p_r}, {cs[i].p_c, cs[j].p_c, cs[k].p_c});
+    if (T && search.consider(*T))
+      needed = iterationsFor(search.best().inliers.size(), cs.size(), cfg);
   }
   search.best().iterations = it;
   return search.best();

@@ -26,12 +26,12 @@ struct LandmarkRansacConfig {
   int max_iterations = 300;
   int min_iterations = 30;
   double confidence = 0.999;
-  double threshold_px = 3.0;     ///< on |(u, v, uR) residual|
+  double threshold_px = 3.0;  ///< on |(u, v, uR) residual|
   /// Pairwise distances may differ by tol_m + tol_ratio * distance.
   double rigidity_tol_m = 0.3;
   double rigidity_tol_ratio = 0.15;
-  int local_iterations = 5;      ///< Gauss-Newton steps per local optimisation
-  int local_max_points = 300;    ///< local optimisation on at most this many inliers (0 = all)
+  int local_iterations = 5;    ///< Gauss-Newton steps per local optimisation
+  int local_max_points = 300;  ///< local optimisation on at most this many inliers (0 = all)
   double cauchy_scale_px = 1.0;
 };
 

@@ -71,7 +71,8 @@ TEST(LandmarkRansac, OneSidedInliersUseOnlyTheCurrentObservation) {
   auto cs = correspondences(truePose(), 50, 0, 4);
   for (auto& c : cs) c.obs_r = {-1e6, -1e6, 1.0};  // garbage on the reference side
   EXPECT_EQ(oneSidedInliers(testRig(), truePose().inverse(), cs, 2.0).size(), 50u);
-  EXPECT_EQ(oneSidedInliers(testRig(), offsetPose(truePose(), 0.5, 0).inverse(), cs, 2.0).size(), 0u);
+  EXPECT_EQ(oneSidedInliers(testRig(), offsetPose(truePose(), 0.5, 0).inverse(), cs, 2.0).size(),
+            0u);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 namespace vtr::localization {
 
 struct LocalizationConfig {
-  LandmarkMatchConfig match;                  ///< search_radius_px for normal mode
+  LandmarkMatchConfig match;  ///< search_radius_px for normal mode
   /// Tried first while tracking (0 = off); the normal radius if it fails.
   double narrow_search_radius_px = 10.0;
   /// Re-match around the estimate in this window (0 = off), with all landmarks.
@@ -22,17 +22,17 @@ struct LocalizationConfig {
   int search_max_candidates = 800;
   double relocalize_search_radius_px = 100.0;
   LandmarkRansacConfig ransac;
-  int refine_iterations = 10;                 ///< final one-sided Gauss-Newton
+  int refine_iterations = 10;  ///< final one-sided Gauss-Newton
   double cauchy_scale_px = 1.0;
   int min_inliers = 20;
   int relocalize_min_inliers = 40;
-  double max_rms_px = 2.0;                    ///< RMS of |(u, v, uR) residual| on inliers
+  double max_rms_px = 2.0;  ///< RMS of |(u, v, uR) residual| on inliers
   /// Largest accepted correction of the prior (translation, rotation).
   double gate_m = 0.4;
   double gate_deg = 5.0;
   double relocalize_gate_m = 2.0;
   double relocalize_gate_deg = 20.0;
-  unsigned seed = 42;                         ///< RANSAC samples (reseeded per frame)
+  unsigned seed = 42;  ///< RANSAC samples (reseeded per frame)
 };
 
 /// Describes the first bad value ("gate_m must be > 0, got -1"), or nothing.

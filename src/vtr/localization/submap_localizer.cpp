@@ -60,11 +60,11 @@ void SubmapLocalizer::setSubmap(std::shared_ptr<const map::Submap> submap) {
     const cv::Mat& d = submap->descriptors;
     if (d.rows != static_cast<int>(submap->landmarkCount()) || d.type() != CV_8UC1 ||
         d.cols % 8 != 0 || d.cols == 0)
-      throw std::invalid_argument(
-          "SubmapLocalizer: " + submapName(*submap) + " has " +
-          std::to_string(submap->landmarkCount()) + " landmarks but descriptors of " +
-          std::to_string(d.rows) + " x " + std::to_string(d.cols) +
-          " (need one CV_8U row per landmark, a multiple of 8 bytes wide)");
+      throw std::invalid_argument("SubmapLocalizer: " + submapName(*submap) + " has " +
+                                  std::to_string(submap->landmarkCount()) +
+                                  " landmarks but descriptors of " + std::to_string(d.rows) +
+                                  " x " + std::to_string(d.cols) +
+                                  " (need one CV_8U row per landmark, a multiple of 8 bytes wide)");
   }
   submap_ = std::move(submap);
 }
@@ -131,8 +131,8 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
     return;
   }
   if (result.inliers < m.min_inliers) {
-    result.reason = countReason("RANSAC inliers", result.inliers, result.matches, m.min_inliers) +
-                    " matches";
+    result.reason =
+        countReason("RANSAC inliers", result.inliers, result.matches, m.min_inliers) + " matches";
     return;
   }
   rematchAndRefine(frame, fit);
@@ -163,7 +163,8 @@ SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& fra
   fit.T_c_m = T_c_m_prior;
   if (fit.cs.size() < 3) return fit;
   std::mt19937 rng(config_.seed);
-  LandmarkRansacResult ransac = estimateLandmarkPose(rig_, fit.cs, T_c_m_prior, config_.ransac, rng);
+  LandmarkRansacResult ransac =
+      estimateLandmarkPose(rig_, fit.cs, T_c_m_prior, config_.ransac, rng);
   fit.inliers = std::move(ransac.inliers);
   fit.T_c_m = ransac.T_c_m;
   return fit;

@@ -38,9 +38,9 @@ struct LocalizationResult {
   std::string reason;  ///< why not, when not localized
   /// The estimate when localized, otherwise the prior.
   geometry::Transform T_m_c = geometry::Transform::Identity();
-  int candidates = 0;  ///< landmarks predicted inside the image
-  int matches = 0;     ///< descriptor matches
-  int inliers = 0;     ///< matches consistent with the estimate
+  int candidates = 0;    ///< landmarks predicted inside the image
+  int matches = 0;       ///< descriptor matches
+  int inliers = 0;       ///< matches consistent with the estimate
   double rms_px = 0.0;   ///< RMS of the inliers' |(u, v, uR) residual|
   double quality = 0.0;  ///< inlier share: inliers / matches, in [0, 1]
   /// Size of the correction of the prior, T_m_c_prior^-1 T_m_c (also filled

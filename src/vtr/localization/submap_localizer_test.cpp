@@ -106,7 +106,8 @@ TEST_F(SubmapLocalizerTest, RelocalizingAcceptsTheLargerCorrection) {
   EXPECT_LT(rotationErrorDeg(r.T_m_c, truePose()), 0.1);
   EXPECT_NEAR(r.correction_m, 1.0, 0.02);
   // Beyond even the relocalization gate (2 m): rejected.
-  const LocalizationResult far = localizer_.localize(frame(), offsetPose(truePose(), 3.0, 0.0), true);
+  const LocalizationResult far =
+      localizer_.localize(frame(), offsetPose(truePose(), 3.0, 0.0), true);
   EXPECT_FALSE(far.localized);
 }
 
@@ -119,7 +120,8 @@ TEST_F(SubmapLocalizerTest, RmsGateRejectsNoisyFit) {
   EXPECT_FALSE(r.localized);
   EXPECT_NE(r.reason.find("rms"), std::string::npos) << r.reason;
   EXPECT_GT(r.rms_px, 0.3);
-  const LocalizationResult normal = localizer_.localize(frame(0.5), offsetPose(truePose(), 0.05, 0.5));
+  const LocalizationResult normal =
+      localizer_.localize(frame(0.5), offsetPose(truePose(), 0.05, 0.5));
   EXPECT_TRUE(normal.localized) << normal.reason;
 }
 
@@ -158,7 +160,8 @@ TEST(SubmapLocalizer, BadInputThrowsWithAMessage) {
     localizer.setSubmap(broken);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("submap 7 has 500 landmarks"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("submap 7 has 500 landmarks"), std::string::npos)
+        << e.what();
   }
   localizer.setSubmap(submapFromScene(scene));
   vision::StereoFrame f = observe(scene, truePose(), 0.2, 1);

@@ -9,9 +9,9 @@
 namespace vtr::odometry {
 
 enum class TrackingStatus {
-  kFirstFrame,   ///< the first frame: T_o_c is identity
-  kTracked,      ///< motion estimated from matches
-  kPredicted,    ///< bad frame (blur, too few matches): motion predicted, not measured
+  kFirstFrame,  ///< the first frame: T_o_c is identity
+  kTracked,     ///< motion estimated from matches
+  kPredicted,   ///< bad frame (blur, too few matches): motion predicted, not measured
 };
 
 const char* toString(TrackingStatus status);

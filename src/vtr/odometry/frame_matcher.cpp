@@ -108,8 +108,8 @@ int refineCorrespondences(const camera::StereoRig& rig, const cv::Mat& ref_image
   if (ref_image.empty() || cur_image.empty()) return 0;
   int refined = 0;
   for (Correspondence& c : cs) {
-    const auto p = tracker.track(ref_image, int(std::lround(c.obs_r.u)), int(std::lround(c.obs_r.v)),
-                                 cur_image, {c.obs_c.u, c.obs_c.v});
+    const auto p = tracker.track(ref_image, int(std::lround(c.obs_r.u)),
+                                 int(std::lround(c.obs_r.v)), cur_image, {c.obs_c.u, c.obs_c.v});
     if (!p) continue;
     c.obs_c.u = p->x;
     c.obs_c.v = p->y;

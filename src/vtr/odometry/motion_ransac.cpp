@@ -43,7 +43,8 @@ std::optional<RansacResult> estimateMotionRansac(const camera::StereoRig& rig,
     if (inliers.size() <= best.inliers.size() || inliers.size() < 6) return;
     best = {T, std::move(inliers)};
     for (int round = 0; round < 3; ++round) {
-      const geometry::Transform T_refined = refinePose(rig, best.T_c_r, cs, best.inliers, local).T_c_r;
+      const geometry::Transform T_refined =
+          refinePose(rig, best.T_c_r, cs, best.inliers, local).T_c_r;
       std::vector<int> refined = inlierIndices(rig, T_refined, cs, cfg.threshold_px);
       if (refined.size() < best.inliers.size()) break;
       best = {T_refined, std::move(refined)};

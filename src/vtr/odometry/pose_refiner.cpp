@@ -17,8 +17,8 @@ void projectWithJacobian(const camera::StereoRig& rig, const Vec3& p, Vec3& pred
   const double iz2 = iz * iz;
   pred << rig.fx * p.x() * iz + rig.cx, rig.fy * p.y() * iz + rig.cy,
       rig.fx * (p.x() - rig.baseline) * iz + rig.cx;
-  J << rig.fx * iz, 0, -rig.fx * p.x() * iz2, 0, rig.fy * iz, -rig.fy * p.y() * iz2, rig.fx * iz,
-      0, -rig.fx * (p.x() - rig.baseline) * iz2;
+  J << rig.fx * iz, 0, -rig.fx * p.x() * iz2, 0, rig.fy * iz, -rig.fy * p.y() * iz2, rig.fx * iz, 0,
+      -rig.fx * (p.x() - rig.baseline) * iz2;
 }
 
 Vec3 measured(const camera::StereoObservation& o) { return {o.u, o.v, o.u - o.d}; }

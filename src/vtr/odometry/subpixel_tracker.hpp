@@ -4,16 +4,15 @@
 // patch sits at an integer pixel (where the reference stereo point was
 // triangulated); the result is where that same patch centre lies in the
 // current image, to a tenth of a pixel or so.
-#include <optional>
-
 #include <opencv2/core.hpp>
+#include <optional>
 
 namespace vtr::odometry {
 
 struct SubpixelConfig {
-  int half_window = 4;        ///< 9x9 patch
+  int half_window = 4;  ///< 9x9 patch
   int iterations = 8;
-  double max_shift_px = 2.0;  ///< from the initial guess
+  double max_shift_px = 2.0;     ///< from the initial guess
   double max_mean_error = 12.0;  ///< per pixel, zero-mean intensities
 };
 

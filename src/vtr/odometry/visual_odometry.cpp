@@ -103,9 +103,9 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
   }
   const geometry::Transform T_prev_kf = s.T_o_prev.inverse() * s.T_o_kf;
   const geometry::Transform prior_T_c_kf = s.T_c_prev_velocity * T_prev_kf;
-  FrameMatchConfig mc{s.consecutive_failures > 0 ? s.config.search_radius_lost_px
-                                                 : s.config.search_radius_px,
-                      s.config.max_descriptor_distance, s.config.match_ratio, s.config.max_depth_m};
+  FrameMatchConfig mc{
+      s.consecutive_failures > 0 ? s.config.search_radius_lost_px : s.config.search_radius_px,
+      s.config.max_descriptor_distance, s.config.match_ratio, s.config.max_depth_m};
   const auto t0 = Clock::now();
   std::vector<Correspondence> cs = matchFrames(s.rig, s.keyframe, frame, prior_T_c_kf, mc);
   if (s.config.subpixel_refinement)
@@ -124,10 +124,10 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
     s.consecutive_failures = 0;
   } else {
     out.status = TrackingStatus::kPredicted;
-    out.failure_reason = cs.size() < std::size_t(s.config.min_inliers)
-                             ? "too few matches (" + std::to_string(cs.size()) + ")"
-                             : "no consistent motion among " + std::to_string(cs.size()) +
-                                   " matches";
+    out.failure_reason =
+        cs.size() < std::size_t(s.config.min_inliers)
+            ? "too few matches (" + std::to_string(cs.size()) + ")"
+            : "no consistent motion among " + std::to_string(cs.size()) + " matches";
     ++s.consecutive_failures;
   }
   for (auto& id : out.track_ids)

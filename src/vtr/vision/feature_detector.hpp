@@ -2,9 +2,8 @@
 // Keypoints and descriptors behind one interface, so the feature type is a
 // configuration choice. Implementations: OrbDetector.
 #include <memory>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "vtr/vision/stereo_frame.hpp"
 
@@ -23,7 +22,7 @@ class FeatureDetector {
 };
 
 struct OrbConfig {
-  int max_features = 1500;   ///< detector candidates before bucketing
+  int max_features = 1500;  ///< detector candidates before bucketing
   double scale_factor = 1.2;
   int levels = 3;
   int fast_threshold = 15;

@@ -9,9 +9,8 @@ std::vector<int> bucketKeypoints(const std::vector<cv::KeyPoint>& keypoints, int
                                  const GridConfig& config) {
   std::vector<int> order(keypoints.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return keypoints[a].response > keypoints[b].response;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return keypoints[a].response > keypoints[b].response; });
   const int cells = config.cols * config.rows;
   std::vector<int> count(cells, 0);
   std::vector<int> kept;

@@ -1,8 +1,7 @@
 #pragma once
 // Spreads keypoints over the image: a grid of cells, the strongest few per cell.
-#include <vector>
-
 #include <opencv2/core/types.hpp>
+#include <vector>
 
 namespace vtr::vision {
 

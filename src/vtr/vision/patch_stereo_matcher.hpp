@@ -10,20 +10,19 @@
 // The descriptor-based StereoMatcher needs keypoints and descriptors in the
 // right image too; on KITTI that doubles the cost of the front end (measured
 // in docs/benchmarks.md), so this is the default.
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace vtr::vision {
 
 struct PatchStereoConfig {
-  int min_disparity = 1;        ///< px
-  int max_disparity = 160;      ///< px, at most 250
-  int half_window = 4;          ///< 9x9 patch
-  double uniqueness = 0.85;     ///< best cost must be below this share of the runner-up
-  int max_mean_sad = 25;        ///< per pixel, on 8-bit images
-  int left_right_tolerance = 1; ///< px
+  int min_disparity = 1;         ///< px
+  int max_disparity = 160;       ///< px, at most 250
+  int half_window = 4;           ///< 9x9 patch
+  double uniqueness = 0.85;      ///< best cost must be below this share of the runner-up
+  int max_mean_sad = 25;         ///< per pixel, on 8-bit images
+  int left_right_tolerance = 1;  ///< px
 };
 
 struct PatchMatch {

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 namespace vtr::vision {
@@ -50,7 +49,7 @@ TEST(PatchStereoMatcher, RejectsTexturelessAndOutOfRange) {
   const cv::Mat flat(100, 200, CV_8U, cv::Scalar(128));
   EXPECT_FALSE(matcher.match(flat, flat, 100, 50).has_value());
   const auto [left, right] = shiftedPair(10.0, 3);
-  EXPECT_FALSE(matcher.match(left, right, 2, 50).has_value());   // patch leaves the image
+  EXPECT_FALSE(matcher.match(left, right, 2, 50).has_value());  // patch leaves the image
   EXPECT_FALSE(matcher.match(left, right, 100, 1).has_value());
 }
 

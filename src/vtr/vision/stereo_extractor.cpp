@@ -89,8 +89,8 @@ StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, 
 }
 
 std::vector<StereoMatch> StereoExtractor::matchPatches(const std::vector<cv::KeyPoint>& kps,
-                                                      const cv::Mat& left,
-                                                      const cv::Mat& right) const {
+                                                       const cv::Mat& left,
+                                                       const cv::Mat& right) const {
   std::vector<StereoMatch> matches;
   matches.reserve(kps.size());
   for (std::size_t i = 0; i < kps.size(); ++i) {

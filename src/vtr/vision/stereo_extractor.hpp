@@ -3,14 +3,13 @@
 // describes keypoints in both images, spreads the left ones over a grid,
 // matches them along epipolar rows and triangulates each match.
 #include <memory>
-
 #include <opencv2/core.hpp>
 
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/vision/feature_detector.hpp"
 #include "vtr/vision/grid_bucketing.hpp"
-#include "vtr/vision/stereo_frame.hpp"
 #include "vtr/vision/patch_stereo_matcher.hpp"
+#include "vtr/vision/stereo_frame.hpp"
 #include "vtr/vision/stereo_matcher.hpp"
 
 namespace vtr::vision {

@@ -3,9 +3,8 @@
 // stereo pair reduced to stereo-matched keypoints, each with a descriptor, a
 // stereo observation (uL, v, d) and a 3D point in the left camera frame.
 #include <cstdint>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
@@ -17,11 +16,11 @@ enum class FeatureType : std::uint8_t { kOrb = 0 };
 const char* toString(FeatureType type);
 
 struct StereoFeature {
-  camera::StereoObservation obs;  ///< left pixel and disparity (subpixel)
-  geometry::Vec3 p_c = geometry::Vec3::Zero();  ///< triangulated point, left camera frame
+  camera::StereoObservation obs;                  ///< left pixel and disparity (subpixel)
+  geometry::Vec3 p_c = geometry::Vec3::Zero();    ///< triangulated point, left camera frame
   geometry::Mat3 cov_c = geometry::Mat3::Zero();  ///< covariance of p_c (m^2), first order
-  float response = 0.0f;          ///< detector score
-  std::uint8_t octave = 0;        ///< pyramid level the keypoint came from
+  float response = 0.0f;                          ///< detector score
+  std::uint8_t octave = 0;                        ///< pyramid level the keypoint came from
 };
 
 struct StereoFrame {

@@ -105,7 +105,8 @@ std::vector<StereoMatch> StereoMatcher::match(const std::vector<cv::KeyPoint>& l
     const int u = static_cast<int>(std::lround(lk[i].pt.x));
     const int v = static_cast<int>(std::lround(lk[i].pt.y));
     const int d0 = static_cast<int>(std::lround(lk[i].pt.x - rk[c.index].pt.x));
-    const std::optional<double> d = refineDisparity(limg, rimg, u, v, d0, config_.refine_search_px + lk[i].octave);
+    const std::optional<double> d =
+        refineDisparity(limg, rimg, u, v, d0, config_.refine_search_px + lk[i].octave);
     if (!d || *d < config_.min_disparity) continue;
     matches.push_back({static_cast<int>(i), c.index, float(u), float(v), *d});
   }

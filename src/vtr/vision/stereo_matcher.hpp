@@ -3,22 +3,21 @@
 // pair: disparity limits, Hamming distance with a ratio test, left-right
 // consistency, and subpixel disparity from a parabola through the SAD costs of
 // a small patch at integer disparities around the descriptor match.
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace vtr::vision {
 
 struct StereoMatchConfig {
-  double min_disparity = 0.5;      ///< px; smaller is too far to triangulate well
-  double max_disparity = 160.0;    ///< px
-  double row_tolerance_px = 1.0;   ///< at octave 0, scaled by the octave's scale
-  int max_distance = 60;           ///< Hamming
-  double ratio = 0.85;             ///< best / second best
+  double min_disparity = 0.5;     ///< px; smaller is too far to triangulate well
+  double max_disparity = 160.0;   ///< px
+  double row_tolerance_px = 1.0;  ///< at octave 0, scaled by the octave's scale
+  int max_distance = 60;          ///< Hamming
+  double ratio = 0.85;            ///< best / second best
   bool left_right_check = true;
-  int sad_half_window = 3;         ///< 7x7 patch
-  int refine_search_px = 2;        ///< integer disparities tried around the match
+  int sad_half_window = 3;   ///< 7x7 patch
+  int refine_search_px = 2;  ///< integer disparities tried around the match
 };
 
 struct StereoMatch {

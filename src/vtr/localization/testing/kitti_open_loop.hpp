@@ -12,9 +12,8 @@
 // first frame has no prior (identity, 1 frame off) and so relocalizes.
 #include <algorithm>
 #include <memory>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/localization/submap_localizer.hpp"
@@ -44,12 +43,14 @@ inline Submaps teachEveryOther(const io::StereoDataset& data, std::size_t first 
   Submaps submaps;
   for (std::size_t i = first; i < data.size(); i += step) {
     const io::StereoImages images = data.load(i);
-    const vision::StereoFrame frame = extractor.extract(images.left, images.right, images.timestamp);
+    const vision::StereoFrame frame =
+        extractor.extract(images.left, images.right, images.timestamp);
     odometry::FrameEstimate estimate = vo.process(frame);
     if (auto submap = builder.add(frame, estimate))
       submaps.push_back(std::make_shared<map::Submap>(std::move(*submap)));
   }
-  if (auto submap = builder.flush()) submaps.push_back(std::make_shared<map::Submap>(std::move(*submap)));
+  if (auto submap = builder.flush())
+    submaps.push_back(std::make_shared<map::Submap>(std::move(*submap)));
   return submaps;
 }
 
@@ -68,9 +69,9 @@ inline std::size_t nearestSubmap(const Submaps& submaps, const geometry::Vec3& r
 
 struct RepeatFrame {
   std::size_t dataset_index = 0;
-  std::size_t submap = 0;      ///< index into the submaps
+  std::size_t submap = 0;  ///< index into the submaps
   LocalizationResult result;
-  geometry::Transform T_o_c;   ///< the pose carried on (localized, or VO-propagated)
+  geometry::Transform T_o_c;  ///< the pose carried on (localized, or VO-propagated)
 };
 
 struct RepeatOptions {
@@ -84,7 +85,8 @@ struct RepeatOptions {
 };
 
 /// Localizes frames first, first + step, ... of `data`.
-inline std::vector<RepeatFrame> repeatOpenLoop(const io::StereoDataset& data, const Submaps& submaps,
+inline std::vector<RepeatFrame> repeatOpenLoop(const io::StereoDataset& data,
+                                               const Submaps& submaps,
                                                const RepeatOptions& options = {}) {
   vision::StereoExtractor extractor(data.rig());
   odometry::VisualOdometry vo(data.rig());
@@ -95,7 +97,8 @@ inline std::vector<RepeatFrame> repeatOpenLoop(const io::StereoDataset& data, co
   for (std::size_t i = options.first; i < data.size(); i += options.step) {
     const bool black = i >= options.blackout_begin && i < options.blackout_end;
     const io::StereoImages images = loadScaled(data, i, black ? 0.0 : options.gain);
-    const vision::StereoFrame frame = extractor.extract(images.left, images.right, images.timestamp);
+    const vision::StereoFrame frame =
+        extractor.extract(images.left, images.right, images.timestamp);
     T_o_c = T_o_c * vo.process(frame).T_prev_c;
     RepeatFrame rf{i, nearestSubmap(submaps, T_o_c.translation()), {}, {}};
     const map::Submap& submap = *submaps[rf.submap];

@@ -52,7 +52,8 @@ inline vision::StereoFrame observe(const Scene& s, const camera::StereoRig& rig,
     rows.push_back(int(i));
   }
   f.descriptors.create(int(rows.size()), 32, CV_8U);
-  for (std::size_t k = 0; k < rows.size(); ++k) s.descriptors.row(rows[k]).copyTo(f.descriptors.row(int(k)));
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    s.descriptors.row(rows[k]).copyTo(f.descriptors.row(int(k)));
   return f;
 }
 
