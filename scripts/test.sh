@@ -3,5 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+bash scripts/check_format.sh
 export MESA_SHADER_CACHE_DISABLE=true
 ctest --test-dir build/current --output-on-failure -j "$(nproc)" --timeout 900
