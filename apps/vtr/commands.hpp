@@ -10,5 +10,7 @@ void addEvalCommand(CLI::App& app);
 void addSimCommand(CLI::App& app);
 void addMapCommand(CLI::App& app);
 void addTeachCommand(CLI::App& app);
+void addRepeatCommand(CLI::App& app);
+void addDemoCommand(CLI::App& app);
 
 }  // namespace vtr::cli

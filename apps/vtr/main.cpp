@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   vtr::cli::addSimCommand(app);
   vtr::cli::addMapCommand(app);
   vtr::cli::addTeachCommand(app);
+  vtr::cli::addRepeatCommand(app);
+  vtr::cli::addDemoCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

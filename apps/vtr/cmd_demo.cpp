@@ -1,0 +1,136 @@
+// vtr demo: the README's main job. Teaches `paper-route` in the simulator, repeats it six
+// times (plain x3, a lighting change, gravel shifted, in reverse) closed loop, and writes
+// a report folder: index.html with the figures and the table, summary.json, the
+// ground-truth vehicle tracks in TUM format and the per-frame logs.
+//   vtr demo --out DIR [--quick] [--world paper-route]
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "commands.hpp"
+#include "sim_passes.hpp"
+#include "vtr/sim/world_file.hpp"
+
+namespace vtr::cli {
+namespace {
+
+struct DemoOptions {
+  std::string out;
+  std::string world = "paper-route";
+  bool quick = false;
+  double max_length = 0.0;
+  bool reuse_teach = false;
+  double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
+};
+
+struct DemoRepeat {
+  std::string name, changes;
+  std::uint64_t seed;
+  bool reverse;
+};
+
+std::vector<DemoRepeat> demoRepeats(bool quick) {
+  if (quick) return {{"plain-1", "none", 2, false}};
+  // The varied passes first, so a run cut short has already covered them.
+  return {{"plain-1", "none", 2, false},      {"reverse", "none", 7, true},
+          {"lighting", "lighting", 5, false}, {"gravel", "gravel", 6, false},
+          {"plain-2", "none", 3, false},      {"plain-3", "none", 4, false}};
+}
+
+eval::RepeatSummary refusedSummary(const std::string& name, const std::string& why) {
+  eval::RepeatSummary s;
+  s.name = name;
+  s.outcome = "refused: " + why;
+  return s;
+}
+
+std::string machineNote() {
+  return "machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
+SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
+                            const DemoOptions& opt) {
+  if (opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
+      std::filesystem::exists(out / "teach_gt.tum")) {
+    std::cout << "demo: reusing the teach pass in " << out.string() << std::endl;
+    SimTeachResult teach;
+    teach.gt = io::readTrajectory(out / "teach_gt.tum", io::TrajectoryFormat::kTum);
+    teach.track = passTrack("teach", teach.gt);
+    teach.summary.store = out / "teach.vtrmap";
+    teach.summary.frames = teach.gt.size();
+    teach.summary.length_m = teach.track.distance.back();
+    return teach;
+  }
+  std::cout << "demo: teaching " << opt.world << " in the simulator" << std::endl;
+  SimTeachResult teach = teachInSim(world, out / "teach.vtrmap", opt.max_length, "teach");
+  io::writeTrajectory(out / "teach_gt.tum", teach.gt, io::TrajectoryFormat::kTum);
+  return teach;
+}
+
+void runDemo(const DemoOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::filesystem::path out(opt.out);
+  std::filesystem::create_directories(out);
+  const sim::WorldSpec world = sim::loadWorld(opt.world);
+  const SimTeachResult teach = teachOrReuse(world, out, opt);
+  std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
+  eval::RepeatReport report;
+  report.title = "vtr demo: " + opt.world;
+  report.world = opt.world;
+  report.teach = teach.track;
+  for (const DemoRepeat& r : demoRepeats(opt.quick)) {
+    SimRepeatOptions o;
+    o.name = r.name;
+    o.map = out / "teach.vtrmap";
+    o.changes = r.changes;
+    o.seed = r.seed;
+    o.reverse = r.reverse;
+    o.config.route.max_unlocalized_distance = opt.max_vo_distance;
+    o.log_csv = out / ("repeat_" + r.name + ".csv");
+    std::cout << "demo: repeat " << r.name << " (changes: " << r.changes
+              << (r.reverse ? ", reverse" : "") << ")" << std::endl;
+    try {
+      SimRepeatResult res = repeatInSim(world, teach.gt, o);
+      io::writeTrajectory(out / ("repeat_" + r.name + "_gt.tum"), res.gt,
+                          io::TrajectoryFormat::kTum);
+      report.repeats.push_back(res.track);
+      report.summaries.push_back(res.summary);
+    } catch (const navigation::RepeatRefused& e) {
+      std::cout << "demo: repeat " << r.name << " refused: " << e.what() << "\n";
+      report.summaries.push_back(refusedSummary(r.name, e.what()));
+    }
+    std::cout << eval::summaryTable({report.summaries.back()}) << std::flush;
+    eval::writeRepeatReport(out, report);  // after each repeat, so a partial run leaves a report
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char wall[128];
+  std::snprintf(wall, sizeof(wall), "demo wall time %.0f s (teach %.0f s)\n", report.wall_s,
+                teach.wall_s);
+  report.notes = navigation::formatTeachSummary(teach.summary) + wall + machineNote() + "\n";
+  eval::writeRepeatReport(out, report);
+  std::cout << eval::summaryTable(report.summaries) << wall
+            << "report: " << (out / "index.html").string() << "\n";
+}
+
+}  // namespace
+
+void addDemoCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "demo", "Teach paper-route in the simulator, repeat it six times, write a report");
+  auto opt = std::make_shared<DemoOptions>();
+  cmd->add_option("--out", opt->out, "Report folder (created)")->required();
+  cmd->add_flag("--quick", opt->quick, "Teach and one repeat only");
+  cmd->add_option("--world", opt->world, "Simulator world (default paper-route)");
+  cmd->add_option("--max-length", opt->max_length,
+                  "Teach only the first metres of the route (0: all)");
+  cmd->add_option("--max-vo-distance", opt->max_vo_distance,
+                  "Safety stop after driving this far (m) on visual odometry alone");
+  cmd->add_flag("--reuse-teach", opt->reuse_teach,
+                "Reuse teach.vtrmap and teach_gt.tum already in --out");
+  cmd->callback([opt] { runDemo(*opt); });
+}
+
+}  // namespace vtr::cli

@@ -1,0 +1,133 @@
+// vtr repeat: the repeat pass.
+//   vtr repeat --map ROUTE --sim WORLD [--reverse] [--changes lighting,gravel,blur,...]
+//       drives the simulated rover closed loop from an offset start and logs every frame
+//       (CSV) and a summary; errors are measured against --teach-gt (a TUM track of the
+//       teach pass) or, without it, against the world's route.
+//   vtr repeat --map ROUTE --dataset DIR
+//       localizes a recorded sequence against the map open loop (no control).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "sim_passes.hpp"
+#include "vtr/io/stereo_dataset.hpp"
+#include "vtr/sim/simulator.hpp"
+#include "vtr/sim/world_file.hpp"
+
+namespace vtr::cli {
+namespace {
+
+struct RepeatOptions {
+  std::string map, sim, dataset, changes = "none", log, teach_gt, summary;
+  bool reverse = false;
+  double lateral = 0.3, heading_deg = 5.0;
+  double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
+  std::uint64_t seed = 2;
+};
+
+std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
+  const sim::World w(world);
+  std::vector<io::StampedPose> track;
+  for (const sim::RoutePoint& p : w.route().points()) {
+    const geometry::Mat3 C =
+        Eigen::AngleAxisd(p.heading, geometry::Vec3::UnitZ()).toRotationMatrix();
+    track.push_back({p.s, geometry::makeTransform(C, {p.x, p.y, p.z})});
+  }
+  return track;
+}
+
+void repeatSim(const RepeatOptions& opt) {
+  const sim::WorldSpec world = sim::loadWorld(opt.sim);
+  std::vector<io::StampedPose> teach_gt;
+  if (!opt.teach_gt.empty()) {
+    teach_gt = io::readTrajectory(opt.teach_gt, io::TrajectoryFormat::kTum);
+  } else {
+    std::cout << "note: no --teach-gt: errors are measured against the world's route, not the "
+                 "teach track\n";
+    teach_gt = routeAsTrack(world);
+  }
+  SimRepeatOptions o;
+  o.name = opt.reverse ? "reverse" : "repeat";
+  o.map = opt.map;
+  o.changes = opt.changes;
+  o.seed = opt.seed;
+  o.reverse = opt.reverse;
+  o.start_lateral = opt.lateral;
+  o.start_heading_deg = opt.heading_deg;
+  o.config.route.max_unlocalized_distance = opt.max_vo_distance;
+  o.log_csv = opt.log.empty() ? std::filesystem::path(opt.map).replace_extension(".repeat.csv")
+                              : std::filesystem::path(opt.log);
+  const SimRepeatResult r = repeatInSim(world, teach_gt, o);
+  std::cout << eval::summaryTable({r.summary}) << "log: " << o.log_csv.string() << "\n";
+  if (!opt.summary.empty()) {
+    std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
+  }
+}
+
+void repeatDataset(const RepeatOptions& opt) {
+  const auto dataset = io::openDataset(opt.dataset);
+  navigation::RepeatConfig config;
+  config.route.max_unlocalized_distance = 1e9;  // open loop: never stop, just localize
+  config.route.max_lateral_error = 1e9;
+  config.route.max_heading_error = 1e9;
+  config.max_start_distance_m = 1e9;
+  navigation::RepeatPipeline repeat(
+      opt.map, dataset->rig(),
+      opt.reverse ? control::Direction::kReverse : control::Direction::kForward, config);
+  Progress progress("localize", dataset->size());
+  std::size_t localized = 0, frames = 0;
+  std::vector<double> ms;
+  for (std::size_t i = 0; i < dataset->size(); ++i) {
+    const io::StereoImages images = dataset->load(i);
+    const double dt = i > 0 ? dataset->timestamp(i) - dataset->timestamp(i - 1) : 0.1;
+    const navigation::RepeatFrame f =
+        repeat.processImages(images.left, images.right, images.timestamp, dt);
+    ++frames;
+    localized += f.localized ? 1 : 0;
+    ms.push_back(f.times.total_ms);
+    progress.update(i + 1, "submap " + std::to_string(f.submap.value) +
+                               (f.localized ? " localized" : " VO only"));
+  }
+  std::printf("open loop: %zu frames, %.1f%% localized, median %.1f ms per frame, %zu handoffs\n",
+              frames, frames ? 100.0 * double(localized) / double(frames) : 0.0,
+              eval::quantile(ms, 0.5), repeat.handoffs());
+}
+
+}  // namespace
+
+void addRepeatCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "repeat", "Repeat pass: follow a taught route (simulator) or localize a sequence");
+  auto opt = std::make_shared<RepeatOptions>();
+  cmd->add_option("--map", opt->map, "Map store of the route")->required();
+  auto* sim = cmd->add_option("--sim", opt->sim, "Simulator world: drive closed loop");
+  auto* dataset =
+      cmd->add_option("--dataset", opt->dataset, "Recorded stereo dataset: localize open loop");
+  sim->excludes(dataset);
+  cmd->add_flag("--reverse", opt->reverse, "Drive the route backwards (from its end, in reverse)");
+  cmd->add_option("--changes", opt->changes,
+                  "Appearance changes: lighting,gravel,objects,blur,lowlight or none");
+  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass");
+  cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m");
+  cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees");
+  cmd->add_option("--log", opt->log, "Per-frame CSV log (default: next to the map)");
+  cmd->add_option("--teach-gt", opt->teach_gt, "Ground-truth track of the teach pass (TUM)");
+  cmd->add_option("--max-vo-distance", opt->max_vo_distance,
+                  "Safety stop after driving this far (m) on visual odometry alone");
+  cmd->add_option("--summary", opt->summary, "Write the summary as JSON here");
+  cmd->callback([opt] {
+    if (opt->sim.empty() == opt->dataset.empty())
+      throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");
+    if (!opt->sim.empty())
+      repeatSim(*opt);
+    else
+      repeatDataset(*opt);
+  });
+}
+
+}  // namespace vtr::cli

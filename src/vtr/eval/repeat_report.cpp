@@ -1,0 +1,226 @@
+#include "vtr/eval/repeat_report.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "vtr/eval/plot_canvas.hpp"
+
+namespace vtr::eval {
+namespace {
+
+const Colour kDropout{0.85, 0.1, 0.1, 0.9};
+
+std::vector<double> concat(const std::vector<double>& a,
+                           const std::vector<std::vector<double>>& rest) {
+  std::vector<double> out = a;
+  for (const auto& r : rest) out.insert(out.end(), r.begin(), r.end());
+  return out;
+}
+
+void corridorFigure(const std::filesystem::path& file, const RepeatReport& r) {
+  PlotPage page(1600, 800);
+  std::vector<std::vector<double>> xs, ys;
+  for (const PassTrack& p : r.repeats) xs.push_back(p.x), ys.push_back(p.y);
+  const auto [x0, x1] = paddedRange(concat(r.teach.x, xs));
+  const auto [y0, y1] = paddedRange(concat(r.teach.y, ys));
+  Axes ax(page, 70, 40, 1500, 700, x0 - 3, x1 + 3, y0 - 3, y1 + 3, true);
+  ax.band(r.teach.x, r.teach.y, 4.0, {0.85, 0.85, 0.85});
+  ax.polyline(r.teach.x, r.teach.y, {0, 0, 0}, 1.0);
+  std::vector<std::string> names{"teach +-2 m"};
+  std::vector<Colour> colours{{0.6, 0.6, 0.6}};
+  for (std::size_t i = 0; i < r.repeats.size(); ++i) {
+    const PassTrack& p = r.repeats[i];
+    ax.polyline(p.x, p.y, seriesColour(i), 1.2);
+    std::vector<double> dx, dy;
+    for (std::size_t k = 0; k < p.localized.size(); ++k)
+      if (!p.localized[k]) dx.push_back(p.x[k]), dy.push_back(p.y[k]);
+    ax.dots(dx, dy, 2.5, kDropout);
+    names.push_back(p.name);
+    colours.push_back(seriesColour(i));
+  }
+  names.push_back("not localized");
+  colours.push_back(kDropout);
+  ax.frame("Teach corridor (teach track +-2 m) with the repeat tracks, ground truth", "x (m)",
+           "y (m)");
+  ax.legend(names, colours);
+  page.writePng(file.string());
+}
+
+void pitchRollFigure(const std::filesystem::path& file, const PassTrack& teach) {
+  PlotPage page(1400, 420);
+  const auto [y0, y1] = paddedRange(concat(teach.pitch_deg, {teach.roll_deg}));
+  const double len = teach.distance.empty() ? 1.0 : teach.distance.back();
+  Axes ax(page, 70, 40, 1300, 320, 0, len, std::min(-5.0, y0), std::max(5.0, y1));
+  ax.hline(0, {0.6, 0.6, 0.6});
+  ax.polyline(teach.distance, teach.pitch_deg, seriesColour(0));
+  ax.polyline(teach.distance, teach.roll_deg, seriesColour(1));
+  ax.frame("Vehicle pitch and roll along the route (teach pass, ground truth)", "distance (m)",
+           "deg");
+  ax.legend({"pitch", "roll"}, {seriesColour(0), seriesColour(1)});
+  page.writePng(file.string());
+}
+
+void errorFigure(const std::filesystem::path& file, const RepeatReport& r) {
+  PlotPage page(1400, 760);
+  std::vector<std::vector<double>> lat, head;
+  double len = 1.0;
+  for (const PassTrack& p : r.repeats) {
+    lat.push_back(p.lateral), head.push_back(p.heading_deg);
+    if (!p.distance.empty()) len = std::max(len, p.distance.back());
+  }
+  auto [l0, l1] = paddedRange(concat({}, lat));
+  auto [h0, h1] = paddedRange(concat({}, head));
+  Axes top(page, 70, 40, 1300, 300, 0, len, std::min(l0, -0.2), std::max(l1, 0.2));
+  Axes bottom(page, 70, 420, 1300, 300, 0, len, std::min(h0, -5.0), std::max(h1, 5.0));
+  std::vector<std::string> names;
+  std::vector<Colour> colours;
+  for (std::size_t i = 0; i < r.repeats.size(); ++i) {
+    top.polyline(r.repeats[i].distance, r.repeats[i].lateral, seriesColour(i), 1.0);
+    bottom.polyline(r.repeats[i].distance, r.repeats[i].heading_deg, seriesColour(i), 1.0);
+    names.push_back(r.repeats[i].name);
+    colours.push_back(seriesColour(i));
+  }
+  top.hline(0.1, {0.8, 0.3, 0.3}, 0.8);
+  top.hline(-0.1, {0.8, 0.3, 0.3}, 0.8);
+  top.frame("Lateral error to the teach track (ground truth); red: +-0.10 m", "distance driven (m)",
+            "m");
+  bottom.frame("Heading error to the teach track (ground truth)", "distance driven (m)", "deg");
+  top.legend(names, colours);
+  page.writePng(file.string());
+}
+
+void costFigure(const std::filesystem::path& file, const RepeatReport& r) {
+  PlotPage page(1000, 480);
+  double top = 10.0;
+  for (const PassTrack& p : r.repeats) {
+    double sum = 0;
+    for (const auto& [name, ms] : p.stage_mean_ms) sum += ms;
+    top = std::max(top, sum * 1.15);
+  }
+  Axes ax(page, 70, 40, 700, 380, -0.5, double(r.repeats.size()) - 0.5, 0, top);
+  std::vector<std::string> names;
+  std::vector<Colour> colours;
+  for (std::size_t i = 0; i < r.repeats.size(); ++i) {
+    double base = 0;
+    const auto& stages = r.repeats[i].stage_mean_ms;
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      ax.rect(double(i) - 0.35, base, double(i) + 0.35, base + stages[k].second, seriesColour(k));
+      base += stages[k].second;
+      if (i == 0) names.push_back(stages[k].first), colours.push_back(seriesColour(k));
+    }
+    page.text(ax.u(double(i)) - 30, 40 + 380 + 44, r.repeats[i].name, 10);
+  }
+  ax.frame("Processing cost per frame by stage (mean), per repeat", "", "ms per frame", false);
+  ax.legend(names, colours);
+  page.writePng(file.string());
+}
+
+std::string escapeJson(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+void writeText(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+std::string htmlTable(const std::vector<RepeatSummary>& summaries) {
+  std::string h =
+      "<table><tr><th>repeat</th><th>outcome</th><th>distance m</th><th>lateral RMS m</th>"
+      "<th>p95 m</th><th>max m</th><th>heading RMS deg</th><th>localized %</th>"
+      "<th>longest dropout m</th><th>median ms/frame</th><th>p95 ms</th><th>handoffs</th>"
+      "<th>handoff waits</th><th>wall s</th></tr>\n";
+  char row[1024];
+  for (const RepeatSummary& s : summaries) {
+    std::snprintf(
+        row, sizeof(row),
+        "<tr><td>%s</td><td "
+        "class=\"%s\">%s</td><td>%.1f</td><td>%.3f</td><td>%.3f</td><td>%.3f</td>"
+        "<td>%.2f</td><td>%.1f</td><td>%.2f</td><td>%.1f</td><td>%.1f</td><td>%zu</td><td>%zu</td>"
+        "<td>%.0f</td></tr>\n",
+        s.name.c_str(), s.completed ? "ok" : "bad", s.outcome.c_str(), s.distance_m, s.lateral.rms,
+        s.lateral.p95, s.lateral.max, s.heading_deg.rms, s.localized_percent, s.longest_dropout_m,
+        s.median_ms, s.p95_ms, s.handoffs, s.handoff_waits, s.wall_s);
+    h += row;
+  }
+  return h + "</table>\n";
+}
+
+}  // namespace
+
+std::string summaryTable(const std::vector<RepeatSummary>& summaries) {
+  std::string out =
+      "repeat                 outcome     dist m  lat RMS   p95    max  head RMS  loc %  drop m  "
+      "ms/frame  waits\n";
+  char row[512];
+  for (const RepeatSummary& s : summaries) {
+    std::snprintf(row, sizeof(row),
+                  "%-22s %-10s %7.1f  %6.3f %6.3f %6.3f  %6.2f  %6.1f %6.2f  %7.1f  %5zu\n",
+                  s.name.c_str(), s.completed ? "completed" : "STOPPED", s.distance_m,
+                  s.lateral.rms, s.lateral.p95, s.lateral.max, s.heading_deg.rms,
+                  s.localized_percent, s.longest_dropout_m, s.median_ms, s.handoff_waits);
+    out += row;
+    if (!s.completed) out += "    stop: " + s.outcome + "\n";
+  }
+  return out;
+}
+
+std::string summaryJson(const std::vector<RepeatSummary>& summaries, double wall_s) {
+  std::string j = "{\n  \"wall_s\": " + std::to_string(wall_s) + ",\n  \"repeats\": [\n";
+  char buf[1536];
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const RepeatSummary& s = summaries[i];
+    std::snprintf(
+        buf, sizeof(buf),
+        "    {\"name\": \"%s\", \"completed\": %s, \"outcome\": \"%s\", \"frames\": %zu, "
+        "\"distance_m\": %.3f, \"lateral_rms_m\": %.4f, \"lateral_p95_m\": %.4f, "
+        "\"lateral_max_m\": %.4f, "
+        "\"heading_rms_deg\": %.3f, \"heading_max_deg\": %.3f, \"localized_percent\": %.2f, "
+        "\"longest_dropout_m\": %.3f, \"median_ms_per_frame\": %.2f, \"p95_ms_per_frame\": %.2f, "
+        "\"handoffs\": %zu, \"handoff_waits\": %zu, \"wall_s\": %.1f}%s\n",
+        escapeJson(s.name).c_str(), s.completed ? "true" : "false", escapeJson(s.outcome).c_str(),
+        s.frames, s.distance_m, s.lateral.rms, s.lateral.p95, s.lateral.max, s.heading_deg.rms,
+        s.heading_deg.max, s.localized_percent, s.longest_dropout_m, s.median_ms, s.p95_ms,
+        s.handoffs, s.handoff_waits, s.wall_s, i + 1 < summaries.size() ? "," : "");
+    j += buf;
+  }
+  return j + "  ]\n}\n";
+}
+
+void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& r) {
+  std::filesystem::create_directories(dir);
+  corridorFigure(dir / "corridor.png", r);
+  pitchRollFigure(dir / "pitch_roll.png", r.teach);
+  errorFigure(dir / "errors.png", r);
+  costFigure(dir / "cost.png", r);
+  writeText(dir / "summary.json", summaryJson(r.summaries, r.wall_s));
+  std::string html =
+      "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" + r.title +
+      "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
+      "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}.ok{color:#070}"
+      ".bad{color:#b00}img{max-width:100%}</style></head><body>\n<h1>" +
+      r.title + "</h1>\n<p>World: " + r.world +
+      ". Errors are measured in ground truth: signed distance from the repeat vehicle "
+      "to the teach pass's true track.</p>\n" +
+      htmlTable(r.summaries) + "<pre>" + r.notes +
+      "</pre>\n<h2>Teach corridor (paper Fig. 9)</h2><img src=\"corridor.png\">\n"
+      "<h2>Pitch and roll (paper Fig. 8)</h2><img src=\"pitch_roll.png\">\n"
+      "<h2>Tracking errors</h2><img src=\"errors.png\">\n"
+      "<h2>Cost per frame</h2><img src=\"cost.png\">\n"
+      "<p>Files: summary.json, teach_gt.tum and repeat_*_gt.tum (TUM: t x y z qx qy qz qw, "
+      "vehicle frame in the world), repeat_*.csv (per-frame logs).</p></body></html>\n";
+  writeText(dir / "index.html", html);
+}
+
+}  // namespace vtr::eval

@@ -1,0 +1,174 @@
+#include "vtr/navigation/repeat_pipeline.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "vtr/map/synthetic_route.hpp"
+#include "vtr/navigation/teach_pipeline.hpp"
+
+namespace vtr::navigation {
+namespace {
+
+namespace fs = std::filesystem;
+const camera::StereoRig kRig{500, 500, 320, 240, 0.24, 640, 480};
+
+/// A synthetic frame with stereo observations in kRig (features outside the image dropped).
+map::SyntheticFrame observed(const map::SyntheticRoute& route, std::size_t k) {
+  map::SyntheticFrame f = route.frame(k);
+  vision::StereoFrame out = f.frame;
+  out.features.clear();
+  std::vector<int> keep;
+  for (std::size_t j = 0; j < f.frame.features.size(); ++j) {
+    vision::StereoFeature feature = f.frame.features[j];
+    feature.obs = camera::project(kRig, feature.p_c);
+    if (feature.obs.u < 0 || feature.obs.v < 0 || feature.obs.u >= kRig.width ||
+        feature.obs.v >= kRig.height)
+      continue;
+    out.features.push_back(feature);
+    keep.push_back(int(j));
+  }
+  out.descriptors = cv::Mat(int(keep.size()), f.frame.descriptors.cols, CV_8U);
+  for (std::size_t j = 0; j < keep.size(); ++j)
+    f.frame.descriptors.row(keep[j]).copyTo(out.descriptors.row(int(j)));
+  f.frame = out;
+  return f;
+}
+
+class RepeatPipelineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vtr_repeat_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    config_.length_m = 30.0;
+    config_.landmark_spacing_m = 0.05;
+    route_ = std::make_unique<map::SyntheticRoute>(config_);
+    map::MapMetadata m;
+    m.rig = kRig;
+    m.T_v_c = config_.T_v_c;
+    TeachPipeline teach(store(), m);
+    for (std::size_t k = 0; k < route_->frameCount(); ++k) {
+      const map::SyntheticFrame f = route_->frame(k);
+      teach.process(f.frame, f.estimate);
+    }
+    teach.finish();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path store() const { return dir_ / "route.vtrmap"; }
+
+  fs::path dir_;
+  map::SyntheticRouteConfig config_;
+  std::unique_ptr<map::SyntheticRoute> route_;
+};
+
+TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
+  RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
+  ASSERT_GE(repeat.route().size(), 5u);
+  geometry::Transform T_o_prev = geometry::Transform::Identity();
+  std::size_t localized = 0, frames = 0, handoffs = 0;
+  for (std::size_t k = 0; k < route_->frameCount() && !repeat.finished(); ++k) {
+    map::SyntheticFrame f = observed(*route_, k);
+    f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
+    T_o_prev = f.estimate.T_o_c;
+    const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+    ++frames;
+    localized += r.localized;
+    handoffs += r.handoff;
+    // A due handoff happens on the frame it falls due (no frame lost at a handoff).
+    EXPECT_NE(r.state, RouteState::kHandoffDue) << "frame " << k;
+    // Driving exactly the taught path: estimated 2D errors stay at zero across handoffs.
+    EXPECT_LT(std::abs(r.lateral_error), 0.02) << "frame " << k << " submap " << r.submap.value;
+    EXPECT_LT(std::abs(r.heading_error), 0.01) << "frame " << k;
+  }
+  EXPECT_EQ(localized, frames);
+  EXPECT_EQ(handoffs, repeat.handoffs());
+  EXPECT_GE(handoffs, repeat.route().size() - 2);
+}
+
+TEST_F(RepeatPipelineTest, HandoffCarriesThePoseThroughTheEdge) {
+  const map::MapStore s = map::MapStore::open(store());
+  const std::vector<map::SubmapId> chain = routeChain(s);
+  const map::Submap a = s.loadSubmap(chain[1]), b = s.loadSubmap(chain[2]);
+  const std::optional<geometry::Transform> T_b_a = edgeTransform(a, b);
+  const std::optional<geometry::Transform> T_a_b = edgeTransform(b, a);
+  ASSERT_TRUE(T_b_a && T_a_b);
+  EXPECT_LT(geometry::logSE3(*T_b_a * *T_a_b).norm(), 1e-9);
+  // The same vehicle pose, expressed in a through the edge, matches b's own reference:
+  // b's first reference pose lies at the middle of a's path (50% overlap).
+  const geometry::Transform T_b_v0 = b.T_m_v(0);
+  const geometry::Transform T_a_v0 = *T_a_b * T_b_v0;
+  double best = 1e9;
+  for (std::size_t k = 0; k < a.reference.size(); ++k)
+    best = std::min(best, (a.T_m_v(k).translation() - T_a_v0.translation()).norm());
+  EXPECT_LT(best, 1e-3);
+  EXPECT_FALSE(edgeTransform(a, s.loadSubmap(chain[4])).has_value());
+}
+
+TEST_F(RepeatPipelineTest, RefusesAMissingMap) {
+  EXPECT_THROW(RepeatPipeline(dir_ / "nope.vtrmap", kRig, control::Direction::kForward),
+               RepeatRefused);
+}
+
+TEST_F(RepeatPipelineTest, RefusesACorruptMap) {
+  const fs::path bad = dir_ / "bad.vtrmap";
+  std::ofstream(bad) << "this is not an sqlite file, just text pretending to be a map";
+  try {
+    RepeatPipeline repeat(bad, kRig, control::Direction::kForward);
+    FAIL() << "a corrupt map was accepted";
+  } catch (const RepeatRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.vtrmap"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RepeatPipelineTest, RefusesAMapTaughtWithAnotherRig) {
+  camera::StereoRig other = kRig;
+  other.baseline = 0.12;
+  try {
+    RepeatPipeline repeat(store(), other, control::Direction::kForward);
+    FAIL() << "another rig was accepted";
+  } catch (const RepeatRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("another camera rig"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
+  RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
+  const std::size_t far = route_->frameCount() / 2;  // 15 m along the route
+  map::SyntheticFrame f = observed(*route_, far);
+  // Refused within start_attempts frames, and no motion commanded before.
+  bool refused = false;
+  for (int attempt = 0; attempt < RepeatConfig{}.start_attempts && !refused; ++attempt) {
+    try {
+      const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+      EXPECT_TRUE(r.starting);
+      EXPECT_EQ(r.command.v, 0.0);
+      EXPECT_EQ(r.command.omega, 0.0);
+    } catch (const RepeatRefused&) {
+      refused = true;
+    }
+  }
+  EXPECT_TRUE(refused);
+}
+
+TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
+  RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
+  const map::SyntheticFrame f = observed(*route_, 0);
+  const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+  EXPECT_TRUE(r.localized);
+  EXPECT_LT(std::abs(r.pose_p.x) + std::abs(r.pose_p.y), 0.01);
+  EXPECT_GT(r.command.v, 0.0);
+}
+
+TEST_F(RepeatPipelineTest, ReverseStartsAtTheEndAndDrivesBackwards) {
+  RepeatPipeline repeat(store(), kRig, control::Direction::kReverse);
+  const map::SyntheticFrame f = observed(*route_, route_->frameCount() - 1);
+  const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+  EXPECT_TRUE(r.localized);
+  EXPECT_EQ(r.submap, repeat.route().back());
+  EXPECT_LT(r.command.v, 0.0);
+}
+
+}  // namespace
+}  // namespace vtr::navigation

@@ -1,0 +1,66 @@
+#pragma once
+// Plain types of the repeat pass (repeat_pipeline.hpp): its configuration and the record
+// it logs for every frame.
+#include <cstddef>
+#include <string>
+
+#include "vtr/control/path_tracker_config.hpp"
+#include "vtr/control/pose2d.hpp"
+#include "vtr/control/velocity_command.hpp"
+#include "vtr/geometry/se3.hpp"
+#include "vtr/localization/localization_config.hpp"
+#include "vtr/map/submap_id.hpp"
+#include "vtr/navigation/route_types.hpp"
+#include "vtr/odometry/odometry_config.hpp"
+#include "vtr/vision/stereo_extractor.hpp"
+
+namespace vtr::navigation {
+
+struct RepeatConfig {
+  control::PathTrackerConfig tracker;
+  RouteManagerConfig route;
+  vision::StereoExtractorConfig extractor;
+  odometry::OdometryConfig odometry;
+  localization::LocalizationConfig localization;
+  double max_start_distance_m = 1.0;  ///< refuse a start farther than this from the path
+  /// Frames the start may take to localize (the vehicle stands still, zero command)
+  /// before the start is refused.
+  int start_attempts = 5;
+};
+
+/// Milliseconds spent per stage on one frame.
+struct RepeatStageTimes {
+  double extract_ms = 0.0;
+  double odometry_ms = 0.0;
+  double localize_ms = 0.0;
+  double control_ms = 0.0;  ///< projection, route manager, handoff, tracker
+  double total_ms = 0.0;
+};
+
+/// What the repeat pipeline knows and did on one frame (the per-frame log record; the
+/// caller adds ground truth).
+struct RepeatFrame {
+  std::size_t index = 0;
+  double timestamp = 0.0;
+  map::SubmapId submap;   ///< frame of T_m_v and pose_p (after any handoff this frame)
+  bool starting = false;  ///< still localizing the start: command zero, not driving yet
+  bool localized = false;
+  int matches = 0;
+  int inliers = 0;
+  double quality = 0.0;
+  std::string localization_reason;  ///< why not localized
+  geometry::Transform T_m_v = geometry::Transform::Identity();
+  control::Pose2D pose_p;            ///< estimated 2D pose in the submap's p frame
+  double lateral_error = 0.0;        ///< m, estimated (route manager, current path)
+  double heading_error = 0.0;        ///< rad, estimated
+  double distance_step = 0.0;        ///< m driven since the last frame (VO)
+  bool handoff = false;              ///< a handoff happened this frame
+  bool handoff_waited = false;       ///< the handoff waited for the next submap's load to finish
+  control::VelocityCommand command;  ///< as sent (gated)
+  RouteState state = RouteState::kFollowing;
+  StopReason stop_reason = StopReason::kNone;
+  std::string message;
+  RepeatStageTimes times;
+};
+
+}  // namespace vtr::navigation

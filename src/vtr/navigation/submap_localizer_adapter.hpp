@@ -1,0 +1,28 @@
+#pragma once
+// localization::SubmapLocalizer behind the repeat pipeline's MapLocalizer interface
+// (the default localizer of RepeatPipeline).
+#include "vtr/localization/submap_localizer.hpp"
+#include "vtr/navigation/map_localizer.hpp"
+
+namespace vtr::navigation {
+
+class SubmapLocalizerAdapter final : public MapLocalizer {
+ public:
+  SubmapLocalizerAdapter(const camera::StereoRig& rig,
+                         const localization::LocalizationConfig& config)
+      : localizer_(rig, config) {}
+  void setSubmap(std::shared_ptr<const map::Submap> submap) override {
+    localizer_.setSubmap(std::move(submap));
+  }
+  MapLocalization localize(const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior,
+                           bool relocalizing) override {
+    const localization::LocalizationResult r =
+        localizer_.localize(frame, T_m_c_prior, relocalizing);
+    return {r.localized, r.reason, r.T_m_c, r.matches, r.inliers, r.quality};
+  }
+
+ private:
+  localization::SubmapLocalizer localizer_;
+};
+
+}  // namespace vtr::navigation
