@@ -4,10 +4,16 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "vtr/eval/plot_canvas.hpp"
+#include "vtr/plot/axes.hpp"
+#include "vtr/plot/page.hpp"
 
 namespace vtr::eval {
 namespace {
+
+using plot::Axes;
+using plot::Colour;
+using plot::paddedRange;
+using plot::seriesColour;
 
 const Colour kDropout{0.85, 0.1, 0.1, 0.9};
 
@@ -19,7 +25,7 @@ std::vector<double> concat(const std::vector<double>& a,
 }
 
 void corridorFigure(const std::filesystem::path& file, const RepeatReport& r) {
-  PlotPage page(1600, 800);
+  plot::Page page(1600, 800);
   std::vector<std::vector<double>> xs, ys;
   for (const PassTrack& p : r.repeats) xs.push_back(p.x), ys.push_back(p.y);
   const auto [x0, x1] = paddedRange(concat(r.teach.x, xs));
@@ -48,7 +54,7 @@ void corridorFigure(const std::filesystem::path& file, const RepeatReport& r) {
 }
 
 void pitchRollFigure(const std::filesystem::path& file, const PassTrack& teach) {
-  PlotPage page(1400, 420);
+  plot::Page page(1400, 420);
   const auto [y0, y1] = paddedRange(concat(teach.pitch_deg, {teach.roll_deg}));
   const double len = teach.distance.empty() ? 1.0 : teach.distance.back();
   Axes ax(page, 70, 40, 1300, 320, 0, len, std::min(-5.0, y0), std::max(5.0, y1));
@@ -62,7 +68,7 @@ void pitchRollFigure(const std::filesystem::path& file, const PassTrack& teach) 
 }
 
 void errorFigure(const std::filesystem::path& file, const RepeatReport& r) {
-  PlotPage page(1400, 760);
+  plot::Page page(1400, 760);
   std::vector<std::vector<double>> lat, head;
   double len = 1.0;
   for (const PassTrack& p : r.repeats) {
@@ -91,7 +97,7 @@ void errorFigure(const std::filesystem::path& file, const RepeatReport& r) {
 }
 
 void costFigure(const std::filesystem::path& file, const RepeatReport& r) {
-  PlotPage page(1000, 480);
+  plot::Page page(1000, 480);
   double top = 10.0;
   for (const PassTrack& p : r.repeats) {
     double sum = 0;

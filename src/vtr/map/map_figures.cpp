@@ -5,18 +5,22 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "vtr/map/figure_canvas.hpp"
 #include "vtr/map/ground_plane.hpp"
 #include "vtr/map/projection_frame.hpp"
+#include "vtr/plot/page.hpp"
+#include "vtr/plot/panel.hpp"
 
 namespace vtr::map {
 namespace {
 
 using geometry::Transform;
 using geometry::Vec3;
+using plot::Colour;
+using plot::colourRamp;
+using plot::Panel;
 
-const Rgb kRed{0.85, 0.15, 0.1}, kBlue{0.1, 0.3, 0.85}, kGreen{0.1, 0.6, 0.2}, kGrey{0.7, 0.7, 0.7},
-    kBrown{0.55, 0.4, 0.25}, kBlack{0.1, 0.1, 0.1};
+const Colour kRed{0.85, 0.15, 0.1}, kBlue{0.1, 0.3, 0.85}, kGreen{0.1, 0.6, 0.2},
+    kGrey{0.7, 0.7, 0.7}, kBrown{0.55, 0.4, 0.25}, kBlack{0.1, 0.1, 0.1};
 
 /// Landmarks in p and their weights (eq. 5) for colouring.
 struct WeightedPoints {
@@ -42,7 +46,7 @@ double planeHeightInP(const Submap& s) {
   return -(s.plane.b + s.plane.n.dot(s.T_m_p.translation()));
 }
 
-void drawLandmarks(PlotPanel& panel, const WeightedPoints& pts, const GroundPlaneConfig& config,
+void drawLandmarks(Panel& panel, const WeightedPoints& pts, const GroundPlaneConfig& config,
                    int axis) {
   const double w_max = 1.0 / config.sigma_m, w_min = 1.0 / (config.tau_m + config.sigma_m);
   for (int pass = 0; pass < 2; ++pass) {  // unweighted first, weighted on top
@@ -82,7 +86,7 @@ Extent extent(const WeightedPoints& pts, double x_end, double h) {
   return e;
 }
 
-void drawFrames(PlotPanel& panel, const Submap& s, const Transform& T_v_c, int axis) {
+void drawFrames(Panel& panel, const Submap& s, const Transform& T_v_c, int axis) {
   for (const ReferencePose& pose : s.reference) {
     const Transform& T = pose.T_p_v;
     const Vec3 o = T.translation(), x = o + 0.4 * T.linear().col(0),
@@ -106,7 +110,7 @@ void drawSubmapFigure(const Submap& s, const MapMetadata& metadata, const Ground
   const WeightedPoints pts = weightedPoints(s, config);
   const double x_end = s.reference.back().T_p_v.translation().x();
   const double h = planeHeightInP(s);
-  FigurePage page(1400, 1000);
+  plot::Page page(1400, 1000);
   char title[256];
   std::snprintf(
       title, sizeof(title),
@@ -116,7 +120,7 @@ void drawSubmapFigure(const Submap& s, const MapMetadata& metadata, const Ground
       s.plane.n.z());
   page.text(60, 30, title, 16, true);
   const Extent e = extent(pts, x_end, h);
-  PlotPanel side(page, 70, 80, 1280, 380, -2.0, e.x1, e.z0, e.z1);
+  Panel side(page, 70, 80, 1280, 380, -2.0, e.x1, e.z0, e.z1);
   side.frame(
       "side view in p (Fig. 4): vehicle frames (x red, z blue), camera (green), plane (brown)",
       "x_p [m]", "z_p [m] (ground normal)");
@@ -125,7 +129,7 @@ void drawSubmapFigure(const Submap& s, const MapMetadata& metadata, const Ground
   drawLandmarks(side, pts, config, 2);
   drawFrames(side, s, metadata.T_v_c, 2);
   side.unclip();
-  PlotPanel top(page, 70, 540, 1280, 400, -2.0, e.x1, -e.y, e.y);
+  Panel top(page, 70, 540, 1280, 400, -2.0, e.x1, -e.y, e.y);
   top.frame(
       "top view in p: colour = weight 1/(d + sigma), log scale from 1/(tau + sigma) (purple) to "
       "1/sigma (yellow); grey: beyond tau",

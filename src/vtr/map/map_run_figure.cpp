@@ -7,8 +7,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "vtr/map/figure_canvas.hpp"
 #include "vtr/map/map_figures.hpp"
+#include "vtr/plot/page.hpp"
+#include "vtr/plot/panel.hpp"
 
 namespace vtr::map {
 namespace {
@@ -46,8 +47,8 @@ struct View {
   }
 };
 
-void drawRibbon(FigurePage& page, PlotPanel& panel, const Ribbon& r, const View* view,
-                const Rgb& c) {
+void drawRibbon(plot::Page& page, plot::Panel& panel, const Ribbon& r, const View* view,
+                const plot::Colour& c) {
   auto U = [&](const Vec3& d) { return view ? view->u(d) : d.x(); };
   auto V = [&](const Vec3& d) { return view ? view->v(d) : d.y(); };
   cairo_t* cr = page.cr();
@@ -91,7 +92,7 @@ void drawSubmapRunFigure(const std::vector<Submap>& submaps, const std::filesyst
   const Transform T_d_o = (submaps.front().T_o_m * submaps.front().T_m_v(0)).inverse();
   std::vector<Ribbon> ribbons;
   for (const Submap& s : submaps) ribbons.push_back(ribbon(s, T_d_o));
-  FigurePage page(1400, 1000);
+  plot::Page page(1400, 1000);
   char title[200];
   std::snprintf(title, sizeof(title),
                 "submaps %lld-%lld (Fig. 5): ground planes (+-%.1f m) and reference paths",
@@ -100,14 +101,14 @@ void drawSubmapRunFigure(const std::vector<Submap>& submaps, const std::filesyst
   page.text(60, 30, title, 16, true);
   const View view{-0.35, 0.35};
   const Bounds ob = bounds(ribbons, &view);
-  PlotPanel oblique(page, 70, 80, 1280, 420, ob.u0 - 1, ob.u1 + 1, ob.v0 - 1, ob.v1 + 1);
+  plot::Panel oblique(page, 70, 80, 1280, 420, ob.u0 - 1, ob.u1 + 1, ob.v0 - 1, ob.v1 + 1);
   oblique.frame("oblique view (teach odometry frame, display only)", "", "");
   const Bounds tb = bounds(ribbons, nullptr);
-  PlotPanel top(page, 70, 560, 1280, 380, tb.u0 - 1, tb.u1 + 1, tb.v0 - 1, tb.v1 + 1);
+  plot::Panel top(page, 70, 560, 1280, 380, tb.u0 - 1, tb.u1 + 1, tb.v0 - 1, tb.v1 + 1);
   top.frame("top view", "x [m] (first vehicle heading)", "y [m]");
   for (std::size_t i = 0; i < ribbons.size(); ++i) {
-    const Rgb c =
-        colourRamp(ribbons.size() > 1 ? static_cast<double>(i) / (ribbons.size() - 1) * 0.85 : 0.0);
+    const plot::Colour c = plot::colourRamp(
+        ribbons.size() > 1 ? static_cast<double>(i) / (ribbons.size() - 1) * 0.85 : 0.0);
     drawRibbon(page, oblique, ribbons[i], &view, c);
     drawRibbon(page, top, ribbons[i], nullptr, c);
   }

@@ -1,14 +1,13 @@
-#include "vtr/eval/plot_canvas.hpp"
+// Axes of axes.hpp.
+#include "vtr/plot/axes.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
+#include <numbers>
 
-namespace vtr::eval {
+namespace vtr::plot {
 namespace {
-
-void setColour(cairo_t* cr, const Colour& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
 /// A round tick step giving about `target` ticks over `span`.
 double tickStep(double span, int target) {
@@ -28,42 +27,8 @@ std::string tickLabel(double value, double step) {
 
 }  // namespace
 
-Colour seriesColour(std::size_t i) {
-  static const Colour palette[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05},   {0.17, 0.63, 0.17},
-                                   {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76},
-                                   {0.5, 0.5, 0.5},    {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
-  return palette[i % (sizeof(palette) / sizeof(palette[0]))];
-}
-
-PlotPage::PlotPage(int width, int height)
-    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)),
-      cr_(cairo_create(surface_)) {
-  cairo_set_source_rgb(cr_, 1, 1, 1);
-  cairo_paint(cr_);
-}
-
-PlotPage::~PlotPage() {
-  cairo_destroy(cr_);
-  cairo_surface_destroy(surface_);
-}
-
-void PlotPage::text(double x, double y, const std::string& s, double size, bool bold) {
-  cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr_, size);
-  cairo_set_source_rgb(cr_, 0.1, 0.1, 0.1);
-  cairo_move_to(cr_, x, y);
-  cairo_show_text(cr_, s.c_str());
-}
-
-void PlotPage::writePng(const std::string& file) const {
-  cairo_surface_flush(surface_);
-  if (cairo_surface_write_to_png(surface_, file.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write figure " + file);
-}
-
-Axes::Axes(PlotPage& page, double px, double py, double pw, double ph, double x0, double x1,
-           double y0, double y1, bool equal)
+Axes::Axes(Page& page, double px, double py, double pw, double ph, double x0, double x1, double y0,
+           double y1, bool equal)
     : page_(page), px_(px), py_(py), pw_(pw), ph_(ph), x0_(x0), x1_(x1), y0_(y0), y1_(y1) {
   if (!(x1_ > x0_)) x1_ = x0_ + 1;
   if (!(y1_ > y0_)) y1_ = y0_ + 1;
@@ -113,7 +78,7 @@ void Axes::frame(const std::string& title, const std::string& x_label, const std
   page_.text(px_ + pw_ / 2 - 40, py_ + ph_ + 34, x_label, 12);
   cairo_save(cr);
   cairo_move_to(cr, px_ - 48, py_ + ph_ / 2 + 40);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -std::numbers::pi / 2);
   cairo_set_font_size(cr, 12);
   cairo_show_text(cr, y_label.c_str());
   cairo_restore(cr);
@@ -123,7 +88,7 @@ void Axes::polyline(const std::vector<double>& x, const std::vector<double>& y, 
                     double w) {
   cairo_t* cr = page_.cr();
   clip(true);
-  setColour(cr, c);
+  setSource(cr, c);
   cairo_set_line_width(cr, w);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
@@ -146,10 +111,10 @@ void Axes::dots(const std::vector<double>& x, const std::vector<double>& y, doub
                 const Colour& c) {
   cairo_t* cr = page_.cr();
   clip(true);
-  setColour(cr, c);
+  setSource(cr, c);
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
     cairo_new_sub_path(cr);
-    cairo_arc(cr, u(x[i]), v(y[i]), r, 0, 2 * M_PI);
+    cairo_arc(cr, u(x[i]), v(y[i]), r, 0, 2 * std::numbers::pi);
   }
   cairo_fill(cr);
   clip(false);
@@ -158,7 +123,7 @@ void Axes::dots(const std::vector<double>& x, const std::vector<double>& y, doub
 void Axes::rect(double xa, double ya, double xb, double yb, const Colour& c) {
   cairo_t* cr = page_.cr();
   clip(true);
-  setColour(cr, c);
+  setSource(cr, c);
   cairo_rectangle(cr, u(std::min(xa, xb)), v(std::max(ya, yb)), std::abs(xb - xa) * sx_,
                   std::abs(yb - ya) * sy_);
   cairo_fill(cr);
@@ -171,18 +136,11 @@ void Axes::legend(const std::vector<std::string>& names, const std::vector<Colou
   cairo_t* cr = page_.cr();
   for (std::size_t i = 0; i < names.size() && i < colours.size(); ++i) {
     const double y = py_ + 14 + 16 * double(i);
-    setColour(cr, colours[i]);
+    setSource(cr, colours[i]);
     cairo_rectangle(cr, px_ + pw_ - 150, y - 8, 18, 8);
     cairo_fill(cr);
     page_.text(px_ + pw_ - 126, y, names[i], 11);
   }
 }
 
-std::pair<double, double> paddedRange(const std::vector<double>& values, double margin) {
-  if (values.empty()) return {0.0, 1.0};
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  const double pad = std::max(1e-6, (*hi - *lo) * margin);
-  return {*lo - pad, *hi + pad};
-}
-
-}  // namespace vtr::eval
+}  // namespace vtr::plot

@@ -1,58 +1,15 @@
-#include "vtr/map/figure_canvas.hpp"
+// Panel of panel.hpp.
+#include "vtr/plot/panel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <stdexcept>
 
-namespace vtr::map {
+namespace vtr::plot {
 
-Rgb colourRamp(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  // Piecewise-linear through five viridis stops.
-  static const Rgb stops[] = {{0.27, 0.00, 0.33},
-                              {0.23, 0.32, 0.55},
-                              {0.13, 0.57, 0.55},
-                              {0.37, 0.79, 0.38},
-                              {0.99, 0.91, 0.14}};
-  const double s = t * 4.0;
-  const int i = std::min(static_cast<int>(s), 3);
-  const double f = s - i;
-  const Rgb& a = stops[i];
-  const Rgb& b = stops[i + 1];
-  return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
-}
-
-FigurePage::FigurePage(int width, int height)
-    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)),
-      cr_(cairo_create(surface_)) {
-  cairo_set_source_rgb(cr_, 1, 1, 1);
-  cairo_paint(cr_);
-}
-
-FigurePage::~FigurePage() {
-  cairo_destroy(cr_);
-  cairo_surface_destroy(surface_);
-}
-
-void FigurePage::text(double x, double y, const std::string& s, double size, bool bold) {
-  cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr_, size);
-  cairo_set_source_rgb(cr_, 0.1, 0.1, 0.1);
-  cairo_move_to(cr_, x, y);
-  cairo_show_text(cr_, s.c_str());
-}
-
-void FigurePage::writePng(const std::string& file) const {
-  cairo_surface_flush(surface_);
-  if (cairo_surface_write_to_png(surface_, file.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write figure " + file);
-}
-
-PlotPanel::PlotPanel(FigurePage& page, double px, double py, double pw, double ph, double x0,
-                     double x1, double y0, double y1)
+Panel::Panel(Page& page, double px, double py, double pw, double ph, double x0, double x1,
+             double y0, double y1)
     : page_(page), px_(px), py_(py), pw_(pw), ph_(ph), x0_(x0), x1_(x1), y0_(y0), y1_(y1) {
   scale_ = std::min(pw / (x1 - x0), ph / (y1 - y0));
   // Centre the window; widen it to fill the panel.
@@ -66,12 +23,12 @@ PlotPanel::PlotPanel(FigurePage& page, double px, double py, double pw, double p
   oy_ = py + ph;
 }
 
-bool PlotPanel::inside(double x, double y) const {
+bool Panel::inside(double x, double y) const {
   return x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_;
 }
 
-void PlotPanel::frame(const std::string& title, const std::string& x_label,
-                      const std::string& y_label) {
+void Panel::frame(const std::string& title, const std::string& x_label,
+                  const std::string& y_label) {
   cairo_t* cr = page_.cr();
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
   cairo_set_line_width(cr, 1.0);
@@ -100,24 +57,24 @@ void PlotPanel::frame(const std::string& title, const std::string& x_label,
   cairo_restore(cr);
 }
 
-void PlotPanel::clip() {
+void Panel::clip() {
   cairo_save(page_.cr());
   cairo_rectangle(page_.cr(), px_, py_, pw_, ph_);
   cairo_clip(page_.cr());
 }
 
-void PlotPanel::unclip() { cairo_restore(page_.cr()); }
+void Panel::unclip() { cairo_restore(page_.cr()); }
 
-void PlotPanel::line(double xa, double ya, double xb, double yb, const Rgb& c, double width) {
+void Panel::line(double xa, double ya, double xb, double yb, const Colour& c, double width) {
   cairo_t* cr = page_.cr();
-  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  setSource(cr, c);
   cairo_set_line_width(cr, width);
   cairo_move_to(cr, u(xa), v(ya));
   cairo_line_to(cr, u(xb), v(yb));
   cairo_stroke(cr);
 }
 
-void PlotPanel::arrow(double xa, double ya, double xb, double yb, const Rgb& c, double width) {
+void Panel::arrow(double xa, double ya, double xb, double yb, const Colour& c, double width) {
   line(xa, ya, xb, yb, c, width);
   const double du = u(xb) - u(xa), dv = v(yb) - v(ya);
   const double len = std::hypot(du, dv);
@@ -131,11 +88,11 @@ void PlotPanel::arrow(double xa, double ya, double xb, double yb, const Rgb& c, 
   cairo_fill(cr);
 }
 
-void PlotPanel::dot(double x, double y, double radius_px, const Rgb& c, double alpha) {
+void Panel::dot(double x, double y, double radius_px, const Colour& c, double alpha) {
   cairo_t* cr = page_.cr();
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
   cairo_arc(cr, u(x), v(y), radius_px, 0, 2 * std::numbers::pi);
   cairo_fill(cr);
 }
 
-}  // namespace vtr::map
+}  // namespace vtr::plot
