@@ -127,9 +127,9 @@ void addCommonOptions(CLI::App* cmd, SimOptions* opt) {
   cmd->add_option("--out", opt->out, "Output folder")->required();
   cmd->add_option("--seed", opt->seed, "Seed for noise, slip, weaving and changes")
       ->capture_default_str();
-  cmd->add_option(
-         "--changes", opt->changes,
-         "Appearance changes: comma list of lighting,gravel,objects,blur,lowlight (or none)")
+  cmd->add_option("--changes", opt->changes,
+                  "Appearance changes: comma list of "
+                  "lighting,gravel,gravel-all,objects,blur,lowlight (or none)")
       ->capture_default_str();
 }
 

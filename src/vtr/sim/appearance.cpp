@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vtr/sim/route.hpp"
+
 namespace vtr::sim {
 
 AppearanceConfig parseChanges(const std::string& list, std::uint64_t seed) {
@@ -18,6 +20,8 @@ AppearanceConfig parseChanges(const std::string& list, std::uint64_t seed) {
       c.lighting = true;
     else if (item == "gravel")
       c.gravel = true;
+    else if (item == "gravel-all")
+      c.gravel_all = true;
     else if (item == "objects")
       c.objects = true;
     else if (item == "blur")
@@ -25,8 +29,9 @@ AppearanceConfig parseChanges(const std::string& list, std::uint64_t seed) {
     else if (item == "lowlight" || item == "low-light")
       c.low_light = true;
     else
-      throw std::invalid_argument("unknown appearance change '" + item +
-                                  "' (known: lighting, gravel, objects, blur, lowlight)");
+      throw std::invalid_argument(
+          "unknown appearance change '" + item +
+          "' (known: lighting, gravel, gravel-all, objects, blur, lowlight)");
   }
   return c;
 }
@@ -64,14 +69,64 @@ StereoCameraConfig applyAppearance(StereoCameraConfig camera, const AppearanceCo
   return camera;
 }
 
-std::vector<TextureShift> gravelShifts(const WorldSpec& spec, const AppearanceConfig& changes) {
+namespace {
+
+bool inside(const MaterialRegion& r, const Vec2& p) {
+  return p.x() >= r.min.x() && p.y() >= r.min.y() && p.x() <= r.max.x() && p.y() <= r.max.y();
+}
+
+bool onGravel(const WorldSpec& spec, const Vec2& p) {
+  for (const MaterialRegion& r : spec.gravel_regions)
+    if (inside(r, p)) return true;
+  return false;
+}
+
+// Axis-aligned boxes around route pieces of patch_length whose middle is on gravel,
+// clipped to the gravel region they are in.
+std::vector<TextureShift> trackPatches(const WorldSpec& spec, const GravelDisturbance& d) {
+  std::vector<TextureShift> patches;
+  if (spec.route_waypoints.size() < 2 || spec.gravel_regions.empty()) return patches;
+  const Route route(spec.route_waypoints);
+  for (double s0 = 0.0; s0 < route.length(); s0 += d.patch_length) {
+    const double s1 = std::min(route.length(), s0 + d.patch_length);
+    const RoutePoint mid = route.at(0.5 * (s0 + s1));
+    if (!onGravel(spec, {mid.x, mid.y})) continue;
+    Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
+    for (double s = s0; s <= s1 + 1e-9; s += 0.25 * d.patch_length) {
+      const RoutePoint p = route.at(std::min(s, s1));
+      lo = lo.cwiseMin(Vec2(p.x, p.y));
+      hi = hi.cwiseMax(Vec2(p.x, p.y));
+    }
+    lo -= Vec2::Constant(d.track_half_width);
+    hi += Vec2::Constant(d.track_half_width);
+    patches.push_back({lo.x(), lo.y(), hi.x(), hi.y(), 0.0, 0.0});
+  }
+  return patches;
+}
+
+}  // namespace
+
+std::vector<TextureShift> gravelShifts(const WorldSpec& spec, const AppearanceConfig& changes,
+                                       const GravelDisturbance& disturbance) {
   std::vector<TextureShift> shifts;
-  if (!changes.gravel) return shifts;
+  if (changes.gravel_all) {
+    for (const MaterialRegion& r : spec.gravel_regions)
+      shifts.push_back({r.min.x(), r.min.y(), r.max.x(), r.max.y(), 0.0, 0.0});
+  } else if (changes.gravel) {
+    shifts = trackPatches(spec, disturbance);
+  }
+  if (shifts.size() > kMaxTextureShifts)
+    throw std::invalid_argument("world " + spec.name + ": the gravel change needs " +
+                                std::to_string(shifts.size()) + " texture patches, at most " +
+                                std::to_string(kMaxTextureShifts) +
+                                " are supported (fewer gravel regions or a longer patch_length)");
   std::mt19937_64 rng(changes.seed * 0xC2B2AE3D27D4EB4FULL + 5);
-  std::uniform_real_distribution<double> u(0.5, 3.0);
-  for (const MaterialRegion& r : spec.gravel_regions) {
-    if (shifts.size() == 4) break;
-    shifts.push_back({r.min.x(), r.min.y(), r.max.x(), r.max.y(), u(rng), u(rng)});
+  std::uniform_real_distribution<double> magnitude(disturbance.min_shift, disturbance.max_shift);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for (TextureShift& t : shifts) {
+    const double m = magnitude(rng), a = angle(rng);
+    t.dx = m * std::cos(a);
+    t.dy = m * std::sin(a);
   }
   return shifts;
 }

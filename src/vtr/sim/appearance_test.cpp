@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vtr/sim/route.hpp"
 #include "vtr/sim/simulator.hpp"
 #include "vtr/sim/world_file.hpp"
 
@@ -46,6 +47,35 @@ TEST(Appearance, ObjectsMoveOnlyWhenAskedAndOnlyMovableOnes) {
     EXPECT_LE(d, 0.3 * std::sqrt(2.0) + 1e-9);
   }
   EXPECT_GT(n_moved, 5);
+}
+
+// "gravel" re-lays only a band along the route inside the gravel regions, in patches
+// with their own shifts; "gravel-all" the whole regions.
+TEST(Appearance, GravelIsDisturbedAlongTheDrivenTrackOnly) {
+  const WorldSpec spec = loadWorld("paper-route");
+  const Route route(spec.route_waypoints);
+  AppearanceConfig changes = parseChanges("gravel", 4);
+  const GravelDisturbance d;
+  const std::vector<TextureShift> band = gravelShifts(spec, changes, d);
+  double band_area = 0.0;
+  ASSERT_GE(band.size(), 15u);  // paper-route: ~25 m + ~20 m of route on gravel, 2 m patches
+  for (const TextureShift& t : band) {
+    const double cx = 0.5 * (t.x_min + t.x_max), cy = 0.5 * (t.y_min + t.y_max);
+    EXPECT_LT(std::abs(route.project(cx, cy).lateral), 1.0) << cx << ", " << cy;
+    EXPECT_LE(t.x_max - t.x_min, d.patch_length + 2.0 * d.track_half_width + 1e-9);
+    EXPECT_LE(t.y_max - t.y_min, d.patch_length + 2.0 * d.track_half_width + 1e-9);
+    const double m = std::hypot(t.dx, t.dy);
+    EXPECT_GE(m, d.min_shift - 1e-9);
+    EXPECT_LE(m, d.max_shift + 1e-9);
+    band_area += (t.x_max - t.x_min) * (t.y_max - t.y_min);
+  }
+  double region_area = 0.0;
+  for (const MaterialRegion& r : spec.gravel_regions) region_area += (r.max - r.min).prod();
+  EXPECT_LT(band_area, 0.3 * region_area);
+  EXPECT_NE(band[0].dx, band[1].dx);  // each patch its own shift
+  EXPECT_TRUE(gravelShifts(spec, parseChanges("none", 4)).empty());
+  changes = parseChanges("gravel-all", 4);
+  EXPECT_EQ(gravelShifts(spec, changes).size(), spec.gravel_regions.size());
 }
 
 TEST(Appearance, LightingGravelAndBlurChangeTheImages) {

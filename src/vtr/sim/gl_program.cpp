@@ -18,6 +18,7 @@ layout(location = 4) in int a_material;
 uniform mat4 u_clip_from_model;
 uniform vec3 u_origin;
 out vec2 v_uv;
+out vec2 v_xy;
 out vec3 v_normal;
 out float v_albedo;
 out float v_indoor;
@@ -26,6 +27,7 @@ void main() {
   vec3 p = a_pos + u_origin;
   vec3 n = abs(a_normal);
   v_uv = n.z > 0.7 ? p.xy : (n.x > n.y ? p.yz : p.xz);
+  v_xy = p.xy;
   v_normal = a_normal;
   v_albedo = a_albedo;
   v_indoor = a_indoor;
@@ -36,6 +38,7 @@ void main() {
 
 constexpr const char* kFragmentShader = R"(#version 330 core
 in vec2 v_uv;
+in vec2 v_xy;
 in vec3 v_normal;
 in float v_albedo;
 in float v_indoor;
@@ -51,8 +54,8 @@ uniform uint u_seed;
 uniform float u_inv_fine;
 uniform float u_inv_coarse;
 uniform int u_num_shifts;
-uniform vec4 u_shift_rect[4];
-uniform vec2 u_shift_offset[4];
+uniform vec4 u_shift_rect[64];  // kMaxTextureShifts
+uniform vec2 u_shift_offset[64];
 layout(location = 0) out vec4 frag;
 
 uint hash(uint x) {
@@ -67,9 +70,14 @@ float gaussianNoise() {
 }
 void main() {
   vec2 uv = v_uv;
-  for (int i = 0; i < u_num_shifts; ++i) {
+  // Shifted gravel: only gravel surfaces whose world (x, y) lies in a shift rectangle
+  // (walls, objects and other materials in the rectangle keep their texture).
+  for (int i = 0; i < u_num_shifts && v_material == 1; ++i) {
     vec4 r = u_shift_rect[i];
-    if (uv.x >= r.x && uv.y >= r.y && uv.x <= r.z && uv.y <= r.w) uv += u_shift_offset[i];
+    if (v_xy.x >= r.x && v_xy.y >= r.y && v_xy.x <= r.z && v_xy.y <= r.w) {
+      uv += u_shift_offset[i];
+      break;
+    }
   }
   float layer = float(v_material);
   float fine = texture(u_textures, vec3(uv * u_inv_fine, layer)).r;

@@ -134,7 +134,7 @@ struct Renderer::Impl {
     glUniform1f(glGetUniformLocation(program, "u_inv_fine"), float(1.0 / config.fine_scale));
     glUniform1f(glGetUniformLocation(program, "u_inv_coarse"), float(1.0 / config.coarse_scale));
     glUniform1i(glGetUniformLocation(program, "u_textures"), 0);
-    const int n = static_cast<int>(std::min<std::size_t>(4, e.texture_shifts.size()));
+    const int n = static_cast<int>(std::min(kMaxTextureShifts, e.texture_shifts.size()));
     glUniform1i(glGetUniformLocation(program, "u_num_shifts"), n);
     for (int i = 0; i < n; ++i) {
       const TextureShift& s = e.texture_shifts[i];

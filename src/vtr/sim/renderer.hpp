@@ -5,6 +5,7 @@
 // exact pinhole projection of projection.hpp. Meshes whose bounding sphere is
 // behind the camera, outside the view frustum or beyond `far` are culled.
 // The same meshes, pose, lighting and seed give the same image.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -32,10 +33,13 @@ struct TextureShift {
   double dx = 0, dy = 0;
 };
 
+/// Most texture shifts a frame can have (uniform arrays of the scene shader).
+inline constexpr std::size_t kMaxTextureShifts = 64;
+
 struct FrameEffects {
   double noise_sigma = 1.0;  ///< sensor noise, gray levels
   std::uint32_t noise_seed = 0;
-  std::vector<TextureShift> texture_shifts;  ///< at most 4
+  std::vector<TextureShift> texture_shifts;  ///< at most kMaxTextureShifts
 };
 
 struct StereoImages {
