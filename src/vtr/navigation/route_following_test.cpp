@@ -121,13 +121,16 @@ TEST(RouteFollowing, ReverseCompletesAcrossAllHandoffs) {
 
 TEST(RouteFollowing, StopsAndStaysStoppedWhenLocalizationIsLost) {
   const FakeRoute route(bendyCurvatures());
-  // Localization drops out after 6 m driven and never comes back.
+  // Localization drops out after 3 m driven and never comes back.
   const RunResult r = drive(route, Direction::kForward, route.poseAt(0.0),
-                            [](double driven) { return driven < 6.0; });
+                            [](double driven) { return driven < 3.0; });
   EXPECT_EQ(r.final_status.state, RouteState::kStopped);
   EXPECT_EQ(r.final_status.stop_reason, StopReason::kLocalizationLost);
-  EXPECT_GT(r.distance, 9.0);
-  EXPECT_LT(r.distance, 9.1);  // 6 m + 3 m on VO alone, plus less than one frame
+  const double limit = RouteManagerConfig{}.max_unlocalized_distance;
+  ASSERT_LT(3.0 + limit, route.length() - 1.0);
+  // 3 m + the limit on VO alone, within a frame (the count starts at the last localized one)
+  EXPECT_GT(r.distance, 2.9 + limit);
+  EXPECT_LT(r.distance, 3.1 + limit);
   EXPECT_EQ(r.speed_after_stop, 0.0);
 }
 

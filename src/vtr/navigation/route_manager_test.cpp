@@ -143,7 +143,9 @@ RouteManager straightRoute(RouteManagerConfig config = {}) {
 }
 
 TEST(RouteManager, StopsAfterDrivingTooFarUnlocalized) {
-  RouteManager manager = straightRoute();
+  RouteManagerConfig config;
+  config.max_unlocalized_distance = 3.0;
+  RouteManager manager = straightRoute(config);
   double x = 0.0;
   for (int i = 0; i < 12; ++i) {  // 12 x 0.25 m = 3.0 m: at the limit, not past it
     x += 0.25;

@@ -42,7 +42,10 @@ std::string_view toString(RouteState state);
 std::string_view toString(StopReason reason);
 
 struct RouteManagerConfig {
-  double max_unlocalized_distance = 3.0;                       // m driven on VO alone before a stop
+  // m driven on VO alone before a stop. VO drifts 1-1.5 % on paper-route (docs/benchmarks.md),
+  // so 15 m of VO alone stays within ~0.2 m, half of max_lateral_error; the paper's rover was
+  // carried through the hills (gravel moved, blur) by VO the same way (~9 m dropouts here).
+  double max_unlocalized_distance = 15.0;
   double max_lateral_error = 0.75;                             // m from the reference path
   double max_heading_error = 30.0 * std::numbers::pi / 180.0;  // rad
   // m before the route's last pose that counts as arrived. Keep it >= the path tracker's
