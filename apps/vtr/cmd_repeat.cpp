@@ -3,8 +3,9 @@
 //       drives the simulated rover closed loop from an offset start and logs every frame
 //       (CSV) and a summary; errors are measured against --teach-gt (a TUM track of the
 //       teach pass) or, without it, against the world's route.
-//   vtr repeat --map ROUTE --dataset DIR
-//       localizes a recorded sequence against the map open loop (no control).
+//   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
+//       localizes a recorded sequence against the map open loop (no control) and, with
+//       ground truth, measures the localization error (open_loop_repeat.hpp).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "open_loop_repeat.hpp"
 #include "progress.hpp"
 #include "sim_passes.hpp"
 #include "vtr/io/stereo_dataset.hpp"
@@ -28,6 +30,7 @@ struct RepeatOptions {
   double lateral = 0.3, heading_deg = 5.0;
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::uint64_t seed = 2;
+  OpenLoopOptions open_loop;  // --dataset only
 };
 
 std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
@@ -70,32 +73,15 @@ void repeatSim(const RepeatOptions& opt) {
 }
 
 void repeatDataset(const RepeatOptions& opt) {
-  const auto dataset = io::openDataset(opt.dataset);
-  navigation::RepeatConfig config;
-  config.route.max_unlocalized_distance = 1e9;  // open loop: never stop, just localize
-  config.route.max_lateral_error = 1e9;
-  config.route.max_heading_error = 1e9;
-  config.max_start_distance_m = 1e9;
-  navigation::RepeatPipeline repeat(
-      opt.map, dataset->rig(),
-      opt.reverse ? control::Direction::kReverse : control::Direction::kForward, config);
-  Progress progress("localize", dataset->size());
-  std::size_t localized = 0, frames = 0;
-  std::vector<double> ms;
-  for (std::size_t i = 0; i < dataset->size(); ++i) {
-    const io::StereoImages images = dataset->load(i);
-    const double dt = i > 0 ? dataset->timestamp(i) - dataset->timestamp(i - 1) : 0.1;
-    const navigation::RepeatFrame f =
-        repeat.processImages(images.left, images.right, images.timestamp, dt);
-    ++frames;
-    localized += f.localized ? 1 : 0;
-    ms.push_back(f.times.total_ms);
-    progress.update(i + 1, "submap " + std::to_string(f.submap.value) +
-                               (f.localized ? " localized" : " VO only"));
-  }
-  std::printf("open loop: %zu frames, %.1f%% localized, median %.1f ms per frame, %zu handoffs\n",
-              frames, frames ? 100.0 * double(localized) / double(frames) : 0.0,
-              eval::quantile(ms, 0.5), repeat.handoffs());
+  OpenLoopOptions o = opt.open_loop;
+  o.map = opt.map;
+  o.dataset = opt.dataset;
+  o.reverse = opt.reverse;
+  o.summary = opt.summary;
+  o.log = opt.log.empty()
+              ? std::filesystem::path(opt.map).replace_extension(".open-loop.csv").string()
+              : opt.log;
+  repeatOpenLoop(o);
 }
 
 }  // namespace
@@ -111,7 +97,7 @@ void addRepeatCommand(CLI::App& app) {
   sim->excludes(dataset);
   cmd->add_flag("--reverse", opt->reverse, "Drive the route backwards (from its end, in reverse)");
   cmd->add_option("--changes", opt->changes,
-                  "Appearance changes: lighting,gravel,objects,blur,lowlight or none");
+                  "Appearance changes: lighting,gravel,gravel-all,objects,blur,lowlight or none");
   cmd->add_option("--seed", opt->seed, "Simulator seed of this pass");
   cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m");
   cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees");
@@ -120,6 +106,17 @@ void addRepeatCommand(CLI::App& app) {
   cmd->add_option("--max-vo-distance", opt->max_vo_distance,
                   "Safety stop after driving this far (m) on visual odometry alone");
   cmd->add_option("--summary", opt->summary, "Write the summary as JSON here");
+  cmd->add_option("--first", opt->open_loop.first, "Dataset: first frame to localize")
+      ->needs(dataset);
+  cmd->add_option("--every", opt->open_loop.every, "Dataset: localize every N-th frame")
+      ->needs(dataset);
+  cmd->add_option("--gain", opt->open_loop.gain,
+                  "Dataset: scale the images' brightness (0.6 = cut by 40%)")
+      ->needs(dataset);
+  cmd->add_option("--teach-dataset", opt->open_loop.teach_dataset,
+                  "Dataset: the recording the map was taught from, for its ground truth "
+                  "(default: --dataset)")
+      ->needs(dataset);
   cmd->callback([opt] {
     if (opt->sim.empty() == opt->dataset.empty())
       throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");

@@ -1,7 +1,7 @@
 // vtr teach: the teach pass. Runs the stereo front end and visual odometry on
 // a recorded dataset or on the simulator driven by its teach pilot, cuts the
 // route into overlapping submaps and writes them to the route's map store.
-//   vtr teach --dataset DIR --map ROUTE [--replace]
+//   vtr teach --dataset DIR --map ROUTE [--replace] [--first K] [--every N]
 //   vtr teach --sim WORLD   --map ROUTE [--replace]
 #include <algorithm>
 #include <chrono>
@@ -29,8 +29,9 @@ struct TeachOptions {
   std::string dataset, sim, map;
   bool replace = false;
   std::size_t max_frames = 0;
-  double speed = 0.5;  // sim: teach pilot speed, m/s
-  double rate = 10.0;  // sim: frames per second
+  std::size_t first = 0, every = 1;  // dataset: teach frames first, first + every, ...
+  double speed = 0.5;                // sim: teach pilot speed, m/s
+  double rate = 10.0;                // sim: frames per second
 };
 
 /// Camera looking straight ahead from the vehicle origin (x fwd = z_c, y left = -x_c, z up = -y_c).
@@ -85,12 +86,17 @@ void teachDataset(const TeachOptions& opt) {
     std::cout << "note: " << opt.dataset << " gives no camera mount T_v_c; using the camera "
               << "looking straight ahead from the vehicle origin\n";
   }
-  const std::size_t n =
-      opt.max_frames > 0 ? std::min(opt.max_frames, dataset->size()) : dataset->size();
-  std::size_t i = 0;
+  if (opt.every == 0) throw std::invalid_argument("teach: --every must be >= 1");
+  if (opt.first > 0 || opt.every > 1)
+    metadata.source +=
+        ", frames " + std::to_string(opt.first) + " + " + std::to_string(opt.every) + " k";
+  const std::size_t available =
+      opt.first < dataset->size() ? (dataset->size() - opt.first + opt.every - 1) / opt.every : 0;
+  const std::size_t n = opt.max_frames > 0 ? std::min(opt.max_frames, available) : available;
+  std::size_t k = 0;
   runTeach(dataset->rig(), metadata, opt, n, [&]() -> std::optional<io::StereoImages> {
-    if (i >= n) return std::nullopt;
-    return dataset->load(i++);
+    if (k >= n) return std::nullopt;
+    return dataset->load(opt.first + opt.every * k++);
   });
 }
 
@@ -132,6 +138,8 @@ void addTeachCommand(CLI::App& app) {
   cmd->add_option("--map", opt->map, "Map store file to create for the route")->required();
   cmd->add_flag("--replace", opt->replace, "Overwrite an existing map store of this route");
   cmd->add_option("--max-frames", opt->max_frames, "Teach at most this many frames (0: all)");
+  cmd->add_option("--first", opt->first, "Dataset: first frame to teach")->needs(dataset);
+  cmd->add_option("--every", opt->every, "Dataset: teach every N-th frame")->needs(dataset);
   cmd->add_option("--speed", opt->speed, "Simulator: teach speed in m/s");
   cmd->add_option("--rate", opt->rate, "Simulator: frames per second");
   cmd->callback([opt] {
