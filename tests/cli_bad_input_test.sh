@@ -74,5 +74,18 @@ expect "zero baseline" "rig.yaml" "baseline" -- odometry --dataset "$WORK/zero-b
 
 expect "eval: missing estimate" "$WORK/none.txt" -- eval --estimate "$WORK/none.txt" --dataset "$WORK/good"
 
+# Repeat: bad maps and options are refused before anything runs.
+expect "repeat: missing map" "$WORK/none.vtrmap" "does not exist" -- \
+  repeat --map "$WORK/none.vtrmap" --dataset "$WORK/good"
+head -c 20000 /dev/urandom > "$WORK/corrupt.vtrmap"
+expect "repeat: corrupt map" "$WORK/corrupt.vtrmap" -- \
+  repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good"
+expect "repeat: zero stride" "--every" -- \
+  repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good" --every 0
+expect "repeat: zero gain" "--gain" -- \
+  repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good" --gain 0
+expect "teach: zero stride" "--every" -- \
+  teach --dataset "$WORK/good" --map "$WORK/t.vtrmap" --every 0
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
