@@ -3,21 +3,12 @@
 // Ids are assigned in teach order starting at 0, but the route topology is the
 // explicit edge list (SubmapEdge), never "id + 1".
 #include <cstdint>
-#include <functional>
+
+#include "vtr/core/strong_id.hpp"
 
 namespace vtr::map {
 
-struct SubmapId {
-  std::int64_t value = 0;
-  friend bool operator==(SubmapId a, SubmapId b) { return a.value == b.value; }
-  friend auto operator<=>(SubmapId a, SubmapId b) { return a.value <=> b.value; }
-};
+struct SubmapIdTag {};
+using SubmapId = StrongId<SubmapIdTag, std::int64_t>;
 
 }  // namespace vtr::map
-
-template <>
-struct std::hash<vtr::map::SubmapId> {
-  std::size_t operator()(vtr::map::SubmapId id) const noexcept {
-    return std::hash<std::int64_t>{}(id.value);
-  }
-};

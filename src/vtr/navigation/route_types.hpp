@@ -10,16 +10,14 @@
 #include <string_view>
 
 #include "vtr/control/pose2d.hpp"
+#include "vtr/core/strong_id.hpp"
 
 namespace vtr::navigation {
 
 /// Key of a submap in the route. Deliberately independent of how submaps are stored: the
 /// repeat pipeline builds it from the map store's id, RouteSubmapId{map_id.value}.
-struct RouteSubmapId {
-  std::int64_t value = 0;
-  friend bool operator==(RouteSubmapId a, RouteSubmapId b) { return a.value == b.value; }
-  friend auto operator<=>(RouteSubmapId a, RouteSubmapId b) { return a.value <=> b.value; }
-};
+struct RouteSubmapIdTag {};
+using RouteSubmapId = StrongId<RouteSubmapIdTag, std::int64_t>;
 
 enum class RouteState {
   kFollowing,   // driving on the current submap
