@@ -76,12 +76,7 @@ void Axes::frame(const std::string& title, const std::string& x_label, const std
   }
   page_.text(px_, py_ - 8, title, 14, true);
   page_.text(px_ + pw_ / 2 - 40, py_ + ph_ + 34, x_label, 12);
-  cairo_save(cr);
-  cairo_move_to(cr, px_ - 48, py_ + ph_ / 2 + 40);
-  cairo_rotate(cr, -std::numbers::pi / 2);
-  cairo_set_font_size(cr, 12);
-  cairo_show_text(cr, y_label.c_str());
-  cairo_restore(cr);
+  page_.verticalText(px_ - 48, py_ + ph_ / 2 + 40, y_label, 12);
 }
 
 void Axes::polyline(const std::vector<double>& x, const std::vector<double>& y, const Colour& c,

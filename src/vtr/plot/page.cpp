@@ -2,6 +2,7 @@
 #include "vtr/plot/page.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <stdexcept>
 
 namespace vtr::plot {
@@ -57,6 +58,14 @@ void Page::text(double x, double y, const std::string& s, double size, bool bold
   cairo_set_source_rgb(cr_, 0.1, 0.1, 0.1);
   cairo_move_to(cr_, x, y);
   cairo_show_text(cr_, s.c_str());
+}
+
+void Page::verticalText(double x, double y, const std::string& s, double size) {
+  cairo_save(cr_);
+  cairo_translate(cr_, x, y);
+  cairo_rotate(cr_, -std::numbers::pi / 2);
+  text(0.0, 0.0, s, size);
+  cairo_restore(cr_);
 }
 
 void Page::writePng(const std::string& file) const {

@@ -42,6 +42,8 @@ class Page {
   cairo_t* cr() const { return cr_; }
   /// Dark-grey sans-serif text with its baseline starting at pixel (x, y).
   void text(double x, double y, const std::string& s, double size = 13.0, bool bold = false);
+  /// The same, turned 90 degrees counter-clockwise (reading upwards), e.g. a y-axis label.
+  void verticalText(double x, double y, const std::string& s, double size = 12.0);
   /// Writes the page as PNG; throws std::runtime_error naming the file when it cannot.
   void writePng(const std::string& file) const;
 

@@ -49,12 +49,7 @@ void Panel::frame(const std::string& title, const std::string& x_label,
   }
   page_.text(px_, py_ - 10, title, 15, true);
   page_.text(px_ + pw_ / 2 - 40, py_ + ph_ + 34, x_label, 12);
-  cairo_save(cr);
-  cairo_move_to(cr, px_ - 38, py_ + ph_ / 2 + 30);
-  cairo_rotate(cr, -std::numbers::pi / 2);
-  cairo_set_font_size(cr, 12);
-  cairo_show_text(cr, y_label.c_str());
-  cairo_restore(cr);
+  page_.verticalText(px_ - 38, py_ + ph_ / 2 + 30, y_label, 12);
 }
 
 void Panel::clip() {
