@@ -31,25 +31,6 @@ long procStatusKb(const char* key) {
 
 void resetPeak() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
-map::SyntheticFrame observed(const map::SyntheticRoute& route, std::size_t k) {
-  map::SyntheticFrame f = route.frame(k);
-  vision::StereoFrame out = f.frame;
-  out.features.clear();
-  cv::Mat descriptors;
-  for (std::size_t j = 0; j < f.frame.features.size(); ++j) {
-    vision::StereoFeature feature = f.frame.features[j];
-    feature.obs = camera::project(kRig, feature.p_c);
-    if (feature.obs.u < 0 || feature.obs.v < 0 || feature.obs.u >= kRig.width ||
-        feature.obs.v >= kRig.height)
-      continue;
-    out.features.push_back(feature);
-    descriptors.push_back(f.frame.descriptors.row(int(j)));
-  }
-  out.descriptors = descriptors;
-  f.frame = out;
-  return f;
-}
-
 struct Result {
   long peak_kb = 0;
   std::size_t frames = 0, localized = 0, submaps = 0;
@@ -79,7 +60,7 @@ Result run(double length, const std::filesystem::path& store) {
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < route.frameCount() && !repeat.finished(); ++k) {
-    map::SyntheticFrame f = observed(route, k);
+    map::SyntheticFrame f = route.observedFrame(k, kRig);
     f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
     T_o_prev = f.estimate.T_o_c;
     r.localized += repeat.process(f.frame, f.estimate, 0.1).localized;

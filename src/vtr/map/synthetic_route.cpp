@@ -80,6 +80,27 @@ void SyntheticRoute::descriptor(std::uint64_t i, std::uint8_t* out) const {
     out[j] = static_cast<std::uint8_t>(splitmix(i * 1024 + static_cast<std::uint64_t>(j)) >> 56);
 }
 
+SyntheticFrame SyntheticRoute::observedFrame(std::size_t k, const camera::StereoRig& rig) const {
+  SyntheticFrame f = frame(k);
+  vision::StereoFrame out = f.frame;
+  out.features.clear();
+  std::vector<int> keep;
+  for (std::size_t j = 0; j < f.frame.features.size(); ++j) {
+    vision::StereoFeature feature = f.frame.features[j];
+    feature.obs = camera::project(rig, feature.p_c);
+    if (feature.obs.u < 0 || feature.obs.v < 0 || feature.obs.u >= rig.width ||
+        feature.obs.v >= rig.height)
+      continue;
+    out.features.push_back(feature);
+    keep.push_back(static_cast<int>(j));
+  }
+  out.descriptors = cv::Mat(static_cast<int>(keep.size()), f.frame.descriptors.cols, CV_8U);
+  for (std::size_t j = 0; j < keep.size(); ++j)
+    f.frame.descriptors.row(keep[j]).copyTo(out.descriptors.row(static_cast<int>(j)));
+  f.frame = std::move(out);
+  return f;
+}
+
 SyntheticFrame SyntheticRoute::frame(std::size_t k) const {
   SyntheticFrame out;
   const double s = static_cast<double>(k) * config_.step_m;

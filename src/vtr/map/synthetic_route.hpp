@@ -13,6 +13,7 @@
 // syntheticSubmap: a random, self-consistent submap of a given size.
 #include <cstdint>
 
+#include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
 #include "vtr/map/submap.hpp"
 #include "vtr/odometry/frame_estimate.hpp"
@@ -56,6 +57,9 @@ class SyntheticRoute {
 
   std::size_t frameCount() const;
   SyntheticFrame frame(std::size_t k) const;
+  /// frame(k) as `rig` would see it: observations (u, v, uR) projected through the rig,
+  /// features outside its image dropped with their descriptor rows.
+  SyntheticFrame observedFrame(std::size_t k, const camera::StereoRig& rig) const;
 
   /// Ground-truth vehicle pose at arc length s (x forward along the path, z up, roll 0).
   geometry::Transform T_w_v(double s) const;

@@ -14,28 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 const camera::StereoRig kRig{500, 500, 320, 240, 0.24, 640, 480};
 
-/// A synthetic frame with stereo observations in kRig (features outside the image dropped).
-map::SyntheticFrame observed(const map::SyntheticRoute& route, std::size_t k) {
-  map::SyntheticFrame f = route.frame(k);
-  vision::StereoFrame out = f.frame;
-  out.features.clear();
-  std::vector<int> keep;
-  for (std::size_t j = 0; j < f.frame.features.size(); ++j) {
-    vision::StereoFeature feature = f.frame.features[j];
-    feature.obs = camera::project(kRig, feature.p_c);
-    if (feature.obs.u < 0 || feature.obs.v < 0 || feature.obs.u >= kRig.width ||
-        feature.obs.v >= kRig.height)
-      continue;
-    out.features.push_back(feature);
-    keep.push_back(int(j));
-  }
-  out.descriptors = cv::Mat(int(keep.size()), f.frame.descriptors.cols, CV_8U);
-  for (std::size_t j = 0; j < keep.size(); ++j)
-    f.frame.descriptors.row(keep[j]).copyTo(out.descriptors.row(int(j)));
-  f.frame = out;
-  return f;
-}
-
 class RepeatPipelineTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -69,7 +47,7 @@ TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   std::size_t localized = 0, frames = 0, handoffs = 0;
   for (std::size_t k = 0; k < route_->frameCount() && !repeat.finished(); ++k) {
-    map::SyntheticFrame f = observed(*route_, k);
+    map::SyntheticFrame f = route_->observedFrame(k, kRig);
     f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
     T_o_prev = f.estimate.T_o_c;
     const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
@@ -136,7 +114,7 @@ TEST_F(RepeatPipelineTest, RefusesAMapTaughtWithAnotherRig) {
 TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
   RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
   const std::size_t far = route_->frameCount() / 2;  // 15 m along the route
-  map::SyntheticFrame f = observed(*route_, far);
+  map::SyntheticFrame f = route_->observedFrame(far, kRig);
   // Refused within start_attempts frames, and no motion commanded before.
   bool refused = false;
   for (int attempt = 0; attempt < RepeatConfig{}.start_attempts && !refused; ++attempt) {
@@ -154,7 +132,7 @@ TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
 
 TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
   RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
-  const map::SyntheticFrame f = observed(*route_, 0);
+  const map::SyntheticFrame f = route_->observedFrame(0, kRig);
   const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
   EXPECT_TRUE(r.localized);
   EXPECT_LT(std::abs(r.pose_p.x) + std::abs(r.pose_p.y), 0.01);
@@ -163,7 +141,7 @@ TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
 
 TEST_F(RepeatPipelineTest, ReverseStartsAtTheEndAndDrivesBackwards) {
   RepeatPipeline repeat(store(), kRig, control::Direction::kReverse);
-  const map::SyntheticFrame f = observed(*route_, route_->frameCount() - 1);
+  const map::SyntheticFrame f = route_->observedFrame(route_->frameCount() - 1, kRig);
   const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
   EXPECT_TRUE(r.localized);
   EXPECT_EQ(r.submap, repeat.route().back());

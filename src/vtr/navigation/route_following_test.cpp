@@ -19,16 +19,9 @@ namespace {
 using control::Direction;
 using control::PathTracker;
 using control::Pose2D;
+using testing::bendyCurvatures;
 using testing::FakeRoute;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::vector<double> bendyCurvatures() {
-  std::vector<double> k(10, 0.0);
-  k.insert(k.end(), 10, 0.15);
-  k.insert(k.end(), 10, -0.15);
-  k.insert(k.end(), 10, 0.0);
-  return k;
-}
 
 struct RunResult {
   RouteStatus final_status;

@@ -16,17 +16,9 @@ namespace {
 using control::Direction;
 using control::Pose2D;
 using control::testing::straightPath;
+using testing::bendyCurvatures;
 using testing::FakeRoute;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// 20 m: straight, a left bend, a right bend, straight (40 segments -> 7 submaps).
-std::vector<double> bendyCurvatures() {
-  std::vector<double> k(10, 0.0);
-  k.insert(k.end(), 10, 0.15);
-  k.insert(k.end(), 10, -0.15);
-  k.insert(k.end(), 10, 0.0);
-  return k;
-}
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

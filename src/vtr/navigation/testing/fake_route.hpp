@@ -94,4 +94,14 @@ class FakeRoute {
   std::vector<FakeSubmap> submaps_;
 };
 
+/// 20 m at 0.5 m per segment: straight, a left bend, a right bend, straight (40 segments,
+/// 7 submaps).
+inline std::vector<double> bendyCurvatures() {
+  std::vector<double> k(10, 0.0);
+  k.insert(k.end(), 10, 0.15);
+  k.insert(k.end(), 10, -0.15);
+  k.insert(k.end(), 10, 0.0);
+  return k;
+}
+
 }  // namespace vtr::navigation::testing
