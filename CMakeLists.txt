@@ -32,7 +32,8 @@ endif()
 
 # Modules, bottom of the dependency graph first. Each folder holds one
 # namespace (vtr::<module>) and declares itself with vtr_add_module().
-set(VTR_MODULES core geometry camera vision odometry io plot eval map localization control navigation sim)
+set(VTR_MODULES core geometry camera vision odometry io plot eval map report localization control
+    navigation sim runtime drivers config)
 foreach(module IN LISTS VTR_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/vtr/${module}/CMakeLists.txt)
     add_subdirectory(src/vtr/${module})

@@ -219,8 +219,8 @@ void RepeatPipeline::localizeFrame(const vision::StereoFrame& frame,
 RepeatFrame RepeatPipeline::processImages(const cv::Mat& left, const cv::Mat& right,
                                           double timestamp, double dt) {
   if (!extractor_) {
-    extractor_ = std::make_unique<vision::StereoExtractor>(rig_, config_.extractor);
-    vo_ = std::make_unique<odometry::VisualOdometry>(rig_, config_.odometry);
+    extractor_ = std::make_unique<vision::StereoExtractor>(rig_);
+    vo_ = std::make_unique<odometry::VisualOdometry>(rig_);
   }
   RepeatStageTimes times;
   auto start = Clock::now();

@@ -11,16 +11,14 @@
 #include "vtr/localization/localization_config.hpp"
 #include "vtr/map/submap_id.hpp"
 #include "vtr/navigation/route_types.hpp"
-#include "vtr/odometry/odometry_config.hpp"
-#include "vtr/vision/stereo_extractor.hpp"
 
 namespace vtr::navigation {
 
+/// The repeat pass's own tuning; the stereo front end and VO are configured apart
+/// (FrontEndConfig), as they are shared with the teach pass.
 struct RepeatConfig {
   control::PathTrackerConfig tracker;
   RouteManagerConfig route;
-  vision::StereoExtractorConfig extractor;
-  odometry::OdometryConfig odometry;
   localization::LocalizationConfig localization;
   double max_start_distance_m = 1.0;  ///< refuse a start farther than this from the path
   /// Frames the start may take to localize (the vehicle stands still, zero command)
