@@ -106,7 +106,15 @@ TrackerOutput PathTracker::step(const Pose2D& pose_p, double dt) {
                                 std::to_string(dt));
   }
   if (!pose_p.isFinite()) throw std::invalid_argument("PathTracker::step: pose is not finite");
-  const PathProjection proj = path_->project(pose_p, hint_, config_.search_window);
+  return stepProjected(path_->project(pose_p, hint_, config_.search_window), dt);
+}
+
+TrackerOutput PathTracker::stepProjected(const PathProjection& proj, double dt) {
+  if (!path_) throw std::logic_error("PathTracker::step called before setPath");
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw std::invalid_argument("PathTracker::step: dt must be positive, got " +
+                                std::to_string(dt));
+  }
   hint_ = proj.segment;
   TrackerOutput out;
   out.lateral_error = proj.lateral_error;

@@ -74,6 +74,9 @@ class PathTracker {
   /// One control step: pose of the vehicle in the path's frame p, dt since the last step
   /// (s, > 0). Throws std::logic_error if no path is set.
   TrackerOutput step(const Pose2D& pose_p, double dt);
+  /// The same step from a projection onto the current path that the caller already made
+  /// (the route manager projects once per frame). Throws std::logic_error if no path is set.
+  TrackerOutput stepProjected(const PathProjection& projection, double dt);
 
   const PathTrackerConfig& config() const { return config_; }
   bool hasPath() const { return path_.has_value(); }

@@ -15,6 +15,15 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
+std::vector<MatchedFeature> matchedFeatures(const std::vector<odometry::Correspondence>& cs,
+                                            const std::vector<int>& inliers) {
+  std::vector<MatchedFeature> out(cs.size());
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    out[i] = {static_cast<float>(cs[i].obs_c.u), static_cast<float>(cs[i].obs_c.v), false};
+  for (int i : inliers) out.at(static_cast<std::size_t>(i)).inlier = true;
+  return out;
+}
+
 std::string submapName(const map::Submap& submap) {
   return "submap " + std::to_string(submap.id.value);
 }
@@ -125,6 +134,7 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
   result.candidates = fit.candidates;
   result.matches = static_cast<int>(fit.cs.size());
   result.inliers = static_cast<int>(fit.inliers.size());
+  result.features = matchedFeatures(fit.cs, fit.inliers);
   if (result.matches < m.min_inliers) {
     result.reason = countReason("matches", result.matches, result.candidates, m.min_inliers) +
                     " candidate landmarks";
@@ -141,6 +151,7 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
   result.matches = static_cast<int>(fit.cs.size());
   result.inliers = static_cast<int>(fit.inliers.size());
   result.rms_px = fit.rms_px;
+  result.features = matchedFeatures(fit.cs, fit.inliers);
   result.quality = static_cast<double>(result.inliers) / result.matches;
   result.correction_m = correction.translation().norm();
   result.correction_deg = geometry::rotationAngle(correction) * kRadToDeg;

@@ -33,6 +33,13 @@
 
 namespace vtr::localization {
 
+/// A frame feature matched to a submap landmark: where it is in the left image and whether
+/// it agreed with the estimate (for viewers).
+struct MatchedFeature {
+  float u = 0.0f, v = 0.0f;  ///< left image pixel
+  bool inlier = false;
+};
+
 struct LocalizationResult {
   bool localized = false;
   std::string reason;  ///< why not, when not localized
@@ -48,6 +55,8 @@ struct LocalizationResult {
   double correction_m = 0.0;
   double correction_deg = 0.0;
   double time_ms = 0.0;
+  /// The matches of the final search with their inlier flags (empty before matching).
+  std::vector<MatchedFeature> features;
 };
 
 class SubmapLocalizer {

@@ -39,12 +39,12 @@ Transform toProjectionFrame(const Transform& T_m_p, const Transform& T_m_v) {
                                  C_p_m * (T_m_v.translation() - T_m_p.translation()));
 }
 
-Pose2 toPose2(const Transform& T_p_v) {
+geometry::Pose2D toPose2(const Transform& T_p_v) {
   return {T_p_v.translation().x(), T_p_v.translation().y(),
           geometry::toYawPitchRoll(T_p_v.linear()).yaw};
 }
 
-Pose2 projectTo2d(const Transform& T_m_p, const Transform& T_m_v) {
+geometry::Pose2D projectTo2d(const Transform& T_m_p, const Transform& T_m_v) {
   return toPose2(toProjectionFrame(T_m_p, T_m_v));
 }
 

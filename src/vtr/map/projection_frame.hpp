@@ -23,6 +23,7 @@
 //       r_m_v0
 #include <vector>
 
+#include "vtr/geometry/pose2d.hpp"
 #include "vtr/geometry/se3.hpp"
 
 namespace vtr::map {
@@ -46,17 +47,10 @@ geometry::Transform projectionFrame(const geometry::Vec3& n_m, const geometry::T
 geometry::Transform toProjectionFrame(const geometry::Transform& T_m_p,
                                       const geometry::Transform& T_m_v);
 
-/// The 2D pose the path tracker works with.
-struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double theta = 0.0;  ///< yaw of the yaw-pitch-roll decomposition of C_p_v
-};
-
 /// (x, y, theta) of vehicle pose T_m_v in the p frame T_m_p (design.md section 4).
-Pose2 projectTo2d(const geometry::Transform& T_m_p, const geometry::Transform& T_m_v);
+geometry::Pose2D projectTo2d(const geometry::Transform& T_m_p, const geometry::Transform& T_m_v);
 
 /// (x, y, theta) of a pose already in p.
-Pose2 toPose2(const geometry::Transform& T_p_v);
+geometry::Pose2D toPose2(const geometry::Transform& T_p_v);
 
 }  // namespace vtr::map

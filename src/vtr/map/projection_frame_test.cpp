@@ -69,7 +69,7 @@ TEST(ProjectionFrame, ProjectsAVehiclePoseToTwoD) {
   const Transform T_m_v =
       geometry::makeTransform(geometry::fromYawPitchRoll({40 * kDeg, 0.1, -0.05}),
                               T_m_v0.translation() + 2.0 * ahead + 0.5 * left + Vec3(0, 0, 0.25));
-  const Pose2 pose = projectTo2d(T_m_p, T_m_v);
+  const geometry::Pose2D pose = projectTo2d(T_m_p, T_m_v);
   EXPECT_NEAR(pose.x, 2.0, 1e-12);
   EXPECT_NEAR(pose.y, 0.5, 1e-12);
   EXPECT_NEAR(pose.theta, 10 * kDeg, 1e-12);

@@ -1,8 +1,8 @@
 #include "vtr/navigation/repeat_pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
-#include <map>
-#include <set>
+#include <cmath>
 
 #include "vtr/map/projection_frame.hpp"
 #include "vtr/navigation/submap_localizer_adapter.hpp"
@@ -16,16 +16,6 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-map::MapStore openStore(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file))
-    throw RepeatRefused("map " + file.string() + " does not exist");
-  try {
-    return map::MapStore::open(file);
-  } catch (const std::exception& e) {
-    throw RepeatRefused(std::string("cannot repeat on map ") + file.string() + ": " + e.what());
-  }
-}
-
 std::unique_ptr<MapLocalizer> makeLocalizer(const camera::StereoRig& rig,
                                             const RepeatConfig& config) {
   return std::make_unique<SubmapLocalizerAdapter>(rig, config.localization);
@@ -37,77 +27,82 @@ std::vector<RouteSubmapId> routeIds(const std::vector<map::SubmapId>& chain) {
   return ids;
 }
 
+std::string rigText(const camera::StereoRig& r) {
+  return "fx " + std::to_string(r.fx) + ", baseline " + std::to_string(r.baseline) + ", " +
+         std::to_string(r.width) + "x" + std::to_string(r.height);
+}
+
 const std::vector<map::SubmapId>& checked(const std::vector<map::SubmapId>& chain,
                                           const map::MapStore& store,
                                           const camera::StereoRig& rig) {
   const camera::StereoRig& taught = store.metadata().rig;
   if (!camera::sameRig(taught, rig))
-    throw RepeatRefused("map " + store.file().string() +
-                        " was taught with another camera rig (fx " + std::to_string(taught.fx) +
-                        ", baseline " + std::to_string(taught.baseline) + ", " +
-                        std::to_string(taught.width) + "x" + std::to_string(taught.height) +
-                        ") than the one repeating (fx " + std::to_string(rig.fx) + ", baseline " +
-                        std::to_string(rig.baseline) + ", " + std::to_string(rig.width) + "x" +
-                        std::to_string(rig.height) + ")");
+    throw RepeatRefused("map " + store.file().string() + " was taught with another camera rig (" +
+                        rigText(taught) + ") than the one repeating (" + rigText(rig) + ")");
   return chain;
+}
+
+RouteGeometry::Place startPlace(const RouteGeometry& geometry, const RepeatStart& start,
+                                control::Direction direction, const std::string& file) {
+  if (start.submap_index && start.distance_m)
+    throw RepeatRefused("start refused: give a start submap or a start distance, not both");
+  if (start.submap_index) {
+    if (*start.submap_index >= geometry.size())
+      throw RepeatRefused("start refused: map " + file + " has " +
+                          std::to_string(geometry.size()) + " submaps, no submap " +
+                          std::to_string(*start.submap_index));
+    return {*start.submap_index, -1.0};  // s < 0: the submap's start in the driving direction
+  }
+  if (start.distance_m) {
+    const double d = *start.distance_m;
+    if (!std::isfinite(d) || d < 0.0 || d > geometry.length())
+      throw RepeatRefused("start refused: start distance " + std::to_string(d) +
+                          " m is outside the route (0 to " + std::to_string(geometry.length()) +
+                          " m)");
+    return geometry.placeAt(d);
+  }
+  const std::size_t first = direction == control::Direction::kForward ? 0 : geometry.size() - 1;
+  return {first, -1.0};
+}
+
+/// Index of the reference pose at arc length s (or the path's start in the driving direction
+/// when s < 0).
+std::size_t poseAt(const map::Submap& submap, double s, control::Direction direction) {
+  if (s < 0.0) return direction == control::Direction::kForward ? 0 : submap.reference.size() - 1;
+  double along = 0.0;
+  for (std::size_t k = 1; k < submap.reference.size(); ++k) {
+    const geometry::Vec3 d = submap.reference[k].T_p_v.translation() -
+                             submap.reference[k - 1].T_p_v.translation();
+    const double next = along + d.head<2>().norm();
+    if (next > s) return s - along < next - s ? k - 1 : k;
+    along = next;
+  }
+  return submap.reference.size() - 1;
 }
 
 }  // namespace
 
-std::vector<map::SubmapId> routeChain(const map::MapStore& store) {
-  const std::vector<map::SubmapInfo> infos = store.listSubmaps();
-  if (infos.empty()) throw RepeatRefused("map " + store.file().string() + " holds no submap");
-  std::map<map::SubmapId, map::SubmapId> next;
-  std::set<map::SubmapId> has_previous;
-  for (const map::SubmapEdge& e : store.edges()) {
-    if (!next.emplace(e.from, e.to).second || !has_previous.insert(e.to).second)
-      throw RepeatRefused("map " + store.file().string() + ": the route branches at submap " +
-                          std::to_string(e.from.value));
+map::MapStore openRepeatStore(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file))
+    throw RepeatRefused("map " + file.string() + " does not exist");
+  try {
+    return map::MapStore::open(file);
+  } catch (const std::exception& e) {
+    throw RepeatRefused(std::string("cannot repeat on map ") + file.string() + ": " + e.what());
   }
-  std::vector<map::SubmapId> chain;
-  for (const map::SubmapInfo& info : infos)
-    if (!has_previous.contains(info.id)) chain.push_back(info.id);
-  if (chain.size() != 1)
-    throw RepeatRefused("map " + store.file().string() + ": the submaps do not form one chain (" +
-                        std::to_string(chain.size()) + " starts)");
-  for (auto it = next.find(chain.back()); it != next.end() && chain.size() <= infos.size();
-       it = next.find(chain.back()))
-    chain.push_back(it->second);
-  if (chain.size() != infos.size())
-    throw RepeatRefused("map " + store.file().string() + ": the edges link " +
-                        std::to_string(chain.size()) + " of " + std::to_string(infos.size()) +
-                        " submaps");
-  return chain;
 }
 
-std::optional<geometry::Transform> edgeTransform(const map::Submap& from, const map::Submap& to) {
-  for (const map::Submap* s : {&from, &to}) {
-    for (const map::SubmapEdge& e : s->edges) {
-      if (e.from == to.id && e.to == from.id) return e.T_from_to;            // T_mto_mfrom
-      if (e.from == from.id && e.to == to.id) return e.T_from_to.inverse();  // (T_mfrom_mto)^-1
-    }
-  }
-  return std::nullopt;
-}
-
-std::vector<control::Pose2D> referencePath2d(const map::Submap& submap) {
-  std::vector<control::Pose2D> path;
-  for (const map::ReferencePose& r : submap.reference) {
-    const map::Pose2 p = map::toPose2(r.T_p_v);
-    path.push_back({p.x, p.y, p.theta});
-  }
-  return path;
-}
-
-RepeatPipeline::RepeatPipeline(const std::filesystem::path& store_file,
-                               const camera::StereoRig& rig, control::Direction direction,
-                               RepeatConfig config, std::unique_ptr<MapLocalizer> localizer)
-    : store_(openStore(store_file)),
+RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig,
+                               control::Direction direction, RepeatConfig config,
+                               RepeatStart start, std::unique_ptr<MapLocalizer> localizer)
+    : store_(std::move(store)),
       rig_(rig),
       direction_(direction),
       config_(std::move(config)),
       localizer_(localizer ? std::move(localizer) : makeLocalizer(rig, config_)),
       chain_(checked(routeChain(store_), store_, rig)),
+      geometry_(store_, chain_, direction),
+      start_place_(startPlace(geometry_, start, direction, store_.file().string())),
       route_(routeIds(chain_), direction, config_.route),
       tracker_(config_.tracker),
       T_c_v_(store_.metadata().T_v_c.inverse()) {}
@@ -116,15 +111,17 @@ RepeatPipeline::~RepeatPipeline() {
   if (next_.valid()) next_.wait();
 }
 
-control::Pose2D RepeatPipeline::poseInP() const {
-  const map::Pose2 p = map::projectTo2d(current_->T_m_p, T_m_c_ * T_c_v_);
-  return {p.x, p.y, p.theta};
+geometry::Pose2D RepeatPipeline::poseInP() const {
+  return map::projectTo2d(current_->T_m_p, T_m_c_ * T_c_v_);
+}
+
+std::size_t RepeatPipeline::chainIndex(map::SubmapId id) const {
+  return static_cast<std::size_t>(std::find(chain_.begin(), chain_.end(), id) - chain_.begin());
 }
 
 void RepeatPipeline::preloadNext() {
   next_id_.reset();
-  const auto it = std::find(chain_.begin(), chain_.end(), current_->id);
-  const auto index = static_cast<std::size_t>(it - chain_.begin());
+  const std::size_t index = chainIndex(current_->id);
   if (direction_ == control::Direction::kForward && index + 1 < chain_.size())
     next_id_ = chain_[index + 1];
   if (direction_ == control::Direction::kReverse && index > 0) next_id_ = chain_[index - 1];
@@ -135,26 +132,26 @@ void RepeatPipeline::preloadNext() {
   });
 }
 
-bool RepeatPipeline::tryHandoff(bool& waited) {
+std::optional<bool> RepeatPipeline::tryHandoff() {
   if (!next_.valid()) {
     route_.stop("handoff due but no next submap is loading");
-    return false;
+    return std::nullopt;
   }
   // Loaded on entering the current submap, so normally ready; if not, wait for it here
   // rather than drive on with the old submap or skip the frame.
-  waited = next_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+  const bool waited = next_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
   std::shared_ptr<const map::Submap> next;
   try {
     next = next_.get();
   } catch (const std::exception& e) {
     route_.stop(std::string("loading the next submap failed: ") + e.what());
-    return false;
+    return std::nullopt;
   }
   const std::optional<geometry::Transform> T_mnew_mold = edgeTransform(*current_, *next);
   if (!T_mnew_mold) {
     route_.stop("no edge between submaps " + std::to_string(current_->id.value) + " and " +
                 std::to_string(next->id.value));
-    return false;
+    return std::nullopt;
   }
   T_m_c_ = *T_mnew_mold * T_m_c_;  // T_mnew_c = T_mnew_mold * T_mold_c
   current_ = std::move(next);
@@ -163,21 +160,32 @@ bool RepeatPipeline::tryHandoff(bool& waited) {
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
   ++handoffs_;
   preloadNext();
-  return true;
+  return waited;
 }
 
-void RepeatPipeline::startRoute(const vision::StereoFrame& frame, RepeatFrame& record) {
-  const map::SubmapId first{route_.firstSubmap().value};
+void RepeatPipeline::fillRecord(const localization::LocalizationResult& loc,
+                                RepeatFrame& record) const {
+  record.localized = loc.localized;
+  record.candidates = loc.candidates;
+  record.matches = loc.matches;
+  record.inliers = loc.inliers;
+  record.quality = loc.quality;
+  record.localization_reason = loc.reason;
+  record.features = loc.features;
+}
+
+RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
+  RepeatFrame record;
+  const map::SubmapId first = chain_.at(start_place_.index);
   if (!current_) current_ = std::make_shared<map::Submap>(store_.loadSubmap(first));
-  const std::size_t k =
-      direction_ == control::Direction::kForward ? 0 : current_->reference.size() - 1;
+  const std::size_t k = poseAt(*current_, start_place_.s, direction_);
   const geometry::Transform T_m_c0 = current_->T_m_v(k) * T_c_v_.inverse();
   localizer_->setSubmap(current_);
-  const MapLocalization loc = localizer_->localize(frame, T_m_c0, true);
-  record.localization_reason = loc.reason;
+  const localization::LocalizationResult loc = localizer_->localize(tracked.frame, T_m_c0, true);
+  fillRecord(loc, record);
   if (!loc.localized && ++start_failures_ < config_.start_attempts) {
     record.starting = true;  // try the next frame, standing still
-    return;
+    return record;
   }
   if (!loc.localized)
     throw RepeatRefused("start refused: " + std::to_string(config_.start_attempts) +
@@ -185,89 +193,83 @@ void RepeatPipeline::startRoute(const vision::StereoFrame& frame, RepeatFrame& r
                         std::to_string(first.value) + " of " + store_.file().string() + " (" +
                         loc.reason + "); is the vehicle at the start of the route?");
   T_m_c_ = loc.T_m_c;
-  const control::Pose2D pose = poseInP();
-  const control::PathProjection proj =
-      control::ReferencePath(referencePath2d(*current_)).project(pose);
-  if (proj.distance_to_path > config_.max_start_distance_m)
-    throw RepeatRefused("start refused: the vehicle is " + std::to_string(proj.distance_to_path) +
+  route_.start(RouteSubmapId{first.value}, referencePath2d(*current_));
+  const double distance = route_.currentPath().project(poseInP()).distance_to_path;
+  if (distance > config_.max_start_distance_m)
+    throw RepeatRefused("start refused: the vehicle is " + std::to_string(distance) +
                         " m from the taught path (limit " +
                         std::to_string(config_.max_start_distance_m) + " m)");
-  route_.start(RouteSubmapId{first.value}, referencePath2d(*current_));
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
-  record.localized = true;
-  record.matches = loc.matches;
-  record.inliers = loc.inliers;
-  record.quality = loc.quality;
   started_ = true;
   preloadNext();
+  return record;
 }
 
-void RepeatPipeline::localizeFrame(const vision::StereoFrame& frame,
-                                   const odometry::FrameEstimate& estimate, RepeatFrame& record) {
-  const geometry::Transform prior = T_m_c_ * estimate.T_prev_c;  // T_m_c = T_m_c_prev * T_prev_c
-  const MapLocalization loc = localizer_->localize(frame, prior, !last_localized_);
-  T_m_c_ = loc.localized ? loc.T_m_c : prior;  // dead reckoning on VO alone when not localized
-  record.localized = loc.localized;
-  record.matches = loc.matches;
-  record.inliers = loc.inliers;
-  record.quality = loc.quality;
-  record.localization_reason = loc.reason;
+RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& tracked) {
+  const geometry::Transform& T_prev_c = tracked.estimate.T_prev_c;
+  const geometry::Transform prior = T_m_c_ * T_prev_c;  // T_m_c = T_m_c_prev * T_prev_c
+  Localized out;
+  out.result = localizer_->localize(tracked.frame, prior, !last_localized_);
+  T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized
   // Distance the vehicle origin moved: |r| of T_v_prev_v = T_v_c T_prev_c T_c_v.
-  record.distance_step = (T_c_v_.inverse() * estimate.T_prev_c * T_c_v_).translation().norm();
+  out.distance_step = (T_c_v_.inverse() * T_prev_c * T_c_v_).translation().norm();
+  return out;
 }
 
-RepeatFrame RepeatPipeline::processImages(const cv::Mat& left, const cv::Mat& right,
-                                          double timestamp, double dt) {
-  if (!extractor_) {
-    extractor_ = std::make_unique<vision::StereoExtractor>(rig_);
-    vo_ = std::make_unique<odometry::VisualOdometry>(rig_);
-  }
-  RepeatStageTimes times;
-  auto start = Clock::now();
-  const vision::StereoFrame frame = extractor_->extract(left, right, timestamp);
-  times.extract_ms = msSince(start);
-  start = Clock::now();
-  const odometry::FrameEstimate estimate = vo_->process(frame);
-  times.odometry_ms = msSince(start);
-  return process(frame, estimate, dt, times);
+void RepeatPipeline::setHold(bool hold) {
+  if (hold_ && !hold) tracker_.reset();  // ramp up from standstill
+  hold_ = hold;
 }
 
-RepeatFrame RepeatPipeline::process(const vision::StereoFrame& frame,
-                                    const odometry::FrameEstimate& estimate, double dt,
-                                    RepeatStageTimes times) {
-  RepeatFrame record;
-  record.index = frames_++;
-  record.timestamp = frame.timestamp;
-  auto clock = Clock::now();
-  if (!started_)
-    startRoute(frame, record);
-  else
-    localizeFrame(frame, estimate, record);
-  if (record.starting) {
-    record.submap = current_->id;
-    record.times = times;
-    return record;
-  }
-  last_localized_ = record.localized;
-  times.localize_ms = msSince(clock);
-  clock = Clock::now();
+void RepeatPipeline::drive(double dt, RepeatFrame& record) {
   RouteStatus status = route_.update({poseInP(), record.localized, record.distance_step});
   if (status.state == RouteState::kHandoffDue) {
-    record.handoff = tryHandoff(record.handoff_waited);
+    const std::optional<bool> waited = tryHandoff();
+    record.handoff = waited.has_value();
+    record.handoff_waited = waited.value_or(false);
     if (record.handoff) status = route_.update({poseInP(), record.localized, 0.0});
     if (record.handoff_waited) ++handoff_waits_;
   }
-  const control::TrackerOutput out = tracker_.step(poseInP(), dt > 0 ? dt : 0.1);
-  record.command = route_.gate(out.command);
-  times.control_ms = msSince(clock);
+  if (!hold_ && !route_.finished()) {
+    const control::TrackerOutput out = tracker_.stepProjected(route_.projection(), dt > 0 ? dt : 0.1);
+    record.command = route_.gate(out.command);
+  }
+}
+
+RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
+  const auto clock = Clock::now();
+  RepeatFrame record;
+  RepeatStageTimes times{tracked.extract_ms, tracked.odometry_ms, 0.0, 0.0, 0.0};
+  if (!started_) {
+    record = startRoute(tracked);
+  } else {
+    const Localized loc = localizeFrame(tracked);
+    fillRecord(loc.result, record);
+    record.distance_step = loc.distance_step;
+  }
+  record.index = frames_++;
+  record.timestamp = tracked.frame.timestamp;
+  record.submap = current_->id;
+  record.route_index = chainIndex(current_->id);
+  times.localize_ms = msSince(clock);
+  if (!record.starting) {
+    last_localized_ = record.localized;
+    const auto control_start = Clock::now();
+    drive(dt, record);
+    times.control_ms = msSince(control_start);
+    record.submap = current_->id;
+    record.route_index = chainIndex(current_->id);
+    record.T_m_v = T_m_c_ * T_c_v_;
+    record.pose_p = poseInP();
+  }
   times.total_ms = times.extract_ms + times.odometry_ms + times.localize_ms + times.control_ms;
   record.times = times;
-  record.submap = current_->id;
-  record.T_m_v = T_m_c_ * T_c_v_;
-  record.pose_p = poseInP();
   const RouteStatus& s = route_.status();
   record.lateral_error = s.lateral_error;
   record.heading_error = s.heading_error;
+  record.unlocalized_distance = s.unlocalized_distance;
+  record.route_distance = geometry_.distanceAlong(record.route_index, s.s);
+  record.route_to_go = std::max(0.0, geometry_.length() - record.route_distance);
   record.state = s.state;
   record.stop_reason = s.stop_reason;
   record.message = s.message;

@@ -2,10 +2,10 @@
 // The repeat pass (design.md section 4, paper section III-B): one submap in memory (the
 // next one loading on a std::async as soon as the current one is entered), and per frame
 //
-//   StereoFrame ──> VO increment T_prev_c ──> prior T_m_c = T_m_c_prev * T_prev_c
+//   TrackedFrame (features + VO increment T_prev_c) ──> prior T_m_c = T_m_c_prev * T_prev_c
 //     ──> localize against the current submap (gated) or dead-reckon on VO alone
 //     ──> T_m_v = T_m_c * T_c_v ──> (x, y, theta) in the submap's p frame (eqs. 9-11)
-//     ──> RouteManager (closest pose, handoff, stops) ──> PathTracker ──> (v, omega)
+//     ──> RouteManager (projection onto the path, handoff, stops) ──> PathTracker ──> (v, omega)
 //
 // Handoff at the middle of the current path: the next submap (already loaded) replaces
 // the landmarks, the reference path and T_m_p, and the camera pose is carried across the
@@ -15,9 +15,12 @@
 // frame is ever skipped or processed against the wrong submap.
 //
 // Bad starts are refused with RepeatRefused before any command: a missing or corrupt
-// map (MapStore's checks), a map taught with another rig, a start that does not localize
+// map (openRepeatStore), a map taught with another rig, a start that does not localize
 // within start_attempts frames (zero command meanwhile) or that puts the vehicle more
 // than max_start_distance_m from the path.
+//
+// Threads: one caller thread drives process(); the only other thread is the preload of
+// the next submap, which alone reads the store while it runs.
 #include <filesystem>
 #include <future>
 #include <memory>
@@ -28,11 +31,11 @@
 
 #include "vtr/control/path_tracker.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/navigation/front_end.hpp"
 #include "vtr/navigation/map_localizer.hpp"
 #include "vtr/navigation/repeat_types.hpp"
+#include "vtr/navigation/route_geometry.hpp"
 #include "vtr/navigation/route_manager.hpp"
-#include "vtr/odometry/visual_odometry.hpp"
-#include "vtr/vision/stereo_extractor.hpp"
 
 namespace vtr::navigation {
 
@@ -42,26 +45,36 @@ class RepeatRefused : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Opens a route's store for a repeat (read-only, checked). Throws RepeatRefused naming the
+/// file and the problem.
+map::MapStore openRepeatStore(const std::filesystem::path& file);
+
 class RepeatPipeline {
  public:
-  /// Opens the store read-only and checks it against `rig`. Throws RepeatRefused naming
-  /// the file and the problem. localizer: nullptr = localization::SubmapLocalizer.
-  RepeatPipeline(const std::filesystem::path& store_file, const camera::StereoRig& rig,
-                 control::Direction direction, RepeatConfig config = {},
+  /// Checks the store against `rig` and the start against the route. Throws RepeatRefused
+  /// naming the file and the problem. localizer: nullptr = localization::SubmapLocalizer.
+  RepeatPipeline(map::MapStore store, const camera::StereoRig& rig, control::Direction direction,
+                 RepeatConfig config = {}, RepeatStart start = {},
                  std::unique_ptr<MapLocalizer> localizer = nullptr);
   ~RepeatPipeline();
 
-  /// One stereo pair: extraction, VO, then process(). dt: seconds since the last frame.
-  RepeatFrame processImages(const cv::Mat& left, const cv::Mat& right, double timestamp, double dt);
-  /// One frame whose features and VO estimate are given. The first calls localize the
-  /// start (record.starting, zero command) and throw RepeatRefused if it is bad.
-  RepeatFrame process(const vision::StereoFrame& frame, const odometry::FrameEstimate& estimate,
-                      double dt, RepeatStageTimes times = {});
+  /// One frame through the front end. dt: seconds since the last frame (> 0). The first
+  /// calls localize the start (record.starting, zero command) and throw RepeatRefused if it
+  /// is bad.
+  RepeatFrame process(const TrackedFrame& frame, double dt);
+
+  /// Held: frames are still localized and followed along the route, but the command is zero
+  /// and the tracker ramps up from standstill on release (pause / resume).
+  void setHold(bool hold);
+  /// Safety stop on request (zero command from now on).
+  void stop(const std::string& why) { route_.stop(why); }
 
   bool finished() const { return route_.finished(); }
   const RouteStatus& status() const { return route_.status(); }
   const map::MapMetadata& metadata() const { return store_.metadata(); }
+  const map::MapStore& store() const { return store_; }
   const std::vector<map::SubmapId>& route() const { return chain_; }
+  const RouteGeometry& geometry() const { return geometry_; }
   std::size_t handoffs() const { return handoffs_; }
   /// Handoffs that had to wait for the next submap's load to finish.
   std::size_t handoffWaits() const { return handoff_waits_; }
@@ -69,21 +82,27 @@ class RepeatPipeline {
   std::shared_ptr<const map::Submap> currentSubmap() const { return current_; }
 
  private:
-  void startRoute(const vision::StereoFrame& frame, RepeatFrame& record);
-  void localizeFrame(const vision::StereoFrame& frame, const odometry::FrameEstimate& estimate,
-                     RepeatFrame& record);
+  struct Localized {
+    localization::LocalizationResult result;
+    double distance_step = 0.0;
+  };
+  RepeatFrame startRoute(const TrackedFrame& frame);
+  Localized localizeFrame(const TrackedFrame& frame);
+  void drive(double dt, RepeatFrame& record);
   void preloadNext();
-  bool tryHandoff(bool& waited);
-  control::Pose2D poseInP() const;
+  std::optional<bool> tryHandoff();  ///< nullopt: failed (stopped); else whether it waited
+  geometry::Pose2D poseInP() const;
+  std::size_t chainIndex(map::SubmapId id) const;
+  void fillRecord(const localization::LocalizationResult& loc, RepeatFrame& record) const;
 
   map::MapStore store_;
   camera::StereoRig rig_;
   control::Direction direction_;
   RepeatConfig config_;
   std::unique_ptr<MapLocalizer> localizer_;
-  std::unique_ptr<vision::StereoExtractor> extractor_;
-  std::unique_ptr<odometry::VisualOdometry> vo_;
   std::vector<map::SubmapId> chain_;
+  RouteGeometry geometry_;
+  RouteGeometry::Place start_place_;
   RouteManager route_;
   control::PathTracker tracker_;
   geometry::Transform T_c_v_;
@@ -93,6 +112,7 @@ class RepeatPipeline {
   std::future<std::shared_ptr<const map::Submap>> next_;
   bool started_ = false;
   bool last_localized_ = false;
+  bool hold_ = false;
   std::size_t frames_ = 0;
   std::size_t handoffs_ = 0;
   std::size_t handoff_waits_ = 0;
@@ -107,6 +127,6 @@ std::vector<map::SubmapId> routeChain(const map::MapStore& store);
 std::optional<geometry::Transform> edgeTransform(const map::Submap& from, const map::Submap& to);
 
 /// Reference path of a submap as tracker poses.
-std::vector<control::Pose2D> referencePath2d(const map::Submap& submap);
+std::vector<geometry::Pose2D> referencePath2d(const map::Submap& submap);
 
 }  // namespace vtr::navigation

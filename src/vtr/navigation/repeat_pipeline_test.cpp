@@ -42,7 +42,7 @@ class RepeatPipelineTest : public ::testing::Test {
 };
 
 TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
-  RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
   ASSERT_GE(repeat.route().size(), 5u);
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   std::size_t localized = 0, frames = 0, handoffs = 0;
@@ -50,7 +50,7 @@ TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
     map::SyntheticFrame f = route_->observedFrame(k, kRig);
     f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
     T_o_prev = f.estimate.T_o_c;
-    const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+    const RepeatFrame r = repeat.process({f.frame, f.estimate}, 0.1);
     ++frames;
     localized += r.localized;
     handoffs += r.handoff;
@@ -85,7 +85,7 @@ TEST_F(RepeatPipelineTest, HandoffCarriesThePoseThroughTheEdge) {
 }
 
 TEST_F(RepeatPipelineTest, RefusesAMissingMap) {
-  EXPECT_THROW(RepeatPipeline(dir_ / "nope.vtrmap", kRig, control::Direction::kForward),
+  EXPECT_THROW(RepeatPipeline(openRepeatStore(dir_ / "nope.vtrmap"), kRig, control::Direction::kForward),
                RepeatRefused);
 }
 
@@ -93,7 +93,7 @@ TEST_F(RepeatPipelineTest, RefusesACorruptMap) {
   const fs::path bad = dir_ / "bad.vtrmap";
   std::ofstream(bad) << "this is not an sqlite file, just text pretending to be a map";
   try {
-    RepeatPipeline repeat(bad, kRig, control::Direction::kForward);
+    RepeatPipeline repeat(openRepeatStore(bad), kRig, control::Direction::kForward);
     FAIL() << "a corrupt map was accepted";
   } catch (const RepeatRefused& e) {
     EXPECT_NE(std::string(e.what()).find("bad.vtrmap"), std::string::npos) << e.what();
@@ -104,7 +104,7 @@ TEST_F(RepeatPipelineTest, RefusesAMapTaughtWithAnotherRig) {
   camera::StereoRig other = kRig;
   other.baseline = 0.12;
   try {
-    RepeatPipeline repeat(store(), other, control::Direction::kForward);
+    RepeatPipeline repeat(openRepeatStore(store()), other, control::Direction::kForward);
     FAIL() << "another rig was accepted";
   } catch (const RepeatRefused& e) {
     EXPECT_NE(std::string(e.what()).find("another camera rig"), std::string::npos) << e.what();
@@ -112,14 +112,14 @@ TEST_F(RepeatPipelineTest, RefusesAMapTaughtWithAnotherRig) {
 }
 
 TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
-  RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
   const std::size_t far = route_->frameCount() / 2;  // 15 m along the route
   map::SyntheticFrame f = route_->observedFrame(far, kRig);
   // Refused within start_attempts frames, and no motion commanded before.
   bool refused = false;
   for (int attempt = 0; attempt < RepeatConfig{}.start_attempts && !refused; ++attempt) {
     try {
-      const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+      const RepeatFrame r = repeat.process({f.frame, f.estimate}, 0.1);
       EXPECT_TRUE(r.starting);
       EXPECT_EQ(r.command.v, 0.0);
       EXPECT_EQ(r.command.omega, 0.0);
@@ -131,21 +131,52 @@ TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
 }
 
 TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
-  RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
   const map::SyntheticFrame f = route_->observedFrame(0, kRig);
-  const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+  const RepeatFrame r = repeat.process({f.frame, f.estimate}, 0.1);
   EXPECT_TRUE(r.localized);
   EXPECT_LT(std::abs(r.pose_p.x) + std::abs(r.pose_p.y), 0.01);
   EXPECT_GT(r.command.v, 0.0);
 }
 
 TEST_F(RepeatPipelineTest, ReverseStartsAtTheEndAndDrivesBackwards) {
-  RepeatPipeline repeat(store(), kRig, control::Direction::kReverse);
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kReverse);
   const map::SyntheticFrame f = route_->observedFrame(route_->frameCount() - 1, kRig);
-  const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
+  const RepeatFrame r = repeat.process({f.frame, f.estimate}, 0.1);
   EXPECT_TRUE(r.localized);
   EXPECT_EQ(r.submap, repeat.route().back());
   EXPECT_LT(r.command.v, 0.0);
+}
+
+TEST_F(RepeatPipelineTest, StartsPartWayAlongTheRoute) {
+  // True arc length of the (curving, hilly) route up to each frame.
+  std::vector<double> arc{0.0};
+  for (std::size_t i = 1; i < route_->frameCount(); ++i)
+    arc.push_back(arc.back() + (route_->frame(i).T_w_v.translation() -
+                                route_->frame(i - 1).T_w_v.translation())
+                                   .norm());
+  const std::size_t k = route_->frameCount() / 2;
+  const map::SyntheticFrame f = route_->observedFrame(k, kRig);
+  RepeatStart start;
+  start.distance_m = arc[k];
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward, {}, start);
+  EXPECT_NEAR(repeat.geometry().length(), arc.back(), 0.3);
+  const RepeatFrame r = repeat.process({f.frame, f.estimate}, 0.1);
+  ASSERT_TRUE(r.localized) << r.localization_reason;
+  EXPECT_NEAR(r.route_distance, arc[k], 0.1);
+  EXPECT_NEAR(r.route_distance + r.route_to_go, repeat.geometry().length(), 1e-9);
+  EXPECT_GT(r.route_index, 3u);
+  EXPECT_GT(r.command.v, 0.0);
+  RepeatStart past;
+  past.distance_m = 1000.0;
+  EXPECT_THROW(RepeatPipeline(openRepeatStore(store()), kRig, control::Direction::kForward, {},
+                              past),
+               RepeatRefused);
+  RepeatStart index;
+  index.submap_index = 99;
+  EXPECT_THROW(RepeatPipeline(openRepeatStore(store()), kRig, control::Direction::kForward, {},
+                              index),
+               RepeatRefused);
 }
 
 }  // namespace

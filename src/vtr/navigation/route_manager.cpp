@@ -1,5 +1,6 @@
 #include "vtr/navigation/route_manager.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -60,11 +61,10 @@ RouteSubmapId RouteManager::firstSubmap() const {
 
 void RouteManager::start(RouteSubmapId id, const std::vector<control::Pose2D>& path_p) {
   if (started()) throw std::logic_error("RouteManager::start: the route has already started");
-  if (id != firstSubmap()) {
-    throw std::logic_error("RouteManager::start: expected " + submapName(firstSubmap()) + ", got " +
-                           submapName(id));
-  }
-  setPath(index_, path_p);
+  const auto it = std::find(route_.begin(), route_.end(), id);
+  if (it == route_.end())
+    throw std::logic_error("RouteManager::start: " + submapName(id) + " is not in the route");
+  setPath(static_cast<std::size_t>(it - route_.begin()), path_p);
 }
 
 void RouteManager::setPath(std::size_t index, const std::vector<control::Pose2D>& path_p) {
@@ -110,6 +110,7 @@ const control::ReferencePath& RouteManager::currentPath() const {
 
 void RouteManager::project(const control::Pose2D& pose_p) {
   const control::PathProjection p = path_->project(pose_p, hint_, config_.search_window);
+  projection_ = p;
   hint_ = p.segment;
   status_.closest_pose = p.closest_pose;
   status_.s = p.s;

@@ -23,7 +23,8 @@
 //      into the next submap's frame through what the two share (never a global frame),
 //      completeHandoff(next, next_path_p), tracker.setPath(currentPath(), direction,
 //      currentPathEnd()), and continue with the pose in the new frame;
-//   4. send gate(tracker.step(pose_p, dt).command).
+//   4. send gate(tracker.stepProjected(projection(), dt).command): the pose is projected onto the
+//      path once per frame, here, and the tracker reuses that projection.
 #include <optional>
 #include <vector>
 
@@ -44,9 +45,10 @@ class RouteManager {
   /// The submap to load first (first of the route forward, last in reverse).
   RouteSubmapId firstSubmap() const;
 
-  /// Starts on the first submap with its reference path (poses in its frame p). Throws
+  /// Starts on submap `id` (firstSubmap() for a whole route, a later one in the driving
+  /// direction to start part way) with its reference path (poses in its frame p). Throws
   /// std::invalid_argument naming the submap if the path is unusable, std::logic_error if
-  /// id is not firstSubmap() or the route has already started.
+  /// id is not in the route or the route has already started.
   void start(RouteSubmapId id, const std::vector<control::Pose2D>& path_p);
 
   /// One frame. Throws std::logic_error before start().
@@ -65,6 +67,8 @@ class RouteManager {
   control::VelocityCommand gate(const control::VelocityCommand& command) const;
 
   const RouteStatus& status() const { return status_; }
+  /// The last update's projection of the pose onto the current path.
+  const control::PathProjection& projection() const { return projection_; }
   bool started() const { return path_.has_value(); }
   bool finished() const;
   bool onLastSubmap() const;
@@ -87,6 +91,7 @@ class RouteManager {
   std::optional<control::ReferencePath> path_;
   std::optional<std::size_t> hint_;
   RouteStatus status_;
+  control::PathProjection projection_;
 };
 
 }  // namespace vtr::navigation

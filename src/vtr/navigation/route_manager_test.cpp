@@ -233,7 +233,7 @@ TEST(RouteManager, RejectsMisuse) {
   RouteManager manager({RouteSubmapId{1}, RouteSubmapId{2}}, Direction::kForward);
   EXPECT_EQ(manager.gate({0.5, 0.0}).v, 0.0);  // nothing before start
   EXPECT_THROW(manager.update({}), std::logic_error);
-  EXPECT_THROW(manager.start(RouteSubmapId{2}, straightPath(5.0)), std::logic_error);
+  EXPECT_THROW(manager.start(RouteSubmapId{7}, straightPath(5.0)), std::logic_error);
   try {
     manager.start(RouteSubmapId{1}, {{0.0, 0.0, 0.0}});
     FAIL() << "expected an exception";
@@ -248,6 +248,21 @@ TEST(RouteManager, RejectsMisuse) {
   EXPECT_THROW(manager.completeHandoff(RouteSubmapId{2}, {}), std::invalid_argument);
   EXPECT_EQ(manager.status().submap, RouteSubmapId{1});
   EXPECT_EQ(manager.update({{3.1, 0.0, 0.0}, true, 0.1}).state, RouteState::kHandoffDue);
+}
+
+TEST(RouteManager, StartsPartWayAlongTheRoute) {
+  RouteManager manager({RouteSubmapId{1}, RouteSubmapId{2}, RouteSubmapId{3}},
+                       Direction::kForward);
+  manager.start(RouteSubmapId{2}, straightPath(5.0));
+  EXPECT_EQ(manager.status().submap, RouteSubmapId{2});
+  EXPECT_EQ(manager.status().route_index, 1u);
+  const RouteStatus& s = manager.update({{2.6, 0.1, 0.0}, true, 0.1});
+  EXPECT_EQ(s.state, RouteState::kHandoffDue);
+  ASSERT_TRUE(s.next.has_value());
+  EXPECT_EQ(*s.next, RouteSubmapId{3});
+  EXPECT_NEAR(manager.projection().lateral_error, 0.1, 1e-12);
+  EXPECT_NEAR(manager.projection().s, 2.6, 1e-12);
+  EXPECT_THROW(manager.start(RouteSubmapId{1}, straightPath(5.0)), std::logic_error);
 }
 
 }  // namespace

@@ -14,11 +14,10 @@ class SubmapLocalizerAdapter final : public MapLocalizer {
   void setSubmap(std::shared_ptr<const map::Submap> submap) override {
     localizer_.setSubmap(std::move(submap));
   }
-  MapLocalization localize(const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior,
-                           bool relocalizing) override {
-    const localization::LocalizationResult r =
-        localizer_.localize(frame, T_m_c_prior, relocalizing);
-    return {r.localized, r.reason, r.T_m_c, r.matches, r.inliers, r.quality};
+  localization::LocalizationResult localize(const vision::StereoFrame& frame,
+                                            const geometry::Transform& T_m_c_prior,
+                                            bool relocalizing) override {
+    return localizer_.localize(frame, T_m_c_prior, relocalizing);
   }
 
  private:

@@ -65,6 +65,21 @@ std::optional<map::SubmapId> TeachPipeline::process(const vision::StereoFrame& f
   return written;
 }
 
+std::optional<map::SubmapId> TeachPipeline::process(const TrackedFrame& tracked) {
+  recordStage("extract", tracked.extract_ms);
+  recordStage("odometry", tracked.odometry_ms);
+  return process(tracked.frame, tracked.estimate);
+}
+
+void TeachPipeline::abandon(bool discard) {
+  if (finished_) throw std::logic_error("TeachPipeline::abandon after finish()");
+  finished_ = true;
+  if (!discard) return;
+  { const map::MapStore closed = std::move(store_); }
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::filesystem::remove(summary_.store.string() + suffix);
+}
+
 TeachSummary TeachPipeline::finish() {
   if (finished_) return summary_;
   if (std::optional<map::Submap> last = builder_.flush()) write(*last);

@@ -6,7 +6,11 @@
 // memory and a killed teach keeps every finished submap. finish() flushes the
 // last partial submap, marks the store complete and sums up the run.
 //
-//   StereoFrame + FrameEstimate ──> SubmapBuilder ──> finished Submap ──> MapStore
+//   TrackedFrame (StereoFrame + FrameEstimate) ──> SubmapBuilder ──> finished Submap ──> MapStore
+//
+// abandon() ends a teach without completing it: discarded, the store file is removed; kept,
+// it stays as a killed teach leaves it (state "teaching", every finished submap, no partial
+// one).
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -14,6 +18,7 @@
 
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/submap_builder.hpp"
+#include "vtr/navigation/front_end.hpp"
 #include "vtr/navigation/stage_stats.hpp"
 #include "vtr/odometry/frame_estimate.hpp"
 #include "vtr/vision/stereo_frame.hpp"
@@ -59,14 +64,21 @@ class TeachPipeline {
   /// Feeds one frame; returns the id of the submap written during it, if any.
   std::optional<map::SubmapId> process(const vision::StereoFrame& frame,
                                        const odometry::FrameEstimate& estimate);
+  /// The same from the front end, whose extract and odometry times join the summary.
+  std::optional<map::SubmapId> process(const TrackedFrame& tracked);
 
   /// Adds a stage timed by the caller (e.g. "extract", "odometry") to the summary.
   void recordStage(const std::string& name, double ms);
 
   /// Flushes the last submap, marks the store complete and returns the summary.
   TeachSummary finish();
+  /// Ends the teach without completing the route: discard removes the store file, otherwise
+  /// it keeps the finished submaps in state "teaching". No process() or finish() after it.
+  void abandon(bool discard);
 
   std::size_t submapsWritten() const { return summary_.submaps; }
+  std::size_t frames() const { return summary_.frames; }
+  const std::filesystem::path& file() const { return summary_.store; }
   double lengthM() const { return summary_.length_m; }
 
  private:
