@@ -1,1 +1,1 @@
-vtr_add_module(runtime DEPS vtr::navigation vtr::eval Threads::Threads)
+vtr_add_module(runtime DEPS vtr::navigation Threads::Threads)

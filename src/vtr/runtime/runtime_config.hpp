@@ -22,6 +22,9 @@ struct RuntimeConfig {
   FrameDelivery delivery = FrameDelivery::kNewestWins;
   /// Safety stop when no frame arrived for this long while repeating (s, wall clock); 0 = off.
   double watchdog_s = 0.5;
+  /// > 0: every frame is this far apart for the path tracker (a source with a fixed, known
+  /// period, e.g. the simulator); 0: dt from the frames' stamps.
+  double fixed_frame_dt_s = 0.0;
   /// dt given to the path tracker for the first frame after a start or resume (s).
   double default_frame_dt_s = 0.1;
   /// Longest gap between frames given to the tracker as dt (s); a longer one is clamped.

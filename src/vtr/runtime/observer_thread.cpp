@@ -1,0 +1,50 @@
+#include "vtr/runtime/observer_thread.hpp"
+
+#include <chrono>
+#include <pthread.h>
+
+namespace vtr::runtime {
+
+ObserverThread::ObserverThread(std::shared_ptr<Observer> observer)
+    : observer_(std::move(observer)), thread_([this] { run(); }) {
+  pthread_setname_np(thread_.native_handle(), "vtr-observer");
+}
+
+ObserverThread::~ObserverThread() {
+  {
+    const std::lock_guard lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void ObserverThread::offer(SnapshotPtr snapshot) {
+  {
+    const std::lock_guard lock(mutex_);
+    if (waiting_) ++skipped_;
+    waiting_ = std::move(snapshot);
+  }
+  wake_.notify_one();
+}
+
+std::uint64_t ObserverThread::skipped() const {
+  const std::lock_guard lock(mutex_);
+  return skipped_;
+}
+
+void ObserverThread::run() {
+  for (;;) {
+    SnapshotPtr next;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(200), [this] { return quit_ || waiting_; });
+      if (!waiting_ && quit_) return;
+      next = std::move(waiting_);
+      waiting_.reset();
+    }
+    if (next) observer_->onSnapshot(next);
+  }
+}
+
+}  // namespace vtr::runtime

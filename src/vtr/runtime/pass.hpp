@@ -1,0 +1,75 @@
+#pragma once
+// A teach or repeat pass as the runtime drives it (runtime.hpp): frames in, what the pass
+// knows after each frame out. Passes are single-threaded; the runtime calls them from its
+// processing thread only. PassFactory makes them, so tests can drive the runtime with fakes.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "vtr/camera/stereo_rig.hpp"
+#include "vtr/navigation/repeat_types.hpp"
+#include "vtr/navigation/teach_pipeline.hpp"
+#include "vtr/runtime/runtime_config.hpp"
+#include "vtr/runtime/snapshot.hpp"
+
+namespace vtr::runtime {
+
+struct TeachRequest {
+  std::string route;     ///< name in the map folder, or a path to a .vtrmap file
+  bool replace = false;  ///< overwrite an existing route
+  std::string source;    ///< free text stored in the map (e.g. "dataset kitti 0001")
+};
+
+struct RepeatRequest {
+  std::string route;
+  bool reverse = false;
+  navigation::RepeatStart start;  ///< default: the start of the route in the driving direction
+};
+
+/// What a pass says about one frame.
+struct PassFrame {
+  std::optional<RepeatState> repeat;
+  std::optional<TeachState> teach;
+  bool sends_command = false;         ///< repeat passes command the vehicle; teach passes do not
+  control::VelocityCommand command;   ///< to send (zero while starting, held or stopped)
+  StageTimes times;                   ///< pipeline stages only
+  std::vector<localization::MatchedFeature> features;
+  enum class End { kRunning, kComplete, kStopped };
+  End end = End::kRunning;
+  std::string stop_reason;  ///< when kStopped
+};
+
+class Pass {
+ public:
+  virtual ~Pass() = default;
+  /// One frame; dt = seconds since the previous one. Throws for a frame the pass cannot use
+  /// (wrong size, a refused start, a failed map write): the runtime stops the pass with it.
+  virtual PassFrame process(const StereoInput& input, double dt) = 0;
+  /// Paused: frames are still tracked, nothing is added to a map, the command is zero.
+  virtual void setHold(bool hold) = 0;
+  /// Safety stop on request: a repeat stops, a teach keeps what it has stored.
+  virtual void stop(const std::string& why) = 0;
+  /// Teach: closes and saves the route. Returns what happened in a line.
+  virtual std::string finish(std::optional<navigation::TeachSummary>& summary) = 0;
+  /// Teach: ends without completing (discard: remove the store, else keep it as it is).
+  virtual std::string abandon(bool discard) = 0;
+};
+
+class PassFactory {
+ public:
+  virtual ~PassFactory() = default;
+  /// Throws with a message naming the file when the pass cannot begin (the store exists,
+  /// the map is corrupt, another rig, a start off the route).
+  virtual std::unique_ptr<Pass> makeTeach(const TeachRequest& request,
+                                          const std::filesystem::path& store) = 0;
+  virtual std::unique_ptr<Pass> makeRepeat(const RepeatRequest& request,
+                                           const std::filesystem::path& store) = 0;
+};
+
+/// The real passes: navigation::TeachPipeline / RepeatPipeline behind a FrontEnd.
+std::unique_ptr<PassFactory> makePipelineFactory(const camera::StereoRig& rig,
+                                                 const geometry::Transform& T_v_c,
+                                                 const Config& config);
+
+}  // namespace vtr::runtime

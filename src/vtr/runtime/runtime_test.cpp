@@ -1,0 +1,235 @@
+#include "vtr/runtime/runtime.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <thread>
+
+#include "vtr/runtime/testing/fake_passes.hpp"
+
+namespace vtr::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using testing::CountingObserver;
+using testing::FakeBehaviour;
+using testing::FakeFactory;
+using testing::RecordingSink;
+
+class RuntimeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vtr_runtime_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RuntimeSetup setup(FakeBehaviour b = {}, FrameDelivery d = FrameDelivery::kEveryFrame) {
+    RuntimeSetup s;
+    s.maps = dir_;
+    s.config.runtime.delivery = d;
+    s.config.runtime.watchdog_s = 0.0;
+    s.sink = sink_;
+    s.factory = std::make_shared<FakeFactory>(b);
+    return s;
+  }
+  static StereoInput frame(double t) {
+    StereoInput in;
+    in.left = cv::Mat(4, 4, CV_8U);
+    in.right = cv::Mat(4, 4, CV_8U);
+    in.stamp = t;
+    return in;
+  }
+
+  fs::path dir_;
+  std::shared_ptr<RecordingSink> sink_ = std::make_shared<RecordingSink>();
+};
+
+TeachRequest teach(const std::string& route) {
+  TeachRequest r;
+  r.route = route;
+  return r;
+}
+
+RepeatRequest repeat(const std::string& route) {
+  RepeatRequest r;
+  r.route = route;
+  return r;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(RuntimeTest, RefusesEveryCommandThatDoesNotFitTheMode) {
+  Runtime rt(setup());
+  EXPECT_EQ(rt.mode(), Mode::kIdle);
+  // Idle: nothing to end, cancel, pause, resume or stop; no such route to repeat.
+  EXPECT_TRUE(has(rt.endTeach().reason, "not teaching"));
+  EXPECT_TRUE(has(rt.cancelTeach().reason, "not teaching"));
+  EXPECT_TRUE(has(rt.pause().reason, "nothing to pause"));
+  EXPECT_TRUE(has(rt.resume().reason, "not paused"));
+  EXPECT_TRUE(has(rt.stop().reason, "nothing to stop"));
+  const CommandResult missing = rt.startRepeat(repeat("nowhere"));
+  EXPECT_FALSE(missing);
+  EXPECT_TRUE(has(missing.reason, "no route 'nowhere'")) << missing.reason;
+  EXPECT_TRUE(has(rt.startTeach(teach("bad/../name?")).reason, "does not exist")) << "folder";
+  EXPECT_TRUE(has(rt.startTeach(teach("bad name")).reason, "not valid"));
+  EXPECT_TRUE(has(rt.latest()->last_refusal, "start teach refused"));
+  // Teaching: no second pass, no resume; pause twice refused.
+  ASSERT_TRUE(rt.startTeach(teach("r1"))) << rt.latest()->last_refusal;
+  EXPECT_EQ(rt.mode(), Mode::kTeaching);
+  EXPECT_TRUE(has(rt.startTeach(teach("r2")).reason, "teaching route r1"));
+  EXPECT_TRUE(has(rt.startRepeat(repeat("r1")).reason, "teaching route r1"));
+  EXPECT_TRUE(has(rt.resume().reason, "not paused"));
+  ASSERT_TRUE(rt.pause());
+  EXPECT_TRUE(has(rt.pause().reason, "already paused"));
+  EXPECT_TRUE(has(rt.startRepeat(repeat("r1")).reason, "paused"));
+  ASSERT_TRUE(rt.resume());
+  EXPECT_EQ(rt.mode(), Mode::kTeaching);
+  const CommandResult ended = rt.endTeach();
+  ASSERT_TRUE(ended);
+  EXPECT_TRUE(ended.teach.has_value());
+  EXPECT_EQ(rt.mode(), Mode::kIdle);
+  EXPECT_EQ(rt.routes(), std::vector<std::string>{"r1"});
+  // Repeating: no teach, no end or cancel of a teach.
+  ASSERT_TRUE(rt.startRepeat(repeat("r1")));
+  EXPECT_TRUE(has(rt.startTeach(teach("r2")).reason, "repeating route r1"));
+  EXPECT_TRUE(has(rt.endTeach().reason, "not teaching"));
+  EXPECT_TRUE(has(rt.cancelTeach(false).reason, "not teaching"));
+  ASSERT_TRUE(rt.stop("test stop"));
+  EXPECT_EQ(rt.mode(), Mode::kStopped);
+  EXPECT_EQ(rt.latest()->stop_reason, "test stop");
+  EXPECT_TRUE(has(rt.stop().reason, "nothing to stop"));
+  // Stopped: a new pass may start.
+  EXPECT_TRUE(rt.startRepeat(repeat("r1")));
+}
+
+TEST_F(RuntimeTest, CommandIsZeroOnPauseStopAndEndAndNeverNaN) {
+  FakeBehaviour b;
+  b.repeat_frames = 12;
+  b.nan_at_frame = 3;
+  Runtime rt(setup(b));
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  EXPECT_TRUE(sink_->commands().empty()) << "a teach commands nothing";
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  double t = 0.0;
+  for (int i = 0; i < 5; ++i) rt.push(frame(t += 0.1));
+  ASSERT_TRUE(rt.flush());
+  ASSERT_TRUE(rt.pause());
+  EXPECT_EQ(sink_->commands().back().v, 0.0);
+  rt.push(frame(t += 0.1));
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(sink_->commands().back().v, 0.0) << "paused frames command zero";
+  ASSERT_TRUE(rt.resume());
+  for (int i = 0; i < 10; ++i) rt.push(frame(t += 0.1));
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.mode(), Mode::kIdle) << "the route completed";
+  EXPECT_TRUE(has(rt.latest()->last_event, "complete"));
+  const std::vector<control::VelocityCommand> sent = sink_->commands();
+  ASSERT_GT(sent.size(), 14u);
+  for (const auto& c : sent) EXPECT_TRUE(std::isfinite(c.v) && std::isfinite(c.omega));
+  EXPECT_EQ(sent[0].v, 0.0) << "zero when the repeat starts";
+  EXPECT_EQ(sent[3].v, 0.0) << "the NaN command went out as zero";
+  EXPECT_EQ(sent[4].v, 0.4);
+  EXPECT_EQ(sent.back().v, 0.0) << "zero at the end of the route";
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  rt.push(frame(t += 0.1));
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(sink_->commands().back().v, 0.4);
+  ASSERT_TRUE(rt.stop());
+  EXPECT_EQ(sink_->commands().back().v, 0.0) << "zero on stop";
+}
+
+TEST_F(RuntimeTest, WatchdogStopsARepeatWhoseFramesStop) {
+  RuntimeSetup s = setup({}, FrameDelivery::kNewestWins);
+  s.config.runtime.watchdog_s = 0.2;
+  Runtime rt(s);
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  double t = 0.0;
+  for (int i = 0; i < 10; ++i) {  // 20 Hz for 0.5 s: no stop
+    rt.push(frame(t += 0.05));
+    std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_EQ(rt.mode(), Mode::kRepeating);
+  for (int i = 0; i < 100 && rt.mode() == Mode::kRepeating; ++i) std::this_thread::sleep_for(20ms);
+  EXPECT_EQ(rt.mode(), Mode::kStopped);
+  EXPECT_TRUE(has(rt.latest()->stop_reason, "watchdog: no camera frame")) << rt.latest()->stop_reason;
+  EXPECT_EQ(sink_->commands().back().v, 0.0);
+  // Not while paused, and not while idle.
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  ASSERT_TRUE(rt.pause());
+  std::this_thread::sleep_for(400ms);
+  EXPECT_EQ(rt.mode(), Mode::kPaused);
+}
+
+TEST_F(RuntimeTest, LiveFramesArrivingDuringProcessingAreDroppedNotQueued) {
+  FakeBehaviour b;
+  b.work = 30ms;
+  Runtime rt(setup(b, FrameDelivery::kNewestWins));
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  int replaced = 0;
+  for (int i = 1; i <= 40; ++i)
+    replaced += rt.push(frame(0.01 * i)) == PushResult::kReplacedWaiting;  // 100 Hz burst
+  ASSERT_TRUE(rt.flush());
+  const Counters c = rt.latest()->counters;
+  EXPECT_EQ(c.received, 40u);
+  EXPECT_EQ(c.dropped, static_cast<std::uint64_t>(replaced));
+  EXPECT_GT(c.dropped, 10u);
+  EXPECT_EQ(c.processed + c.dropped, 40u) << "every frame is processed or counted as dropped";
+}
+
+TEST_F(RuntimeTest, OfflineFramesAreEveryOneProcessedInOrder) {
+  FakeBehaviour b;
+  b.work = 2ms;
+  Runtime rt(setup(b));
+  auto seen = std::make_shared<CountingObserver>(ObserverDelivery::kInline);
+  rt.addObserver(seen);
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  for (int i = 1; i <= 30; ++i) EXPECT_EQ(rt.push(frame(0.1 * i)), PushResult::kAccepted);
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.latest()->counters.processed, 30u);
+  EXPECT_EQ(rt.latest()->counters.dropped, 0u);
+  EXPECT_EQ(seen->frames(), 30u);
+  EXPECT_NEAR(rt.latest()->stamp, 3.0, 1e-12);
+}
+
+TEST_F(RuntimeTest, RejectsStampsThatDoNotIncrease) {
+  Runtime rt(setup());
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  EXPECT_EQ(rt.push(frame(1.0)), PushResult::kAccepted);
+  EXPECT_EQ(rt.push(frame(1.0)), PushResult::kRejectedStamp);
+  EXPECT_EQ(rt.push(frame(0.5)), PushResult::kRejectedStamp);
+  EXPECT_EQ(rt.push(frame(std::nan(""))), PushResult::kRejectedStamp);
+  EXPECT_EQ(rt.push(frame(1.1)), PushResult::kAccepted);
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.latest()->counters.rejected_stamps, 3u);
+  EXPECT_EQ(rt.latest()->counters.processed, 2u);
+}
+
+TEST_F(RuntimeTest, ASlowObserverDoesNotSlowNavigation) {
+  Runtime rt(setup());
+  auto slow = std::make_shared<CountingObserver>(ObserverDelivery::kLatest, 100ms, true);
+  auto inline_seen = std::make_shared<CountingObserver>(ObserverDelivery::kInline);
+  rt.addObserver(slow);
+  rt.addObserver(inline_seen);
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  for (int i = 1; i <= 50; ++i) rt.push(frame(0.1 * i));
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(inline_seen->frames(), 50u);
+  EXPECT_LT(slow->frames(), 50u) << "the slow observer skips snapshots instead of queueing them";
+  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(slow->last());
+  EXPECT_NEAR(slow->last()->stamp, 5.0, 1e-12) << "it catches up with the newest";
+  ASSERT_TRUE(slow->last()->view);
+  EXPECT_EQ(slow->last()->view->left.rows, 4) << "the image rides along, shared";
+}
+
+}  // namespace
+}  // namespace vtr::runtime

@@ -1,0 +1,27 @@
+#pragma once
+// One timestamped stereo pair as a frame source hands it to the runtime (runtime.hpp).
+//
+// The images are cv::Mat headers: pushing shares the pixel buffers, it does not copy them, so
+// a source must hand over buffers it will not write into again (a new cv::Mat per frame, or
+// a clone). Ground truth, when the source knows it (the simulator, a recording with ground
+// truth), rides along for observers that measure errors; navigation never reads it.
+#include <optional>
+#include <opencv2/core.hpp>
+
+#include "vtr/geometry/se3.hpp"
+
+namespace vtr::runtime {
+
+struct GroundTruth {
+  geometry::Transform T_w_v = geometry::Transform::Identity();  ///< true vehicle pose
+  geometry::Transform T_w_c = geometry::Transform::Identity();  ///< true left camera pose
+};
+
+struct StereoInput {
+  cv::Mat left, right;  ///< rectified, 8-bit grayscale, the rig's size
+  double stamp = 0.0;   ///< seconds; strictly increasing from one frame to the next
+  std::optional<GroundTruth> truth;
+  double source_ms = 0.0;  ///< time the source took to produce the frame (for cost figures)
+};
+
+}  // namespace vtr::runtime

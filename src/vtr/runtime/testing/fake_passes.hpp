@@ -1,0 +1,124 @@
+#pragma once
+// Fake passes for runtime tests: no images are looked at, every frame is "processed" in a
+// configurable time and a repeat commands a fixed (v, omega) until its last frame.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "vtr/runtime/observer.hpp"
+#include "vtr/runtime/pass.hpp"
+
+namespace vtr::runtime::testing {
+
+struct FakeBehaviour {
+  std::chrono::milliseconds work{0};        ///< processing time per frame
+  control::VelocityCommand command{0.4, 0.1};
+  std::size_t repeat_frames = 1000000;      ///< the repeat completes after this many frames
+  std::size_t nan_at_frame = 0;             ///< > 0: this frame commands NaN
+};
+
+class FakePass final : public Pass {
+ public:
+  FakePass(bool repeat, FakeBehaviour b) : repeat_(repeat), b_(b) {}
+  PassFrame process(const StereoInput&, double) override {
+    std::this_thread::sleep_for(b_.work);
+    ++frames_;
+    PassFrame f;
+    if (!repeat_) {
+      f.teach = TeachState{frames_ / 10, 0.05 * double(frames_), true, 100};
+      return f;
+    }
+    f.sends_command = true;
+    f.command = hold_ ? control::VelocityCommand{} : b_.command;
+    if (frames_ == b_.nan_at_frame) f.command.v = std::nan("");
+    f.repeat = RepeatState{};
+    f.repeat->localized = true;
+    if (frames_ >= b_.repeat_frames) f.end = PassFrame::End::kComplete;
+    return f;
+  }
+  void setHold(bool hold) override { hold_ = hold; }
+  void stop(const std::string&) override {}
+  std::string finish(std::optional<navigation::TeachSummary>& summary) override {
+    summary = navigation::TeachSummary{};
+    summary->frames = frames_;
+    return "saved";
+  }
+  std::string abandon(bool discard) override { return discard ? "discarded" : "kept"; }
+
+ private:
+  bool repeat_;
+  FakeBehaviour b_;
+  std::size_t frames_ = 0;
+  bool hold_ = false;
+};
+
+/// Makes fake passes; a repeat needs its store file to exist, as the real one does.
+class FakeFactory final : public PassFactory {
+ public:
+  explicit FakeFactory(FakeBehaviour b = {}) : b_(b) {}
+  std::unique_ptr<Pass> makeTeach(const TeachRequest&, const std::filesystem::path& f) override {
+    std::ofstream(f) << "fake";
+    return std::make_unique<FakePass>(false, b_);
+  }
+  std::unique_ptr<Pass> makeRepeat(const RepeatRequest&, const std::filesystem::path&) override {
+    return std::make_unique<FakePass>(true, b_);
+  }
+
+ private:
+  FakeBehaviour b_;
+};
+
+/// Records every command it is sent.
+class RecordingSink final : public CommandSink {
+ public:
+  void send(const control::VelocityCommand& c, double) override {
+    const std::lock_guard lock(mutex_);
+    commands_.push_back(c);
+  }
+  std::vector<control::VelocityCommand> commands() const {
+    const std::lock_guard lock(mutex_);
+    return commands_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<control::VelocityCommand> commands_;
+};
+
+/// Counts snapshots; optionally slow, optionally on its own thread.
+class CountingObserver final : public Observer {
+ public:
+  CountingObserver(ObserverDelivery d, std::chrono::milliseconds work = {}, bool images = false)
+      : delivery_(d), work_(work), images_(images) {}
+  void onSnapshot(const SnapshotPtr& s) override {
+    std::this_thread::sleep_for(work_);
+    const std::lock_guard lock(mutex_);
+    if (s->frame) ++frames_;
+    last_ = s;
+  }
+  ObserverDelivery delivery() const override { return delivery_; }
+  bool wantsImages() const override { return images_; }
+  std::size_t frames() const {
+    const std::lock_guard lock(mutex_);
+    return frames_;
+  }
+  SnapshotPtr last() const {
+    const std::lock_guard lock(mutex_);
+    return last_;
+  }
+
+ private:
+  ObserverDelivery delivery_;
+  std::chrono::milliseconds work_;
+  bool images_;
+  mutable std::mutex mutex_;
+  std::size_t frames_ = 0;
+  SnapshotPtr last_;
+};
+
+}  // namespace vtr::runtime::testing
