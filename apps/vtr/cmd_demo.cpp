@@ -11,7 +11,10 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "sim_passes.hpp"
+#include "config_option.hpp"
+#include "vtr/drivers/sim_driver.hpp"
+#include "vtr/navigation/repeat_pipeline.hpp"
+#include "vtr/eval/repeat_report.hpp"
 #include "vtr/sim/world_file.hpp"
 
 namespace vtr::cli {
@@ -24,6 +27,7 @@ struct DemoOptions {
   double max_length = 0.0;
   bool reuse_teach = false;
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
+  std::string config;
 };
 
 struct DemoRepeat {
@@ -51,21 +55,25 @@ std::string machineNote() {
   return "machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 }
 
-SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
-                            const DemoOptions& opt) {
+drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world,
+                                     const std::filesystem::path& out, const DemoOptions& opt,
+                                     const runtime::Config& config) {
   if (opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
       std::filesystem::exists(out / "teach_gt.tum")) {
     std::cout << "demo: reusing the teach pass in " << out.string() << std::endl;
-    SimTeachResult teach;
+    drivers::SimTeachResult teach;
     teach.gt = io::readTrajectory(out / "teach_gt.tum", io::TrajectoryFormat::kTum);
-    teach.track = passTrack("teach", teach.gt);
+    teach.track = drivers::passTrack("teach", teach.gt);
     teach.summary.store = out / "teach.vtrmap";
     teach.summary.frames = teach.gt.size();
     teach.summary.length_m = teach.track.distance.back();
     return teach;
   }
   std::cout << "demo: teaching " << opt.world << " in the simulator" << std::endl;
-  SimTeachResult teach = teachInSim(world, out / "teach.vtrmap", opt.max_length, "teach");
+  drivers::SimTeachOptions o;
+  o.max_length_m = opt.max_length;
+  o.config = config;
+  drivers::SimTeachResult teach = drivers::teachInSim(world, out / "teach.vtrmap", o);
   io::writeTrajectory(out / "teach_gt.tum", teach.gt, io::TrajectoryFormat::kTum);
   return teach;
 }
@@ -75,25 +83,27 @@ void runDemo(const DemoOptions& opt) {
   const std::filesystem::path out(opt.out);
   std::filesystem::create_directories(out);
   const sim::WorldSpec world = sim::loadWorld(opt.world);
-  const SimTeachResult teach = teachOrReuse(world, out, opt);
+  const runtime::Config config = loadRunConfig(opt.config);
+  const drivers::SimTeachResult teach = teachOrReuse(world, out, opt, config);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
   eval::RepeatReport report;
   report.title = "vtr demo: " + opt.world;
   report.world = opt.world;
   report.teach = teach.track;
   for (const DemoRepeat& r : demoRepeats(opt.quick)) {
-    SimRepeatOptions o;
+    drivers::SimRepeatOptions o;
     o.name = r.name;
     o.map = out / "teach.vtrmap";
     o.changes = r.changes;
     o.seed = r.seed;
     o.reverse = r.reverse;
-    o.config.route.max_unlocalized_distance = opt.max_vo_distance;
+    o.config = config;
+    o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
     o.log_csv = out / ("repeat_" + r.name + ".csv");
     std::cout << "demo: repeat " << r.name << " (changes: " << r.changes
               << (r.reverse ? ", reverse" : "") << ")" << std::endl;
     try {
-      SimRepeatResult res = repeatInSim(world, teach.gt, o);
+      drivers::RepeatResult res = drivers::repeatInSim(world, teach.gt, o);
       io::writeTrajectory(out / ("repeat_" + r.name + "_gt.tum"), res.gt,
                           io::TrajectoryFormat::kTum);
       report.repeats.push_back(res.track);
@@ -130,6 +140,7 @@ void addDemoCommand(CLI::App& app) {
                   "Safety stop after driving this far (m) on visual odometry alone");
   cmd->add_flag("--reuse-teach", opt->reuse_teach,
                 "Reuse teach.vtrmap and teach_gt.tum already in --out");
+  addConfigOption(*cmd, opt->config);
   cmd->callback([opt] { runDemo(*opt); });
 }
 

@@ -1,36 +1,37 @@
-// vtr repeat: the repeat pass.
+// vtr repeat: the repeat pass, through the runtime (vtr/drivers).
 //   vtr repeat --map ROUTE --sim WORLD [--reverse] [--changes lighting,gravel,blur,...]
 //       drives the simulated rover closed loop from an offset start and logs every frame
 //       (CSV) and a summary; errors are measured against --teach-gt (a TUM track of the
 //       teach pass) or, without it, against the world's route.
 //   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
 //       localizes a recorded sequence against the map open loop (no control) and, with
-//       ground truth, measures the localization error (open_loop_repeat.hpp).
+//       ground truth, measures the localization error (drivers/dataset_driver.hpp).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <string>
 
 #include "commands.hpp"
-#include "open_loop_repeat.hpp"
-#include "progress.hpp"
-#include "sim_passes.hpp"
-#include "vtr/io/stereo_dataset.hpp"
-#include "vtr/sim/simulator.hpp"
+#include "config_option.hpp"
+#include "vtr/drivers/dataset_driver.hpp"
+#include "vtr/drivers/sim_driver.hpp"
+#include "vtr/eval/repeat_report.hpp"
+#include "vtr/sim/world.hpp"
 #include "vtr/sim/world_file.hpp"
 
 namespace vtr::cli {
 namespace {
 
 struct RepeatOptions {
-  std::string map, sim, dataset, changes = "none", log, teach_gt, summary;
+  std::string map, sim, dataset, changes = "none", log, teach_gt, summary, config;
   bool reverse = false;
   double lateral = 0.3, heading_deg = 5.0;
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::uint64_t seed = 2;
-  OpenLoopOptions open_loop;  // --dataset only
+  std::size_t first = 0, every = 1;
+  double gain = 1.0;
+  std::string teach_dataset;
 };
 
 std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
@@ -44,6 +45,10 @@ std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
   return track;
 }
 
+std::string defaultLog(const std::string& map, const char* extension) {
+  return std::filesystem::path(map).replace_extension(extension).string();
+}
+
 void repeatSim(const RepeatOptions& opt) {
   const sim::WorldSpec world = sim::loadWorld(opt.sim);
   std::vector<io::StampedPose> teach_gt;
@@ -54,7 +59,7 @@ void repeatSim(const RepeatOptions& opt) {
                  "teach track\n";
     teach_gt = routeAsTrack(world);
   }
-  SimRepeatOptions o;
+  drivers::SimRepeatOptions o;
   o.name = opt.reverse ? "reverse" : "repeat";
   o.map = opt.map;
   o.changes = opt.changes;
@@ -62,26 +67,60 @@ void repeatSim(const RepeatOptions& opt) {
   o.reverse = opt.reverse;
   o.start_lateral = opt.lateral;
   o.start_heading_deg = opt.heading_deg;
-  o.config.route.max_unlocalized_distance = opt.max_vo_distance;
-  o.log_csv = opt.log.empty() ? std::filesystem::path(opt.map).replace_extension(".repeat.csv")
-                              : std::filesystem::path(opt.log);
-  const SimRepeatResult r = repeatInSim(world, teach_gt, o);
+  o.config = loadRunConfig(opt.config);
+  o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
+  o.log_csv = opt.log.empty() ? defaultLog(opt.map, ".repeat.csv") : opt.log;
+  const drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
   std::cout << eval::summaryTable({r.summary}) << "log: " << o.log_csv.string() << "\n";
-  if (!opt.summary.empty()) {
-    std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
-  }
+  if (!opt.summary.empty()) std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
+  if (!r.summary.completed) throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
+}
+
+void printLocalization(const drivers::LocalizeOptions& o, const drivers::LocalizeResult& r) {
+  const eval::LocalizationSummary& s = r.summary;
+  std::printf(
+      "open loop: %zu frames (first %zu, every %zu, gain %.2f), %.1f%% localized, "
+      "longest dropout %zu frames, median %.1f ms per frame, %zu handoffs\n",
+      s.frames, o.first, o.every, o.gain, s.localized_percent, s.longest_dropout_frames,
+      s.median_ms, r.handoffs);
+  if (r.have_truth && s.errors > 0)
+    std::printf(
+        "localization error vs ground truth (submap frame), m: median %.3f, p95 %.3f, "
+        "max %.3f over %zu localized frames\n",
+        s.error_median_m, s.error_p95_m, s.error_max_m, s.errors);
+  else
+    std::printf("localization error: not measured (%s)\n",
+                r.have_truth ? "no teach ground truth at the submaps' timestamps"
+                             : "no 6-DoF ground truth in both recordings");
+}
+
+void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {
+  std::ofstream out(file);
+  out << "{\"frames\": " << s.frames << ", \"localized_pct\": " << s.localized_percent
+      << ", \"longest_dropout_frames\": " << s.longest_dropout_frames
+      << ", \"median_ms\": " << s.median_ms;
+  if (s.errors > 0)
+    out << ", \"error_median_m\": " << s.error_median_m << ", \"error_p95_m\": " << s.error_p95_m
+        << ", \"error_max_m\": " << s.error_max_m;
+  out << "}\n";
+  if (!out) throw std::runtime_error("cannot write summary " + file);
 }
 
 void repeatDataset(const RepeatOptions& opt) {
-  OpenLoopOptions o = opt.open_loop;
+  drivers::LocalizeOptions o;
   o.map = opt.map;
   o.dataset = opt.dataset;
+  o.teach_dataset = opt.teach_dataset;
+  o.first = opt.first;
+  o.every = opt.every;
+  o.gain = opt.gain;
   o.reverse = opt.reverse;
-  o.summary = opt.summary;
-  o.log = opt.log.empty()
-              ? std::filesystem::path(opt.map).replace_extension(".open-loop.csv").string()
-              : opt.log;
-  repeatOpenLoop(o);
+  o.log = opt.log.empty() ? defaultLog(opt.map, ".open-loop.csv") : opt.log;
+  o.config = loadRunConfig(opt.config);
+  const drivers::LocalizeResult r = drivers::localizeDataset(o);
+  printLocalization(o, r);
+  if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
+  std::cout << "log: " << o.log.string() << "\n";
 }
 
 }  // namespace
@@ -106,17 +145,15 @@ void addRepeatCommand(CLI::App& app) {
   cmd->add_option("--max-vo-distance", opt->max_vo_distance,
                   "Safety stop after driving this far (m) on visual odometry alone");
   cmd->add_option("--summary", opt->summary, "Write the summary as JSON here");
-  cmd->add_option("--first", opt->open_loop.first, "Dataset: first frame to localize")
+  cmd->add_option("--first", opt->first, "Dataset: first frame to localize")->needs(dataset);
+  cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")->needs(dataset);
+  cmd->add_option("--gain", opt->gain, "Dataset: scale the images' brightness (0.6 = cut by 40%)")
       ->needs(dataset);
-  cmd->add_option("--every", opt->open_loop.every, "Dataset: localize every N-th frame")
-      ->needs(dataset);
-  cmd->add_option("--gain", opt->open_loop.gain,
-                  "Dataset: scale the images' brightness (0.6 = cut by 40%)")
-      ->needs(dataset);
-  cmd->add_option("--teach-dataset", opt->open_loop.teach_dataset,
+  cmd->add_option("--teach-dataset", opt->teach_dataset,
                   "Dataset: the recording the map was taught from, for its ground truth "
                   "(default: --dataset)")
       ->needs(dataset);
+  addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
     if (opt->sim.empty() == opt->dataset.empty())
       throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "progress.hpp"
+#include "vtr/drivers/progress_line.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/io/vtr_dataset.hpp"
 #include "vtr/sim/simulator.hpp"
@@ -65,7 +65,7 @@ void record(const SimOptions& opt) {
   constexpr int kSubsteps = 5;
   const double dt = 1.0 / (opt.rate * kSubsteps);
   const std::size_t total = expectedFrames(opt, sim);
-  Progress progress("sim record " + opt.world, total);
+  drivers::ProgressLine progress("sim record " + opt.world, total);
   double max_pitch = 0.0, max_roll = 0.0, odometer = 0.0;
   std::size_t frame = 0;
   for (bool done = false; !done && (opt.frames == 0 || frame < opt.frames); ++frame) {

@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "progress.hpp"
+#include "vtr/drivers/progress_line.hpp"
 #include "vtr/eval/drift.hpp"
 #include "vtr/odometry/visual_odometry.hpp"
 #include "vtr/vision/stereo_extractor.hpp"
@@ -25,7 +25,7 @@ OdometryRun runOdometry(const io::StereoDataset& dataset, std::size_t max_frames
   const std::size_t n = max_frames > 0 ? std::min(max_frames, dataset.size()) : dataset.size();
   vision::StereoExtractor extractor(dataset.rig());
   odometry::VisualOdometry vo(dataset.rig());
-  Progress progress("odometry", n);
+  drivers::ProgressLine progress("odometry", n);
   OdometryRun run;
   for (std::size_t i = 0; i < n; ++i) {
     const io::StereoImages images = dataset.load(i);

@@ -1,6 +1,7 @@
 #include "vtr/runtime/observer_thread.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <pthread.h>
 
 namespace vtr::runtime {
@@ -43,7 +44,14 @@ void ObserverThread::run() {
       next = std::move(waiting_);
       waiting_.reset();
     }
-    if (next) observer_->onSnapshot(next);
+    if (!next) continue;
+    try {
+      observer_->onSnapshot(next);
+    } catch (const std::exception& e) {
+      // A viewer's failure must not touch navigation: say it once, stop calling it.
+      std::fprintf(stderr, "vtr: an observer failed and is no longer called: %s\n", e.what());
+      return;
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/runtime/runtime_impl.hpp"
 
 namespace vtr::runtime {
@@ -53,6 +54,8 @@ void Runtime::Impl::processFrame(StereoInput& input, Clock::time_point pushed) {
   if (passRunning()) {
     try {
       frame = pass_->process(input, frameDt(input.stamp));
+    } catch (const navigation::RepeatRefused& e) {
+      stopWith(e.what());
     } catch (const std::exception& e) {
       char at[64];
       std::snprintf(at, sizeof at, "frame at t = %.3f s: ", input.stamp);
@@ -150,9 +153,24 @@ void Runtime::Impl::publish(const SnapshotPtr& snapshot) {
     const std::lock_guard lock(latest_mutex_);
     latest_ = s;
   }
-  const std::lock_guard lock(observers_mutex_);
-  for (const auto& o : inline_observers_) o->onSnapshot(s);
-  for (const auto& t : observer_threads_) t->offer(s);
+  std::string failure;
+  {
+    const std::lock_guard lock(observers_mutex_);
+    for (auto it = inline_observers_.begin(); it != inline_observers_.end();) {
+      try {
+        (*it)->onSnapshot(s);
+        ++it;
+      } catch (const std::exception& e) {
+        failure = e.what();
+        it = inline_observers_.erase(it);  // it will not be called again
+      }
+    }
+    for (const auto& t : observer_threads_) t->offer(s);
+  }
+  if (!failure.empty() && passRunning()) {
+    stopWith("an observer failed: " + failure);
+    publishEvent();
+  }
 }
 
 }  // namespace vtr::runtime

@@ -122,3 +122,44 @@ class CountingObserver final : public Observer {
 };
 
 }  // namespace vtr::runtime::testing
+
+namespace vtr::runtime::testing {
+
+/// Wraps the passes of another factory so each frame takes at least `work` longer: to force
+/// processing slower than the camera.
+class SlowFactory final : public PassFactory {
+ public:
+  SlowFactory(std::shared_ptr<PassFactory> inner, std::chrono::milliseconds work)
+      : inner_(std::move(inner)), work_(work) {}
+  std::unique_ptr<Pass> makeTeach(const TeachRequest& r, const std::filesystem::path& f) override {
+    return std::make_unique<Slow>(inner_->makeTeach(r, f), work_);
+  }
+  std::unique_ptr<Pass> makeRepeat(const RepeatRequest& r, const std::filesystem::path& f) override {
+    return std::make_unique<Slow>(inner_->makeRepeat(r, f), work_);
+  }
+
+ private:
+  class Slow final : public Pass {
+   public:
+    Slow(std::unique_ptr<Pass> inner, std::chrono::milliseconds work)
+        : inner_(std::move(inner)), work_(work) {}
+    PassFrame process(const StereoInput& input, double dt) override {
+      std::this_thread::sleep_for(work_);
+      return inner_->process(input, dt);
+    }
+    void setHold(bool hold) override { inner_->setHold(hold); }
+    void stop(const std::string& why) override { inner_->stop(why); }
+    std::string finish(std::optional<navigation::TeachSummary>& s) override {
+      return inner_->finish(s);
+    }
+    std::string abandon(bool discard) override { return inner_->abandon(discard); }
+
+   private:
+    std::unique_ptr<Pass> inner_;
+    std::chrono::milliseconds work_;
+  };
+  std::shared_ptr<PassFactory> inner_;
+  std::chrono::milliseconds work_;
+};
+
+}  // namespace vtr::runtime::testing

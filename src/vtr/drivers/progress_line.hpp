@@ -1,14 +1,14 @@
 #pragma once
-// A one-line progress report for long work: done/total, rate, time left.
+// A one-line progress report for long work on stderr: done/total, rate, time left.
 #include <chrono>
 #include <cstdio>
 #include <string>
 
-namespace vtr::cli {
+namespace vtr::drivers {
 
-class Progress {
+class ProgressLine {
  public:
-  Progress(std::string label, std::size_t total)
+  ProgressLine(std::string label, std::size_t total)
       : label_(std::move(label)), total_(total), start_(Clock::now()), last_(start_) {}
 
   /// Reports `done` items; prints at most a few times a second (and at the end).
@@ -33,4 +33,4 @@ class Progress {
   Clock::time_point last_;
 };
 
-}  // namespace vtr::cli
+}  // namespace vtr::drivers

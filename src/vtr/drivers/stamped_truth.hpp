@@ -1,0 +1,23 @@
+#pragma once
+// Ground-truth camera poses of a recording, looked up by timestamp (within 1 ms).
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "vtr/geometry/se3.hpp"
+#include "vtr/io/stereo_dataset.hpp"
+
+namespace vtr::drivers {
+
+class StampedTruth {
+ public:
+  /// Empty when the recording has no 6-DoF ground truth.
+  explicit StampedTruth(const io::StereoDataset& data);
+  bool empty() const { return poses_.empty(); }
+  std::optional<geometry::Transform> at(double t) const;
+
+ private:
+  std::vector<std::pair<double, geometry::Transform>> poses_;
+};
+
+}  // namespace vtr::drivers
