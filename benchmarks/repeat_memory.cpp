@@ -55,7 +55,8 @@ Result run(double length, const std::filesystem::path& store) {
   }
   resetPeak();
   Result r;
-  navigation::RepeatPipeline repeat(store, kRig, control::Direction::kForward);
+  navigation::RepeatPipeline repeat(navigation::openRepeatStore(store), kRig,
+                                    control::Direction::kForward);
   r.submaps = repeat.route().size();
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   const auto start = std::chrono::steady_clock::now();
@@ -63,7 +64,7 @@ Result run(double length, const std::filesystem::path& store) {
     map::SyntheticFrame f = route.observedFrame(k, kRig);
     f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
     T_o_prev = f.estimate.T_o_c;
-    r.localized += repeat.process(f.frame, f.estimate, 0.1).localized;
+    r.localized += repeat.process({f.frame, f.estimate}, 0.1).localized;
     ++r.frames;
   }
   r.ms_per_frame =
