@@ -12,6 +12,8 @@
 
 #include "commands.hpp"
 #include "sim_passes.hpp"
+#include "vtr/eval/repeat_summary_text.hpp"
+#include "vtr/report/repeat_report.hpp"
 #include "vtr/sim/world_file.hpp"
 
 namespace vtr::cli {
@@ -77,7 +79,7 @@ void runDemo(const DemoOptions& opt) {
   const sim::WorldSpec world = sim::loadWorld(opt.world);
   const SimTeachResult teach = teachOrReuse(world, out, opt);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
-  eval::RepeatReport report;
+  report::RepeatReport report;
   report.title = "vtr demo: " + opt.world;
   report.world = opt.world;
   report.teach = teach.track;
@@ -103,14 +105,14 @@ void runDemo(const DemoOptions& opt) {
       report.summaries.push_back(refusedSummary(r.name, e.what()));
     }
     std::cout << eval::summaryTable({report.summaries.back()}) << std::flush;
-    eval::writeRepeatReport(out, report);  // after each repeat, so a partial run leaves a report
+    report::writeRepeatReport(out, report);  // after each repeat, so a partial run leaves a report
   }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   char wall[128];
   std::snprintf(wall, sizeof(wall), "demo wall time %.0f s (teach %.0f s)\n", report.wall_s,
                 teach.wall_s);
   report.notes = navigation::formatTeachSummary(teach.summary) + wall + machineNote() + "\n";
-  eval::writeRepeatReport(out, report);
+  report::writeRepeatReport(out, report);
   std::cout << eval::summaryTable(report.summaries) << wall
             << "report: " << (out / "index.html").string() << "\n";
 }

@@ -11,8 +11,8 @@
 
 #include "commands.hpp"
 #include "vtr/geometry/rotations.hpp"
-#include "vtr/map/map_figures.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/report/map_figures.hpp"
 
 namespace vtr::cli {
 namespace {
@@ -105,11 +105,11 @@ void showFigures(const std::string& route, const std::string& out, long long sub
   plane.tau_m = configNumber(store.metadata().config, "tau_m", plane.tau_m);
   const map::Submap one = store.loadSubmap(id);
   const auto fig4 = std::filesystem::path(out) / ("submap_" + std::to_string(id.value) + ".png");
-  map::drawSubmapFigure(one, store.metadata(), plane, fig4);
+  report::drawSubmapFigure(one, store.metadata(), plane, fig4);
   std::vector<map::Submap> run;
   for (map::SubmapId next : chainFrom(store, id, count)) run.push_back(store.loadSubmap(next));
   const auto fig5 = std::filesystem::path(out) / ("submaps_" + std::to_string(id.value) + ".png");
-  map::drawSubmapRunFigure(run, fig5);
+  report::drawSubmapRunFigure(run, fig5);
   std::cout << "wrote " << fig4.string() << " (Fig. 4) and " << fig5.string() << " (Fig. 5, "
             << run.size() << " submaps)\n";
 }

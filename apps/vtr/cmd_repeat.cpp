@@ -17,6 +17,7 @@
 #include "open_loop_repeat.hpp"
 #include "progress.hpp"
 #include "sim_passes.hpp"
+#include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/sim/simulator.hpp"
 #include "vtr/sim/world_file.hpp"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "vtr/eval/pass_track.hpp"
 #include "vtr/eval/repeat_metrics.hpp"
-#include "vtr/eval/repeat_report.hpp"
 #include "vtr/io/trajectory_io.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"

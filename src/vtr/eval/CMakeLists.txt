@@ -1,1 +1,1 @@
-vtr_add_module(eval DEPS vtr::geometry vtr::plot Eigen3::Eigen)
+vtr_add_module(eval DEPS vtr::geometry Eigen3::Eigen)

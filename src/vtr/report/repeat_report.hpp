@@ -9,32 +9,22 @@
 //   cost.png       processing cost per frame by stage (mean ms), per repeat
 #include <filesystem>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "vtr/eval/pass_track.hpp"
 #include "vtr/eval/repeat_metrics.hpp"
 
-namespace vtr::eval {
+namespace vtr::report {
 
-/// One pass as the figures see it (ground truth of the simulator).
-struct PassTrack {
-  std::string name;
-  std::vector<double> x, y;         ///< vehicle position, world, m
-  std::vector<double> distance;     ///< m driven
-  std::vector<double> lateral;      ///< m, to the teach track (repeats)
-  std::vector<double> heading_deg;  ///< deg (repeats)
-  std::vector<bool> localized;      ///< repeats
-  std::vector<double> pitch_deg, roll_deg;
-  std::vector<std::pair<std::string, double>> stage_mean_ms;  ///< per stage
-};
-
+/// Everything the report page shows: the teach and repeat tracks, the summary rows and
+/// free-text notes; writeRepeatReport() draws it.
 struct RepeatReport {
   std::string title = "vtr demo";
   std::string world;
   std::string notes;  ///< free text (teach summary, machine, wall time), shown preformatted
-  PassTrack teach;
-  std::vector<PassTrack> repeats;
-  std::vector<RepeatSummary> summaries;  ///< one per repeat, same order
+  eval::PassTrack teach;
+  std::vector<eval::PassTrack> repeats;
+  std::vector<eval::RepeatSummary> summaries;  ///< one per repeat, same order
   double wall_s = 0.0;
 };
 
@@ -42,9 +32,4 @@ struct RepeatReport {
 /// std::runtime_error naming the file that cannot be written.
 void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& report);
 
-/// The summary table as JSON (also used by `vtr repeat`).
-std::string summaryJson(const std::vector<RepeatSummary>& summaries, double wall_s);
-/// The summary table as fixed-width text lines.
-std::string summaryTable(const std::vector<RepeatSummary>& summaries);
-
-}  // namespace vtr::eval
+}  // namespace vtr::report

@@ -1,4 +1,4 @@
-#include "vtr/map/map_figures.hpp"
+#include "vtr/report/map_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +10,15 @@
 #include "vtr/plot/page.hpp"
 #include "vtr/plot/panel.hpp"
 
-namespace vtr::map {
+namespace vtr::report {
 namespace {
 
 using geometry::Transform;
 using geometry::Vec3;
+using map::GroundPlaneConfig;
+using map::MapMetadata;
+using map::ReferencePose;
+using map::Submap;
 using plot::Colour;
 using plot::colourRamp;
 using plot::Panel;
@@ -36,7 +40,7 @@ WeightedPoints weightedPoints(const Submap& s, const GroundPlaneConfig& config) 
   for (Eigen::Index j = 0; j < s.landmarks_m.cols(); ++j) {
     const Vec3 q_m = s.landmarks_m.col(j).cast<double>();
     out.q_p.push_back(T_p_m * q_m);
-    out.w.push_back(landmarkWeight(distanceToPath(q_m, r_m_v), config));
+    out.w.push_back(map::landmarkWeight(map::distanceToPath(q_m, r_m_v), config));
   }
   return out;
 }
@@ -116,7 +120,7 @@ void drawSubmapFigure(const Submap& s, const MapMetadata& metadata, const Ground
       title, sizeof(title),
       "submap %lld: %.2f m path, %zu landmarks (%d weighted), plane %s, n_m = (%.3f %.3f %.3f)",
       static_cast<long long>(s.id.value), s.path_length_m, s.landmarkCount(),
-      s.plane.weighted_landmarks, toString(s.plane.method), s.plane.n.x(), s.plane.n.y(),
+      s.plane.weighted_landmarks, map::toString(s.plane.method), s.plane.n.x(), s.plane.n.y(),
       s.plane.n.z());
   page.text(60, 30, title, 16, true);
   const Extent e = extent(pts, x_end, h);
@@ -141,4 +145,4 @@ void drawSubmapFigure(const Submap& s, const MapMetadata& metadata, const Ground
   page.writePng(png.string());
 }
 
-}  // namespace vtr::map
+}  // namespace vtr::report

@@ -7,15 +7,17 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "vtr/map/map_figures.hpp"
 #include "vtr/plot/page.hpp"
 #include "vtr/plot/panel.hpp"
+#include "vtr/report/map_figures.hpp"
 
-namespace vtr::map {
+namespace vtr::report {
 namespace {
 
 using geometry::Transform;
 using geometry::Vec3;
+using map::ReferencePose;
+using map::Submap;
 
 constexpr double kHalfWidth = 1.5;  // plane patch half width (tau) around the path
 
@@ -115,4 +117,4 @@ void drawSubmapRunFigure(const std::vector<Submap>& submaps, const std::filesyst
   page.writePng(png.string());
 }
 
-}  // namespace vtr::map
+}  // namespace vtr::report

@@ -17,13 +17,13 @@
 #include "vtr/map/submap.hpp"
 #include "vtr/map/submap_builder_config.hpp"
 
-namespace vtr::map {
+namespace vtr::report {
 
 /// Writes Fig. 4 for `submap` to `png`; throws std::runtime_error naming the file on failure.
-void drawSubmapFigure(const Submap& submap, const MapMetadata& metadata,
-                      const GroundPlaneConfig& plane_config, const std::filesystem::path& png);
+void drawSubmapFigure(const map::Submap& submap, const map::MapMetadata& metadata,
+                      const map::GroundPlaneConfig& plane_config, const std::filesystem::path& png);
 
 /// Writes Fig. 5 for consecutive submaps (at least one) to `png`.
-void drawSubmapRunFigure(const std::vector<Submap>& submaps, const std::filesystem::path& png);
+void drawSubmapRunFigure(const std::vector<map::Submap>& submaps, const std::filesystem::path& png);
 
-}  // namespace vtr::map
+}  // namespace vtr::report
