@@ -5,7 +5,8 @@ get_property(vtr_module_targets GLOBAL PROPERTY VTR_MODULE_TARGETS)
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(vtr_bench_${name} ${src})
-  target_link_libraries(vtr_bench_${name} PRIVATE ${vtr_module_targets} vtr_compile_options)
+  target_link_libraries(vtr_bench_${name} PRIVATE ${vtr_module_targets} vtr_map_testing
+                        vtr_compile_options)
   target_compile_definitions(vtr_bench_${name} PRIVATE
     VTR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()

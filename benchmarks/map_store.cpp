@@ -17,7 +17,7 @@
 #include <random>
 #include <vector>
 
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 
 namespace {
@@ -38,7 +38,7 @@ double quantile(std::vector<double> v, double q) {
 vtr::map::MapMetadata benchMetadata() {
   vtr::map::MapMetadata m;
   m.rig = {718.856, 718.856, 607.19, 185.22, 0.537, 1241, 376};
-  m.T_v_c = vtr::map::SyntheticRouteConfig::defaultMount();
+  m.T_v_c = vtr::map::testing::SyntheticRouteConfig::defaultMount();
   m.source = "benchmark";
   return m;
 }
@@ -49,7 +49,7 @@ void benchLoad(const fs::path& dir, int landmarks, int submaps, int loads) {
   {
     vtr::map::MapStore store = vtr::map::MapStore::create(file, benchMetadata(), true);
     for (int i = 0; i < submaps; ++i) {
-      const vtr::map::Submap s = vtr::map::syntheticSubmap(SubmapId{i}, landmarks);
+      const vtr::map::Submap s = vtr::map::testing::syntheticSubmap(SubmapId{i}, landmarks);
       const auto t0 = Clock::now();
       store.writeSubmap(s);
       write_ms.push_back(ms(t0, Clock::now()));
@@ -87,18 +87,18 @@ TeachRun teachInChild(const fs::path& dir, double length_m) {
   const pid_t child = ::fork();
   if (child == 0) {
     ::close(fds[0]);
-    vtr::map::SyntheticRouteConfig c;
+    vtr::map::testing::SyntheticRouteConfig c;
     c.length_m = length_m;
     c.step_m = 0.25;
     c.landmark_spacing_m = 0.01;  // ~1000-1500 features per frame
-    const vtr::map::SyntheticRoute route(c);
+    const vtr::map::testing::SyntheticRoute route(c);
     vtr::map::MapMetadata m = benchMetadata();
     m.T_v_c = c.T_v_c;
     vtr::navigation::TeachPipeline teach(
         dir / ("route_" + std::to_string(int(length_m)) + ".vtrmap"), m, {}, true);
     const auto t0 = Clock::now();
     for (std::size_t k = 0; k < route.frameCount(); ++k) {
-      const vtr::map::SyntheticFrame f = route.frame(k);
+      const vtr::map::testing::SyntheticFrame f = route.frame(k);
       teach.process(f.frame, f.estimate);
     }
     const vtr::navigation::TeachSummary s = teach.finish();

@@ -1,6 +1,6 @@
 // Peak memory of the repeat pass against route length (issue 5: a 2 km route within 5%
 // of a 200 m one, since only one submap is in memory and the next one loading). Teaches
-// synthetic routes (map/synthetic_route.hpp) into map stores, then repeats each open
+// synthetic routes (map/testing/synthetic_route.hpp) into map stores, then repeats each open
 // loop on the same synthetic frames through RepeatPipeline, with the peak RSS (VmHWM)
 // reset before each repeat.
 //   vtr_bench_repeat_memory [short_m=200] [long_m=2000]
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 
@@ -38,17 +38,17 @@ struct Result {
 };
 
 Result run(double length, const std::filesystem::path& store) {
-  map::SyntheticRouteConfig c;
+  map::testing::SyntheticRouteConfig c;
   c.length_m = length;
   c.landmark_spacing_m = 0.05;
-  const map::SyntheticRoute route(c);
+  const map::testing::SyntheticRoute route(c);
   {
     map::MapMetadata m;
     m.rig = kRig;
     m.T_v_c = c.T_v_c;
     navigation::TeachPipeline teach(store, m, {}, true);
     for (std::size_t k = 0; k < route.frameCount(); ++k) {
-      const map::SyntheticFrame f = route.frame(k);
+      const map::testing::SyntheticFrame f = route.frame(k);
       teach.process(f.frame, f.estimate);
     }
     teach.finish();
@@ -60,7 +60,7 @@ Result run(double length, const std::filesystem::path& store) {
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < route.frameCount() && !repeat.finished(); ++k) {
-    map::SyntheticFrame f = route.observedFrame(k, kRig);
+    map::testing::SyntheticFrame f = route.observedFrame(k, kRig);
     f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
     T_o_prev = f.estimate.T_o_c;
     r.localized += repeat.process(f.frame, f.estimate, 0.1).localized;

@@ -27,8 +27,9 @@ function(vtr_add_module name)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
   set_property(GLOBAL APPEND PROPERTY VTR_MODULE_TARGETS ${target})
   install(TARGETS ${target} EXPORT vtrTargets ARCHIVE DESTINATION lib)
+  # testing/ holds test fakes and helpers: not part of the installed library.
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/vtr/${name}
-          FILES_MATCHING PATTERN "*.hpp")
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "testing" EXCLUDE)
   if(VTR_BUILD_TESTS AND tests)
     add_executable(${target}_tests ${tests})
     target_link_libraries(${target}_tests PRIVATE ${target} ${ARG_TEST_DEPS}

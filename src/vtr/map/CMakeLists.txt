@@ -1,2 +1,8 @@
 vtr_add_module(map DEPS vtr::core vtr::geometry vtr::vision vtr::odometry SQLite::SQLite3
-               Eigen3::Eigen)
+               Eigen3::Eigen
+               TEST_DEPS vtr_map_testing)
+
+# Test helpers (testing/): synthetic routes and submaps for the tests and benchmarks of map,
+# navigation and others. Not part of the installed library.
+add_library(vtr_map_testing STATIC testing/synthetic_route.cpp)
+target_link_libraries(vtr_map_testing PUBLIC vtr::map vtr::camera PRIVATE vtr_compile_options)

@@ -12,10 +12,12 @@
 #include <thread>
 
 #include "vtr/map/map_store.hpp"
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 
 namespace vtr::map {
 namespace {
+
+using testing::syntheticSubmap;
 
 namespace fs = std::filesystem;
 

@@ -9,10 +9,15 @@
 #include <limits>
 
 #include "vtr/map/submap_builder.hpp"
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 
 namespace vtr::map {
 namespace {
+
+using testing::SyntheticFrame;
+using testing::SyntheticRoute;
+using testing::SyntheticRouteConfig;
+using testing::syntheticSubmap;
 
 namespace fs = std::filesystem;
 

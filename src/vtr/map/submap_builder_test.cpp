@@ -8,10 +8,14 @@
 
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/map/projection_frame.hpp"
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 
 namespace vtr::map {
 namespace {
+
+using testing::SyntheticFrame;
+using testing::SyntheticRoute;
+using testing::SyntheticRouteConfig;
 
 using geometry::Transform;
 using geometry::Vec3;

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 
 namespace vtr::navigation {
@@ -22,13 +22,13 @@ class RepeatPipelineTest : public ::testing::Test {
     fs::create_directories(dir_);
     config_.length_m = 30.0;
     config_.landmark_spacing_m = 0.05;
-    route_ = std::make_unique<map::SyntheticRoute>(config_);
+    route_ = std::make_unique<map::testing::SyntheticRoute>(config_);
     map::MapMetadata m;
     m.rig = kRig;
     m.T_v_c = config_.T_v_c;
     TeachPipeline teach(store(), m);
     for (std::size_t k = 0; k < route_->frameCount(); ++k) {
-      const map::SyntheticFrame f = route_->frame(k);
+      const map::testing::SyntheticFrame f = route_->frame(k);
       teach.process(f.frame, f.estimate);
     }
     teach.finish();
@@ -37,8 +37,8 @@ class RepeatPipelineTest : public ::testing::Test {
   fs::path store() const { return dir_ / "route.vtrmap"; }
 
   fs::path dir_;
-  map::SyntheticRouteConfig config_;
-  std::unique_ptr<map::SyntheticRoute> route_;
+  map::testing::SyntheticRouteConfig config_;
+  std::unique_ptr<map::testing::SyntheticRoute> route_;
 };
 
 TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
@@ -47,7 +47,7 @@ TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   std::size_t localized = 0, frames = 0, handoffs = 0;
   for (std::size_t k = 0; k < route_->frameCount() && !repeat.finished(); ++k) {
-    map::SyntheticFrame f = route_->observedFrame(k, kRig);
+    map::testing::SyntheticFrame f = route_->observedFrame(k, kRig);
     f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
     T_o_prev = f.estimate.T_o_c;
     const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
@@ -114,7 +114,7 @@ TEST_F(RepeatPipelineTest, RefusesAMapTaughtWithAnotherRig) {
 TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
   RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
   const std::size_t far = route_->frameCount() / 2;  // 15 m along the route
-  map::SyntheticFrame f = route_->observedFrame(far, kRig);
+  map::testing::SyntheticFrame f = route_->observedFrame(far, kRig);
   // Refused within start_attempts frames, and no motion commanded before.
   bool refused = false;
   for (int attempt = 0; attempt < RepeatConfig{}.start_attempts && !refused; ++attempt) {
@@ -132,7 +132,7 @@ TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
 
 TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
   RepeatPipeline repeat(store(), kRig, control::Direction::kForward);
-  const map::SyntheticFrame f = route_->observedFrame(0, kRig);
+  const map::testing::SyntheticFrame f = route_->observedFrame(0, kRig);
   const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
   EXPECT_TRUE(r.localized);
   EXPECT_LT(std::abs(r.pose_p.x) + std::abs(r.pose_p.y), 0.01);
@@ -141,7 +141,7 @@ TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
 
 TEST_F(RepeatPipelineTest, ReverseStartsAtTheEndAndDrivesBackwards) {
   RepeatPipeline repeat(store(), kRig, control::Direction::kReverse);
-  const map::SyntheticFrame f = route_->observedFrame(route_->frameCount() - 1, kRig);
+  const map::testing::SyntheticFrame f = route_->observedFrame(route_->frameCount() - 1, kRig);
   const RepeatFrame r = repeat.process(f.frame, f.estimate, 0.1);
   EXPECT_TRUE(r.localized);
   EXPECT_EQ(r.submap, repeat.route().back());

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 
 namespace vtr::navigation {
 namespace {
@@ -21,7 +21,7 @@ class TeachPipelineTest : public ::testing::Test {
   fs::path dir_;
 };
 
-map::MapMetadata metadataFor(const map::SyntheticRouteConfig& c) {
+map::MapMetadata metadataFor(const map::testing::SyntheticRouteConfig& c) {
   map::MapMetadata m;
   m.rig = {500, 500, 320, 240, 0.24, 640, 480};
   m.T_v_c = c.T_v_c;
@@ -30,18 +30,18 @@ map::MapMetadata metadataFor(const map::SyntheticRouteConfig& c) {
 }
 
 TEST_F(TeachPipelineTest, WritesEverySubmapAsItIsFinishedAndSumsUp) {
-  map::SyntheticRouteConfig c;
+  map::testing::SyntheticRouteConfig c;
   c.length_m = 100.0;
   c.step_m = 0.25;
   c.landmark_spacing_m = 0.02;
-  const map::SyntheticRoute route(c);
+  const map::testing::SyntheticRoute route(c);
   const fs::path file = dir_ / "route.vtrmap";
   TeachPipeline teach(file, metadataFor(c));
   std::size_t written = 0;
   double true_length = 0.0;
   geometry::Vec3 last = route.T_w_v(0.0).translation();
   for (std::size_t k = 0; k < route.frameCount(); ++k) {
-    const map::SyntheticFrame f = route.frame(k);
+    const map::testing::SyntheticFrame f = route.frame(k);
     true_length += (f.T_w_v.translation() - last).norm();
     last = f.T_w_v.translation();
     teach.recordStage("odometry", 1.0);
@@ -76,14 +76,14 @@ TEST_F(TeachPipelineTest, WritesEverySubmapAsItIsFinishedAndSumsUp) {
 }
 
 TEST_F(TeachPipelineTest, RefusesToTeachIntoAnExistingRoute) {
-  map::SyntheticRouteConfig c;
+  map::testing::SyntheticRouteConfig c;
   c.length_m = 8.0;
   const fs::path file = dir_ / "route.vtrmap";
   {
     TeachPipeline teach(file, metadataFor(c));
-    const map::SyntheticRoute route(c);
+    const map::testing::SyntheticRoute route(c);
     for (std::size_t k = 0; k < route.frameCount(); ++k) {
-      const map::SyntheticFrame f = route.frame(k);
+      const map::testing::SyntheticFrame f = route.frame(k);
       teach.process(f.frame, f.estimate);
     }
     EXPECT_EQ(teach.finish().submaps, 3u);  // cuts at ~5.1 m and ~7.7 m of 8.5 m, then the flush

@@ -1,4 +1,4 @@
-#include "vtr/map/synthetic_route.hpp"
+#include "vtr/map/testing/synthetic_route.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/map/projection_frame.hpp"
 
-namespace vtr::map {
+namespace vtr::map::testing {
 namespace {
 
 using geometry::Mat3;
@@ -178,4 +178,4 @@ Submap syntheticSubmap(SubmapId id, int landmarks, int poses, unsigned seed) {
   return s;
 }
 
-}  // namespace vtr::map
+}  // namespace vtr::map::testing

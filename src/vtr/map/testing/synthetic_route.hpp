@@ -1,6 +1,6 @@
 #pragma once
-// Synthetic teach data for tests and benchmarks, generated on demand so a
-// route of any length costs constant memory.
+// Test helper (library vtr_map_testing, not installed): synthetic teach data for tests
+// and benchmarks, generated on demand so a route of any length costs constant memory.
 //
 // SyntheticRoute: a vehicle drives a gentle curve over rolling hills at a
 // fixed step per frame; landmarks sit every `landmark_spacing_m` along the
@@ -19,7 +19,7 @@
 #include "vtr/odometry/frame_estimate.hpp"
 #include "vtr/vision/stereo_frame.hpp"
 
-namespace vtr::map {
+namespace vtr::map::testing {
 
 struct SyntheticRouteConfig {
   double length_m = 50.0;
@@ -80,4 +80,4 @@ class SyntheticRoute {
 /// A random valid submap with `landmarks` landmarks and `poses` reference poses.
 Submap syntheticSubmap(SubmapId id, int landmarks, int poses = 11, unsigned seed = 1);
 
-}  // namespace vtr::map
+}  // namespace vtr::map::testing
