@@ -9,35 +9,19 @@
 #include <string>
 
 #include "vtr/map/map_store.hpp"
+#include "vtr/map/submap_table.hpp"
 
 namespace vtr::map::schema {
 namespace {
 
-constexpr const char* kTables = R"sql(
+constexpr const char* kMetaTable = R"sql(
 CREATE TABLE meta (
   key   TEXT PRIMARY KEY NOT NULL,
   value TEXT NOT NULL
 ) WITHOUT ROWID;
-CREATE TABLE submaps (
-  id                    INTEGER PRIMARY KEY,
-  path_length_m         REAL    NOT NULL,
-  pose_count            INTEGER NOT NULL,
-  landmark_count        INTEGER NOT NULL,
-  descriptor_bytes      INTEGER NOT NULL,
-  plane_method          INTEGER NOT NULL,
-  plane_nx              REAL    NOT NULL,
-  plane_ny              REAL    NOT NULL,
-  plane_nz              REAL    NOT NULL,
-  plane_b               REAL    NOT NULL,
-  plane_weighted        INTEGER NOT NULL,
-  plane_weight_sum      REAL    NOT NULL,
-  T_m_p                 BLOB    NOT NULL,
-  T_o_m                 BLOB    NOT NULL,
-  poses                 BLOB    NOT NULL,
-  landmark_positions    BLOB    NOT NULL,
-  landmark_descriptors  BLOB    NOT NULL,
-  landmark_observations BLOB    NOT NULL
-);
+)sql";
+
+constexpr const char* kEdgeTable = R"sql(
 CREATE TABLE edges (
   from_id   INTEGER NOT NULL REFERENCES submaps(id),
   to_id     INTEGER NOT NULL REFERENCES submaps(id),
@@ -61,7 +45,9 @@ std::uint32_t bigEndian32(const unsigned char* p) {
 void createTables(SqliteDb& db) {
   db.exec("PRAGMA application_id = " + std::to_string(kMapApplicationId));
   db.exec("PRAGMA user_version = " + std::to_string(kMapFormatVersion));
-  db.exec(kTables);
+  db.exec(kMetaTable);
+  db.exec(createSubmapTableSql());
+  db.exec(kEdgeTable);
 }
 
 void checkFileHeader(const std::filesystem::path& file) {

@@ -9,23 +9,12 @@
 #include "vtr/map/map_schema.hpp"
 #include "vtr/map/sqlite_db.hpp"
 #include "vtr/map/submap_codec.hpp"
+#include "vtr/map/submap_table.hpp"
 
 namespace vtr::map {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kInsertSubmap =
-    "INSERT INTO submaps (id, path_length_m, pose_count, landmark_count, descriptor_bytes, "
-    "plane_method, plane_nx, plane_ny, plane_nz, plane_b, plane_weighted, plane_weight_sum, "
-    "T_m_p, T_o_m, poses, landmark_positions, landmark_descriptors, landmark_observations) "
-    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)";
-
-constexpr const char* kSelectSubmap =
-    "SELECT id, path_length_m, pose_count, landmark_count, descriptor_bytes, plane_method, "
-    "plane_nx, plane_ny, plane_nz, plane_b, plane_weighted, plane_weight_sum, T_m_p, T_o_m, "
-    "poses, landmark_positions, landmark_descriptors, landmark_observations "
-    "FROM submaps WHERE id = ?1";
 
 constexpr const char* kSelectEdges =
     "SELECT from_id, to_id, T_from_to FROM edges WHERE from_id = ?1 OR to_id = ?1 "
@@ -33,46 +22,6 @@ constexpr const char* kSelectEdges =
 
 void removeStoreFiles(const fs::path& file) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(file.string() + suffix);
-}
-
-void bindRecord(SqliteStatement& insert, const SubmapRecord& r) {
-  insert.bind(1, r.id);
-  insert.bind(2, r.path_length_m);
-  insert.bind(3, r.pose_count);
-  insert.bind(4, r.landmark_count);
-  insert.bind(5, r.descriptor_bytes);
-  insert.bind(6, r.plane_method);
-  for (int i = 0; i < 3; ++i) insert.bind(7 + i, r.plane_n[i]);
-  insert.bind(10, r.plane_b);
-  insert.bind(11, r.plane_weighted);
-  insert.bind(12, r.plane_weight_sum);
-  insert.bind(13, r.T_m_p);
-  insert.bind(14, r.T_o_m);
-  insert.bind(15, r.poses);
-  insert.bind(16, r.positions);
-  insert.bind(17, r.descriptors);
-  insert.bind(18, r.observations);
-}
-
-SubmapRecord readRecord(const SqliteStatement& s) {
-  SubmapRecord r;
-  r.id = s.columnInt(0);
-  r.path_length_m = s.columnDouble(1);
-  r.pose_count = s.columnInt(2);
-  r.landmark_count = s.columnInt(3);
-  r.descriptor_bytes = s.columnInt(4);
-  r.plane_method = s.columnInt(5);
-  for (int i = 0; i < 3; ++i) r.plane_n[i] = s.columnDouble(6 + i);
-  r.plane_b = s.columnDouble(9);
-  r.plane_weighted = s.columnInt(10);
-  r.plane_weight_sum = s.columnDouble(11);
-  r.T_m_p = s.columnBlob(12);
-  r.T_o_m = s.columnBlob(13);
-  r.poses = s.columnBlob(14);
-  r.positions = s.columnBlob(15);
-  r.descriptors = s.columnBlob(16);
-  r.observations = s.columnBlob(17);
-  return r;
 }
 
 /// A file we may replace: a vtr map store (whatever its state or version).
@@ -166,8 +115,8 @@ void MapStore::writeSubmap(const Submap& submap) {
   }
   db.exec("BEGIN IMMEDIATE");
   try {
-    SqliteStatement insert(db, kInsertSubmap);
-    bindRecord(insert, encoded.record);
+    SqliteStatement insert(db, insertSubmapSql());
+    bindSubmapRecord(insert, encoded.record);
     insert.run();
     SqliteStatement insert_edge(
         db, "INSERT INTO edges (from_id, to_id, T_from_to) VALUES (?1, ?2, ?3)");
@@ -200,7 +149,7 @@ Submap MapStore::loadSubmap(SubmapId id) const {
   SqliteDb& db = *state_->db;
   const std::string what = "submap " + std::to_string(id.value);
   if (!state_->select_submap) {
-    state_->select_submap = std::make_unique<SqliteStatement>(db, kSelectSubmap);
+    state_->select_submap = std::make_unique<SqliteStatement>(db, selectSubmapSql());
     state_->select_edges = std::make_unique<SqliteStatement>(db, kSelectEdges);
   }
   SqliteStatement& select = *state_->select_submap;
@@ -211,7 +160,7 @@ Submap MapStore::loadSubmap(SubmapId id) const {
   }
   Submap submap;
   try {
-    submap = decodeSubmap(readRecord(select));
+    submap = decodeSubmap(readSubmapRecord(select));
     if (submap.landmarkCount() > 0 && submap.descriptors.cols != state_->metadata.descriptor_bytes)
       throw std::invalid_argument("descriptor_bytes differs from the store's");
   } catch (const std::invalid_argument& e) {
@@ -234,24 +183,20 @@ Submap MapStore::loadSubmap(SubmapId id) const {
 }
 
 std::vector<SubmapInfo> MapStore::listSubmaps() const {
-  SqliteStatement select(
-      *state_->db,
-      "SELECT id, path_length_m, pose_count, landmark_count, plane_nx, plane_ny, plane_nz, "
-      "plane_b, plane_method, plane_weighted, length(T_m_p) + length(T_o_m) + length(poses) + "
-      "length(landmark_positions) + length(landmark_descriptors) + "
-      "length(landmark_observations) FROM submaps ORDER BY id");
+  SqliteStatement select(*state_->db, listSubmapsSql());
   std::vector<SubmapInfo> out;
   while (select.step()) {
+    const SubmapRecord r = readSubmapScalars(select);
     SubmapInfo info;
-    info.id = SubmapId{select.columnInt(0)};
-    info.path_length_m = select.columnDouble(1);
-    info.pose_count = select.columnInt(2);
-    info.landmark_count = select.columnInt(3);
-    info.plane_n = {select.columnDouble(4), select.columnDouble(5), select.columnDouble(6)};
-    info.plane_b = select.columnDouble(7);
-    info.plane_method = static_cast<PlaneMethod>(select.columnInt(8));
-    info.plane_weighted = select.columnInt(9);
-    info.bytes = select.columnInt(10);
+    info.id = SubmapId{r.id};
+    info.path_length_m = r.path_length_m;
+    info.pose_count = r.pose_count;
+    info.landmark_count = r.landmark_count;
+    info.plane_n = {r.plane_n[0], r.plane_n[1], r.plane_n[2]};
+    info.plane_b = r.plane_b;
+    info.plane_method = static_cast<PlaneMethod>(r.plane_method);
+    info.plane_weighted = r.plane_weighted;
+    info.bytes = select.columnInt(submapScalarCount());
     out.push_back(info);
   }
   return out;
