@@ -16,7 +16,7 @@
 #include "config_option.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
-#include "vtr/eval/repeat_report.hpp"
+#include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/sim/world.hpp"
 #include "vtr/sim/world_file.hpp"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vtr/eval/repeat_metrics.hpp"
-#include "vtr/eval/repeat_report.hpp"
+#include "vtr/eval/pass_track.hpp"
 #include "vtr/io/trajectory_io.hpp"
 #include "vtr/runtime/observer.hpp"
 
