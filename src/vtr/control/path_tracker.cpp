@@ -10,45 +10,12 @@ namespace {
 
 double sinc(double a) { return std::abs(a) < 1e-6 ? 1.0 - a * a / 6.0 : std::sin(a) / a; }
 
-void requirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("path tracker config: ") + name +
-                                " must be a positive number, got " + std::to_string(value));
-  }
-}
-
-void validate(const PathTrackerConfig& c) {
-  requirePositive(c.nominal_speed, "nominal_speed");
-  requirePositive(c.max_accel, "max_accel");
-  requirePositive(c.max_decel, "max_decel");
-  requirePositive(c.stop_decel, "stop_decel");
-  requirePositive(c.max_omega, "max_omega");
-  requirePositive(c.max_lateral_accel, "max_lateral_accel");
-  requirePositive(c.lateral_slowdown, "lateral_slowdown");
-  requirePositive(c.heading_slowdown, "heading_slowdown");
-  requirePositive(c.k_lateral, "k_lateral");
-  requirePositive(c.k_heading, "k_heading");
-  requirePositive(c.goal_tolerance, "goal_tolerance");
-  if (!(c.min_speed >= 0.0) || c.min_speed > c.nominal_speed) {
-    throw std::invalid_argument("path tracker config: min_speed must be in [0, nominal_speed]");
-  }
-  if (!(c.curvature_lookahead >= 0.0)) {
-    throw std::invalid_argument("path tracker config: curvature_lookahead must be >= 0");
-  }
-  if (!(c.min_error_speed_factor > 0.0 && c.min_error_speed_factor <= 1.0)) {
-    throw std::invalid_argument("path tracker config: min_error_speed_factor must be in (0, 1]");
-  }
-  if (!(c.min_curvature_denominator > 0.0 && c.min_curvature_denominator <= 1.0)) {
-    throw std::invalid_argument("path tracker config: min_curvature_denominator must be in (0, 1]");
-  }
-  if (c.search_window == 0) {
-    throw std::invalid_argument("path tracker config: search_window must be at least 1");
-  }
-}
-
 }  // namespace
 
-PathTracker::PathTracker(PathTrackerConfig config) : config_(config) { validate(config_); }
+PathTracker::PathTracker(PathTrackerConfig config) : config_(config) {
+  if (auto error = validationError(config_))
+    throw std::invalid_argument("path tracker config: " + *error);
+}
 
 void PathTracker::setPath(ReferencePath path, Direction direction, PathEnd end) {
   path_ = std::move(path);

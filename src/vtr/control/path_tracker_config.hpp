@@ -2,6 +2,8 @@
 // Configuration of the PathTracker (plain struct with defaults; validated by
 // PathTracker's constructor with a message naming the field).
 #include <cstddef>
+#include <optional>
+#include <string>
 
 namespace vtr::control {
 
@@ -33,5 +35,8 @@ struct PathTrackerConfig {
   double goal_tolerance = 0.03;    // m
   std::size_t search_window = 10;  // segments searched either side of the last closest one
 };
+
+/// Describes the first bad value ("min_speed must be in [0, nominal_speed], got 2"), or nothing.
+std::optional<std::string> validationError(const PathTrackerConfig& config);
 
 }  // namespace vtr::control

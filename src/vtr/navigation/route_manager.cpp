@@ -26,29 +26,14 @@ std::string formatDegrees(double radians) {
   return buf;
 }
 
-void validate(const RouteManagerConfig& c) {
-  const auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("route manager config: ") + name +
-                                  " must be a positive number");
-    }
-  };
-  positive(c.max_unlocalized_distance, "max_unlocalized_distance");
-  positive(c.max_lateral_error, "max_lateral_error");
-  positive(c.max_heading_error, "max_heading_error");
-  positive(c.end_tolerance, "end_tolerance");
-  if (c.search_window == 0) {
-    throw std::invalid_argument("route manager config: search_window must be at least 1");
-  }
-}
-
 }  // namespace
 
 RouteManager::RouteManager(std::vector<RouteSubmapId> route, Direction direction,
                            RouteManagerConfig config)
     : route_(std::move(route)), direction_(direction), config_(config) {
   if (route_.empty()) throw std::invalid_argument("route manager: the route has no submaps");
-  validate(config_);
+  if (auto error = validationError(config_))
+    throw std::invalid_argument("route manager config: " + *error);
   index_ = direction_ == Direction::kForward ? 0 : route_.size() - 1;
   status_.submap = route_[index_];
   status_.route_index = index_;

@@ -52,6 +52,9 @@ struct RouteManagerConfig {
   std::size_t search_window = 10;  // segments searched either side of the last closest one
 };
 
+/// Describes the first bad value ("end_tolerance must be a positive number, got 0"), or nothing.
+std::optional<std::string> validationError(const RouteManagerConfig& config);
+
 /// What the repeat pipeline knows about the vehicle this frame.
 struct RouteObservation {
   control::Pose2D pose_p;      // vehicle in the current submap's projection frame p
