@@ -1,0 +1,1 @@
+vtr_add_module(config DEPS vtr::runtime yaml-cpp)

@@ -1,0 +1,19 @@
+#pragma once
+// Cross-field rules of the stereo matchers, which (unlike the localization, submap builder,
+// path tracker and route manager configs) have no validationError of their own. Same
+// contract: "KEY PROBLEM" for the first bad value, or nothing.
+#include <optional>
+#include <string>
+
+#include "vtr/vision/patch_stereo_matcher.hpp"
+#include "vtr/vision/stereo_matcher.hpp"
+
+namespace vtr::config {
+
+/// PatchStereoMatcher's rule: min_disparity < max_disparity, at most 256 disparities.
+std::optional<std::string> disparityRangeError(const vision::PatchStereoConfig& config);
+
+/// StereoMatcher: min_disparity < max_disparity.
+std::optional<std::string> disparityRangeError(const vision::StereoMatchConfig& config);
+
+}  // namespace vtr::config
