@@ -87,5 +87,20 @@ expect "repeat: zero gain" "--gain" -- \
 expect "teach: zero stride" "--every" -- \
   teach --dataset "$WORK/good" --map "$WORK/t.vtrmap" --every 0
 
+# Config files: the printed defaults check ok; a misspelt key is refused, naming it.
+if "$VTR" config > "$WORK/default.yaml" && out=$("$VTR" config --check "$WORK/default.yaml") &&
+   [ "$out" = "$WORK/default.yaml: ok" ]; then
+  passed=$((passed + 1)); echo "ok   config: printed defaults check ok"
+else
+  failed=$((failed + 1)); echo "FAIL config: vtr config > f && vtr config --check f"
+fi
+printf 'odometry:\n  min_inliers: 20\n  max_depth: 50\n' > "$WORK/misspelt.yaml"
+expect "config: misspelt key" "$WORK/misspelt.yaml:3" "odometry.max_depth" "did you mean 'max_depth_m'" -- \
+  config --check "$WORK/misspelt.yaml"
+printf 'localization:\n  ransac: {threshold_px: .nan}\n' > "$WORK/nan.yaml"
+expect "config: NaN value" "$WORK/nan.yaml" "localization.ransac.threshold_px" "must be finite" -- \
+  config --check "$WORK/nan.yaml"
+expect "config: missing file" "$WORK/none.yaml" "does not exist" -- config --check "$WORK/none.yaml"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

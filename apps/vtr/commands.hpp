@@ -12,5 +12,6 @@ void addMapCommand(CLI::App& app);
 void addTeachCommand(CLI::App& app);
 void addRepeatCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addConfigCommand(CLI::App& app);
 
 }  // namespace vtr::cli

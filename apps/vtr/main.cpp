@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   vtr::cli::addTeachCommand(app);
   vtr::cli::addRepeatCommand(app);
   vtr::cli::addDemoCommand(app);
+  vtr::cli::addConfigCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
