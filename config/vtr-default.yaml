@@ -255,6 +255,8 @@ runtime:
   delivery: newest_wins
   # safety stop after this long without a frame while repeating (s); 0 = off; >= 0
   watchdog_s: 0.5
+  # tracker dt of every frame for a source with a fixed period (s); 0 = from stamps; >= 0
+  fixed_frame_dt_s: 0.0
   # tracker dt for the first frame after a start or resume (s); > 0
   default_frame_dt_s: 0.1
   # longer gaps are clamped to this (s); > 0

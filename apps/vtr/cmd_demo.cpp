@@ -56,9 +56,8 @@ std::string machineNote() {
   return "machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 }
 
-drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world,
-                                     const std::filesystem::path& out, const DemoOptions& opt,
-                                     const runtime::Config& config) {
+drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
+                                     const DemoOptions& opt, const runtime::Config& config) {
   if (opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
       std::filesystem::exists(out / "teach_gt.tum")) {
     std::cout << "demo: reusing the teach pass in " << out.string() << std::endl;

@@ -72,8 +72,10 @@ void repeatSim(const RepeatOptions& opt) {
   o.log_csv = opt.log.empty() ? defaultLog(opt.map, ".repeat.csv") : opt.log;
   const drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
   std::cout << eval::summaryTable({r.summary}) << "log: " << o.log_csv.string() << "\n";
-  if (!opt.summary.empty()) std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
-  if (!r.summary.completed) throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
+  if (!opt.summary.empty())
+    std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
+  if (!r.summary.completed)
+    throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
 }
 
 void printLocalization(const drivers::LocalizeOptions& o, const drivers::LocalizeResult& r) {

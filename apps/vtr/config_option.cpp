@@ -1,6 +1,6 @@
 #include "config_option.hpp"
 
-#include <stdexcept>
+#include "vtr/config/config_file.hpp"
 
 namespace vtr::cli {
 
@@ -10,8 +10,7 @@ void addConfigOption(CLI::App& command, std::string& file) {
 }
 
 runtime::Config loadRunConfig(const std::string& file) {
-  if (file.empty()) return {};
-  throw std::invalid_argument("--config " + file + ": configuration files are not read yet");
+  return file.empty() ? runtime::Config{} : config::loadConfigFile(file);
 }
 
 }  // namespace vtr::cli

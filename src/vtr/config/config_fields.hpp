@@ -261,6 +261,8 @@ void fields(V& v, runtime::RuntimeConfig& c) {
           "frame delivery: drop late frames (camera) or wait (recording)");
   v.field("watchdog_s", c.watchdog_s, atLeast(0.0),
           "safety stop after this long without a frame while repeating (s); 0 = off");
+  v.field("fixed_frame_dt_s", c.fixed_frame_dt_s, atLeast(0.0),
+          "tracker dt of every frame for a source with a fixed period (s); 0 = from stamps");
   v.field("default_frame_dt_s", c.default_frame_dt_s, positive(),
           "tracker dt for the first frame after a start or resume (s)");
   v.field("max_frame_dt_s", c.max_frame_dt_s, positive(), "longer gaps are clamped to this (s)");

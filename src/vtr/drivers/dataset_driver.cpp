@@ -68,18 +68,21 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
   } else {
     setup.T_v_c = forwardMount();
     request.source += ", no camera mount: vehicle frame = forward-looking camera";
-    result.note = dir.string() + " gives no camera mount T_v_c; using the camera looking "
+    result.note = dir.string() +
+                  " gives no camera mount T_v_c; using the camera looking "
                   "straight ahead from the vehicle origin";
   }
   const std::size_t available = framesAfter(dataset->size(), o.first, o.every);
   if (o.first > 0 || o.every > 1)
-    request.source += ", frames " + std::to_string(o.first) + " + " + std::to_string(o.every) + " k";
+    request.source +=
+        ", frames " + std::to_string(o.first) + " + " + std::to_string(o.every) + " k";
   const std::size_t n = o.max_frames > 0 ? std::min(o.max_frames, available) : available;
   runtime::Runtime rt(std::move(setup));
-  auto progress = std::make_shared<ProgressObserver>(
-      "teach", double(std::max<std::size_t>(n, 1)), ProgressObserver::Unit::kFrames);
+  auto progress = std::make_shared<ProgressObserver>("teach", double(std::max<std::size_t>(n, 1)),
+                                                     ProgressObserver::Unit::kFrames);
   if (o.progress) rt.addObserver(progress);
-  if (const runtime::CommandResult r = rt.startTeach(request); !r) throw std::runtime_error(r.reason);
+  if (const runtime::CommandResult r = rt.startTeach(request); !r)
+    throw std::runtime_error(r.reason);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t index = o.first + o.every * k;
     pushOrThrow(rt, inputOf(dataset->load(index)), index);
@@ -117,9 +120,9 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   setup.config.repeat.max_start_distance_m = 1e9;  // open loop: never stop, just localize
   runtime::Runtime rt(std::move(setup));
   const std::size_t n = framesAfter(data->size(), o.first, o.every);
-  auto observer = std::make_shared<LocalizationObserver>(
-      metadata.T_v_c.inverse(), result.have_truth ? &teach_truth : nullptr, o.log, o.first,
-      o.every);
+  auto observer = std::make_shared<LocalizationObserver>(metadata.T_v_c.inverse(),
+                                                         result.have_truth ? &teach_truth : nullptr,
+                                                         o.log, o.first, o.every);
   rt.addObserver(observer);
   auto progress = std::make_shared<ProgressObserver>(
       "localize", double(std::max<std::size_t>(n, 1)), ProgressObserver::Unit::kFrames);

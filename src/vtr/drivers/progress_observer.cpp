@@ -19,7 +19,9 @@ void ProgressObserver::onSnapshot(const runtime::SnapshotPtr& s) {
     metres = r.route_distance;
     std::snprintf(extra, sizeof extra, "submap %lld, lat %+.2f m, %s",
                   static_cast<long long>(r.submap), r.lateral_error,
-                  r.starting ? "starting" : r.localized ? "localized" : "VO only");
+                  r.starting    ? "starting"
+                  : r.localized ? "localized"
+                                : "VO only");
   } else if (s->teach) {
     metres = s->teach->length_m;
     std::snprintf(extra, sizeof extra, "%.1f m, %zu submaps", s->teach->length_m,

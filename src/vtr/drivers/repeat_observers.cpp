@@ -51,7 +51,7 @@ RepeatResult RepeatMetricsObserver::result() const {
   eval::RepeatSummary& s = out.summary;
   s.name = name_;
   s.completed = completed_;
-  s.outcome = completed_ ? "completed"
+  s.outcome = completed_          ? "completed"
               : !outcome_.empty() ? outcome_
                                   : "frame limit reached before the end of the route";
   s.handoffs = handoffs_;

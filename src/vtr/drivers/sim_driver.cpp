@@ -88,7 +88,8 @@ SimTeachResult teachInSim(const sim::WorldSpec& world, const std::filesystem::pa
   request.route = map.string();
   request.replace = o.replace;
   request.source = "sim world " + world.name;
-  if (const runtime::CommandResult r = rt.startTeach(request); !r) throw std::runtime_error(r.reason);
+  if (const runtime::CommandResult r = rt.startTeach(request); !r)
+    throw std::runtime_error(r.reason);
   const double dt = 1.0 / (o.rate * kSubsteps);
   std::size_t frames = 0;
   for (bool done = false; !done && (o.max_frames == 0 || frames < o.max_frames); ++frames) {

@@ -24,13 +24,13 @@ namespace vtr::drivers {
 using Observers = std::vector<std::shared_ptr<runtime::Observer>>;
 
 struct SimTeachOptions {
-  double max_length_m = 0.0;  ///< > 0: teach only the route's first metres
-  std::size_t max_frames = 0; ///< > 0: at most this many frames
-  double speed = 0.5;         ///< teach pilot speed, m/s
-  double rate = 10.0;         ///< frames per second
+  double max_length_m = 0.0;   ///< > 0: teach only the route's first metres
+  std::size_t max_frames = 0;  ///< > 0: at most this many frames
+  double speed = 0.5;          ///< teach pilot speed, m/s
+  double rate = 10.0;          ///< frames per second
   std::string label = "teach";
-  bool replace = true;        ///< overwrite an existing map store
-  bool progress = true;       ///< progress line on stderr
+  bool replace = true;   ///< overwrite an existing map store
+  bool progress = true;  ///< progress line on stderr
   runtime::Config config;
 };
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "vtr/eval/repeat_metrics.hpp"
 #include "vtr/eval/pass_track.hpp"
+#include "vtr/eval/repeat_metrics.hpp"
 #include "vtr/io/trajectory_io.hpp"
 #include "vtr/runtime/observer.hpp"
 

@@ -9,8 +9,8 @@ TEST(LocalizationMetrics, CountsDropoutsAndErrorQuantiles) {
   std::vector<LocalizationSample> samples;
   for (int i = 0; i < 10; ++i) {
     const bool localized = !(i >= 3 && i <= 5);  // one dropout of 3 frames
-    samples.push_back({localized, localized ? std::optional<double>(0.01 * i) : std::nullopt,
-                       double(i)});
+    samples.push_back(
+        {localized, localized ? std::optional<double>(0.01 * i) : std::nullopt, double(i)});
   }
   const LocalizationSummary s = summarizeLocalization(samples);
   EXPECT_EQ(s.frames, 10u);

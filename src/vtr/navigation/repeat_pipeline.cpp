@@ -48,9 +48,8 @@ RouteGeometry::Place startPlace(const RouteGeometry& geometry, const RepeatStart
     throw RepeatRefused("start refused: give a start submap or a start distance, not both");
   if (start.submap_index) {
     if (*start.submap_index >= geometry.size())
-      throw RepeatRefused("start refused: map " + file + " has " +
-                          std::to_string(geometry.size()) + " submaps, no submap " +
-                          std::to_string(*start.submap_index));
+      throw RepeatRefused("start refused: map " + file + " has " + std::to_string(geometry.size()) +
+                          " submaps, no submap " + std::to_string(*start.submap_index));
     return {*start.submap_index, -1.0};  // s < 0: the submap's start in the driving direction
   }
   if (start.distance_m) {
@@ -71,8 +70,8 @@ std::size_t poseAt(const map::Submap& submap, double s, control::Direction direc
   if (s < 0.0) return direction == control::Direction::kForward ? 0 : submap.reference.size() - 1;
   double along = 0.0;
   for (std::size_t k = 1; k < submap.reference.size(); ++k) {
-    const geometry::Vec3 d = submap.reference[k].T_p_v.translation() -
-                             submap.reference[k - 1].T_p_v.translation();
+    const geometry::Vec3 d =
+        submap.reference[k].T_p_v.translation() - submap.reference[k - 1].T_p_v.translation();
     const double next = along + d.head<2>().norm();
     if (next > s) return s - along < next - s ? k - 1 : k;
     along = next;
@@ -93,8 +92,8 @@ map::MapStore openRepeatStore(const std::filesystem::path& file) {
 }
 
 RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig,
-                               control::Direction direction, RepeatConfig config,
-                               RepeatStart start, std::unique_ptr<MapLocalizer> localizer)
+                               control::Direction direction, RepeatConfig config, RepeatStart start,
+                               std::unique_ptr<MapLocalizer> localizer)
     : store_(std::move(store)),
       rig_(rig),
       direction_(direction),
@@ -231,7 +230,8 @@ void RepeatPipeline::drive(double dt, RepeatFrame& record) {
     if (record.handoff_waited) ++handoff_waits_;
   }
   if (!hold_ && !route_.finished()) {
-    const control::TrackerOutput out = tracker_.stepProjected(route_.projection(), dt > 0 ? dt : 0.1);
+    const control::TrackerOutput out =
+        tracker_.stepProjected(route_.projection(), dt > 0 ? dt : 0.1);
     record.command = route_.gate(out.command);
   }
 }

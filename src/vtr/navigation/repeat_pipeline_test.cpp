@@ -85,8 +85,9 @@ TEST_F(RepeatPipelineTest, HandoffCarriesThePoseThroughTheEdge) {
 }
 
 TEST_F(RepeatPipelineTest, RefusesAMissingMap) {
-  EXPECT_THROW(RepeatPipeline(openRepeatStore(dir_ / "nope.vtrmap"), kRig, control::Direction::kForward),
-               RepeatRefused);
+  EXPECT_THROW(
+      RepeatPipeline(openRepeatStore(dir_ / "nope.vtrmap"), kRig, control::Direction::kForward),
+      RepeatRefused);
 }
 
 TEST_F(RepeatPipelineTest, RefusesACorruptMap) {
@@ -152,9 +153,9 @@ TEST_F(RepeatPipelineTest, StartsPartWayAlongTheRoute) {
   // True arc length of the (curving, hilly) route up to each frame.
   std::vector<double> arc{0.0};
   for (std::size_t i = 1; i < route_->frameCount(); ++i)
-    arc.push_back(arc.back() + (route_->frame(i).T_w_v.translation() -
-                                route_->frame(i - 1).T_w_v.translation())
-                                   .norm());
+    arc.push_back(
+        arc.back() +
+        (route_->frame(i).T_w_v.translation() - route_->frame(i - 1).T_w_v.translation()).norm());
   const std::size_t k = route_->frameCount() / 2;
   const map::testing::SyntheticFrame f = route_->observedFrame(k, kRig);
   RepeatStart start;
@@ -169,14 +170,14 @@ TEST_F(RepeatPipelineTest, StartsPartWayAlongTheRoute) {
   EXPECT_GT(r.command.v, 0.0);
   RepeatStart past;
   past.distance_m = 1000.0;
-  EXPECT_THROW(RepeatPipeline(openRepeatStore(store()), kRig, control::Direction::kForward, {},
-                              past),
-               RepeatRefused);
+  EXPECT_THROW(
+      RepeatPipeline(openRepeatStore(store()), kRig, control::Direction::kForward, {}, past),
+      RepeatRefused);
   RepeatStart index;
   index.submap_index = 99;
-  EXPECT_THROW(RepeatPipeline(openRepeatStore(store()), kRig, control::Direction::kForward, {},
-                              index),
-               RepeatRefused);
+  EXPECT_THROW(
+      RepeatPipeline(openRepeatStore(store()), kRig, control::Direction::kForward, {}, index),
+      RepeatRefused);
 }
 
 }  // namespace

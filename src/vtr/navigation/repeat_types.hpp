@@ -52,27 +52,27 @@ struct RepeatStageTimes {
 struct RepeatFrame {
   std::size_t index = 0;
   double timestamp = 0.0;
-  map::SubmapId submap;   ///< frame of T_m_v and pose_p (after any handoff this frame)
+  map::SubmapId submap;         ///< frame of T_m_v and pose_p (after any handoff this frame)
   std::size_t route_index = 0;  ///< position of that submap in the route (teach order)
-  bool starting = false;  ///< still localizing the start: command zero, not driving yet
+  bool starting = false;        ///< still localizing the start: command zero, not driving yet
   bool localized = false;
   int candidates = 0;  ///< landmarks predicted in view
   int matches = 0;
   int inliers = 0;
   double quality = 0.0;
-  std::string localization_reason;  ///< why not localized
+  std::string localization_reason;                     ///< why not localized
   std::vector<localization::MatchedFeature> features;  ///< matched to the map, with inlier flags
   geometry::Transform T_m_v = geometry::Transform::Identity();
-  control::Pose2D pose_p;            ///< estimated 2D pose in the submap's p frame
-  double lateral_error = 0.0;        ///< m, estimated (route manager, current path)
-  double heading_error = 0.0;        ///< rad, estimated
-  double distance_step = 0.0;        ///< m driven since the last frame (VO)
-  double unlocalized_distance = 0.0; ///< m driven on VO alone since the last localized frame
-  double route_distance = 0.0;       ///< m along the route from its start (driving direction)
-  double route_to_go = 0.0;          ///< m left to the end of the route
-  bool handoff = false;              ///< a handoff happened this frame
-  bool handoff_waited = false;       ///< the handoff waited for the next submap's load to finish
-  control::VelocityCommand command;  ///< as sent (gated)
+  control::Pose2D pose_p;             ///< estimated 2D pose in the submap's p frame
+  double lateral_error = 0.0;         ///< m, estimated (route manager, current path)
+  double heading_error = 0.0;         ///< rad, estimated
+  double distance_step = 0.0;         ///< m driven since the last frame (VO)
+  double unlocalized_distance = 0.0;  ///< m driven on VO alone since the last localized frame
+  double route_distance = 0.0;        ///< m along the route from its start (driving direction)
+  double route_to_go = 0.0;           ///< m left to the end of the route
+  bool handoff = false;               ///< a handoff happened this frame
+  bool handoff_waited = false;        ///< the handoff waited for the next submap's load to finish
+  control::VelocityCommand command;   ///< as sent (gated)
   RouteState state = RouteState::kFollowing;
   StopReason stop_reason = StopReason::kNone;
   std::string message;

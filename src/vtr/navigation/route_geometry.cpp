@@ -43,9 +43,8 @@ double RouteGeometry::distanceAlong(std::size_t index, double s) const {
 }
 
 double RouteGeometry::startOf(std::size_t index) const {
-  return direction_ == control::Direction::kForward
-             ? distanceAlong(index, 0.0)
-             : distanceAlong(index, lengths_.at(index));
+  return direction_ == control::Direction::kForward ? distanceAlong(index, 0.0)
+                                                    : distanceAlong(index, lengths_.at(index));
 }
 
 RouteGeometry::Place RouteGeometry::placeAt(double distance) const {

@@ -251,8 +251,7 @@ TEST(RouteManager, RejectsMisuse) {
 }
 
 TEST(RouteManager, StartsPartWayAlongTheRoute) {
-  RouteManager manager({RouteSubmapId{1}, RouteSubmapId{2}, RouteSubmapId{3}},
-                       Direction::kForward);
+  RouteManager manager({RouteSubmapId{1}, RouteSubmapId{2}, RouteSubmapId{3}}, Direction::kForward);
   manager.start(RouteSubmapId{2}, straightPath(5.0));
   EXPECT_EQ(manager.status().submap, RouteSubmapId{2});
   EXPECT_EQ(manager.status().route_index, 1u);

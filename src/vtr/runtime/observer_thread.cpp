@@ -1,8 +1,9 @@
 #include "vtr/runtime/observer_thread.hpp"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <cstdio>
-#include <pthread.h>
 
 namespace vtr::runtime {
 

@@ -31,9 +31,9 @@ struct RepeatRequest {
 struct PassFrame {
   std::optional<RepeatState> repeat;
   std::optional<TeachState> teach;
-  bool sends_command = false;         ///< repeat passes command the vehicle; teach passes do not
-  control::VelocityCommand command;   ///< to send (zero while starting, held or stopped)
-  StageTimes times;                   ///< pipeline stages only
+  bool sends_command = false;        ///< repeat passes command the vehicle; teach passes do not
+  control::VelocityCommand command;  ///< to send (zero while starting, held or stopped)
+  StageTimes times;                  ///< pipeline stages only
   std::vector<localization::MatchedFeature> features;
   enum class End { kRunning, kComplete, kStopped };
   End end = End::kRunning;

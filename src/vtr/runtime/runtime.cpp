@@ -33,21 +33,21 @@ void validate(const RuntimeConfig& c) {
 
 Runtime::Impl::Impl(RuntimeSetup s) : setup(std::move(s)) {
   validate(setup.config.runtime);
-  factory = setup.factory
-                ? setup.factory
-                : std::shared_ptr<PassFactory>(
-                      makePipelineFactory(setup.rig, setup.T_v_c, setup.config));
+  factory =
+      setup.factory
+          ? setup.factory
+          : std::shared_ptr<PassFactory>(makePipelineFactory(setup.rig, setup.T_v_c, setup.config));
   latest_ = makeSnapshot(false, 0.0);
   worker_ = std::thread([this] { run(); });
   pthread_setname_np(worker_.native_handle(), "vtr-runtime");
 }
 
-CommandResult Runtime::Impl::submit(const std::string& name,
-                                    std::function<CommandResult()> command,
+CommandResult Runtime::Impl::submit(const std::string& name, std::function<CommandResult()> command,
                                     bool run_even_if_late) {
   auto late = std::make_shared<std::atomic<bool>>(false);
   std::packaged_task<CommandResult()> task([this, name, command, late, run_even_if_late] {
-    if (*late && !run_even_if_late) return CommandResult{false, name + ": answered too late", std::nullopt};
+    if (*late && !run_even_if_late)
+      return CommandResult{false, name + ": answered too late", std::nullopt};
     CommandResult r = command();
     if (!r.accepted) last_refusal_ = name + " refused: " + r.reason;
     publishEvent();
@@ -63,8 +63,9 @@ CommandResult Runtime::Impl::submit(const std::string& name,
   const double timeout = setup.config.runtime.command_timeout_s;
   if (answer.wait_for(seconds(timeout)) != std::future_status::ready) {
     *late = true;
-    return {false, name + " refused: the processing thread did not answer within " +
-                       std::to_string(timeout) + " s",
+    return {false,
+            name + " refused: the processing thread did not answer within " +
+                std::to_string(timeout) + " s",
             std::nullopt};
   }
   try {
@@ -84,9 +85,8 @@ PushResult Runtime::Impl::push(StereoInput input) {
     return PushResult::kRejectedStamp;
   }
   if (setup.config.runtime.delivery == FrameDelivery::kEveryFrame) {
-    const bool taken =
-        taken_.wait_for(lock, seconds(setup.config.runtime.command_timeout_s),
-                        [this] { return !slot_ || quit_; });
+    const bool taken = taken_.wait_for(lock, seconds(setup.config.runtime.command_timeout_s),
+                                       [this] { return !slot_ || quit_; });
     if (quit_) return PushResult::kShutDown;
     if (!taken) return PushResult::kTimedOut;
   }
@@ -181,13 +181,15 @@ CommandResult Runtime::startRepeat(const RepeatRequest& r) {
   return impl_->submit("start repeat", [this, r] { return impl_->doStartRepeat(r); });
 }
 CommandResult Runtime::pause() {
-  return impl_->submit("pause", [this] { return impl_->doPause(); }, true);
+  return impl_->submit(
+      "pause", [this] { return impl_->doPause(); }, true);
 }
 CommandResult Runtime::resume() {
   return impl_->submit("resume", [this] { return impl_->doResume(); });
 }
 CommandResult Runtime::stop(const std::string& why) {
-  return impl_->submit("stop", [this, why] { return impl_->doStop(why); }, true);
+  return impl_->submit(
+      "stop", [this, why] { return impl_->doStop(why); }, true);
 }
 PushResult Runtime::push(StereoInput input) { return impl_->push(std::move(input)); }
 bool Runtime::flush(double timeout_s) { return impl_->flush(timeout_s); }

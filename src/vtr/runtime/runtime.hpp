@@ -46,23 +46,23 @@ struct RuntimeSetup {
   camera::StereoRig rig;             ///< the rectified stereo camera
   geometry::Transform T_v_c = geometry::Transform::Identity();  ///< camera mount on the vehicle
   Config config;
-  std::shared_ptr<CommandSink> sink;      ///< may be null (nothing to command, e.g. open loop)
-  std::shared_ptr<PassFactory> factory;   ///< null: the real pipelines (makePipelineFactory)
+  std::shared_ptr<CommandSink> sink;     ///< may be null (nothing to command, e.g. open loop)
+  std::shared_ptr<PassFactory> factory;  ///< null: the real pipelines (makePipelineFactory)
 };
 
 struct CommandResult {
   bool accepted = false;
-  std::string reason;  ///< why refused, or what happened
+  std::string reason;                             ///< why refused, or what happened
   std::optional<navigation::TeachSummary> teach;  ///< endTeach: the finished route
   explicit operator bool() const { return accepted; }
 };
 
 enum class PushResult {
-  kAccepted,        ///< will be processed (unless a newer frame replaces it)
-  kReplacedWaiting, ///< accepted; the frame that was waiting was dropped
-  kRejectedStamp,   ///< stamp not after the previous frame's, or not finite
-  kTimedOut,        ///< kEveryFrame: the previous frame was not taken in time
-  kShutDown,        ///< the runtime is shutting down
+  kAccepted,         ///< will be processed (unless a newer frame replaces it)
+  kReplacedWaiting,  ///< accepted; the frame that was waiting was dropped
+  kRejectedStamp,    ///< stamp not after the previous frame's, or not finite
+  kTimedOut,         ///< kEveryFrame: the previous frame was not taken in time
+  kShutDown,         ///< the runtime is shutting down
 };
 
 class Runtime {

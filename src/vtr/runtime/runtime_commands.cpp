@@ -12,14 +12,15 @@ CommandResult accepted(std::string what) { return {true, std::move(what), std::n
 
 bool validRouteName(const std::string& name) {
   return !name.empty() && name.size() <= 200 &&
-         std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-         }) &&
+         std::all_of(name.begin(), name.end(),
+                     [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                              c == '.';
+                     }) &&
          name != "." && name != "..";
 }
 
 }  // namespace
-
 
 std::filesystem::path Runtime::Impl::routeFile(const std::string& route) const {
   const std::filesystem::path as_path(route);
@@ -128,7 +129,8 @@ CommandResult Runtime::Impl::doStartRepeat(const RepeatRequest& request) {
 
 CommandResult Runtime::Impl::doPause() {
   if (mode_ == Mode::kPaused) return refused("already paused");
-  if (!passRunning()) return refused("nothing to pause (mode " + std::string(toString(mode_)) + ")");
+  if (!passRunning())
+    return refused("nothing to pause (mode " + std::string(toString(mode_)) + ")");
   pass_->setHold(true);
   paused_from_ = mode_;
   mode_ = Mode::kPaused;

@@ -37,8 +37,9 @@ struct RuntimeConfig {
 struct Config {
   navigation::FrontEndConfig front_end;  ///< sections `extractor`, `odometry`
   navigation::TeachConfig teach;         ///< section `submap_builder`
-  navigation::RepeatConfig repeat;       ///< sections `localization`, `tracker`, `route_manager`, `repeat`
-  RuntimeConfig runtime;                 ///< section `runtime`
+  navigation::RepeatConfig
+      repeat;             ///< sections `localization`, `tracker`, `route_manager`, `repeat`
+  RuntimeConfig runtime;  ///< section `runtime`
 };
 
 }  // namespace vtr::runtime

@@ -84,8 +84,8 @@ void Runtime::Impl::processFrame(StereoInput& input, Clock::time_point pushed) {
 }
 
 void Runtime::Impl::finishFrame(const PassFrame& frame, double stamp) {
-  if (frame.sends_command) send(mode_ == Mode::kPaused ? control::VelocityCommand{} : frame.command,
-                                stamp);
+  if (frame.sends_command)
+    send(mode_ == Mode::kPaused ? control::VelocityCommand{} : frame.command, stamp);
   if (frame.end == PassFrame::End::kComplete) {
     last_event_ = "repeat of route " + route_ + " complete";
     pass_.reset();

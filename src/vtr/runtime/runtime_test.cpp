@@ -160,7 +160,8 @@ TEST_F(RuntimeTest, WatchdogStopsARepeatWhoseFramesStop) {
   EXPECT_EQ(rt.mode(), Mode::kRepeating);
   for (int i = 0; i < 100 && rt.mode() == Mode::kRepeating; ++i) std::this_thread::sleep_for(20ms);
   EXPECT_EQ(rt.mode(), Mode::kStopped);
-  EXPECT_TRUE(has(rt.latest()->stop_reason, "watchdog: no camera frame")) << rt.latest()->stop_reason;
+  EXPECT_TRUE(has(rt.latest()->stop_reason, "watchdog: no camera frame"))
+      << rt.latest()->stop_reason;
   EXPECT_EQ(sink_->commands().back().v, 0.0);
   // Not while paused, and not while idle.
   ASSERT_TRUE(rt.startRepeat(repeat("r")));

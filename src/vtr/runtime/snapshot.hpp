@@ -30,19 +30,19 @@ struct FrameView {
 
 /// The repeat pass on this frame (design.md section 4).
 struct RepeatState {
-  std::int64_t submap = 0;       ///< id of the submap in memory: the frame of T_m_v and pose_p
+  std::int64_t submap = 0;           ///< id of the submap in memory: the frame of T_m_v and pose_p
   double submap_origin_stamp = 0.0;  ///< teach timestamp of its first reference pose (frame m)
-  std::size_t route_index = 0;   ///< its position in the route (teach order)
-  std::size_t route_submaps = 0; ///< submaps in the route
+  std::size_t route_index = 0;       ///< its position in the route (teach order)
+  std::size_t route_submaps = 0;     ///< submaps in the route
   bool reverse = false;
   bool starting = false;  ///< still localizing the start (standing still)
   geometry::Transform T_m_v = geometry::Transform::Identity();
-  geometry::Pose2D pose_p;       ///< 2D projection onto the submap's ground plane
-  double lateral_error = 0.0;    ///< m, + left of the path (estimated)
-  double heading_error = 0.0;    ///< rad (estimated)
+  geometry::Pose2D pose_p;     ///< 2D projection onto the submap's ground plane
+  double lateral_error = 0.0;  ///< m, + left of the path (estimated)
+  double heading_error = 0.0;  ///< rad (estimated)
   bool localized = false;
   int candidates = 0, matches = 0, inliers = 0;
-  std::string localization_reason;  ///< why not localized
+  std::string localization_reason;    ///< why not localized
   double unlocalized_distance = 0.0;  ///< m on visual odometry alone
   double route_distance = 0.0;        ///< m along the route (driving direction)
   double route_to_go = 0.0;           ///< m left
@@ -66,15 +66,16 @@ struct StageTimes {
   double teach_ms = 0.0;     ///< submap builder and store
   double pipeline_ms = 0.0;  ///< all of the above
   double handover_ms = 0.0;  ///< from push() to the processing thread taking the frame
-  double runtime_ms = 0.0;   ///< the runtime's own work on the last frame (snapshot, observers, sink)
-  double source_ms = 0.0;    ///< what the frame source says producing the frame took (render, read)
+  double runtime_ms =
+      0.0;                 ///< the runtime's own work on the last frame (snapshot, observers, sink)
+  double source_ms = 0.0;  ///< what the frame source says producing the frame took (render, read)
 };
 
 struct Counters {
-  std::uint64_t received = 0;          ///< frames pushed
-  std::uint64_t processed = 0;         ///< frames processed
-  std::uint64_t dropped = 0;           ///< replaced by a newer frame before processing
-  std::uint64_t rejected_stamps = 0;   ///< stamp not after the last one (or not finite)
+  std::uint64_t received = 0;         ///< frames pushed
+  std::uint64_t processed = 0;        ///< frames processed
+  std::uint64_t dropped = 0;          ///< replaced by a newer frame before processing
+  std::uint64_t rejected_stamps = 0;  ///< stamp not after the last one (or not finite)
 };
 
 struct Snapshot {
@@ -92,7 +93,7 @@ struct Snapshot {
   std::string last_refusal;  ///< the last refused command and why
   std::string stop_reason;   ///< why the runtime is stopped (kStopped)
   std::string last_event;    ///< e.g. "repeat of route r complete", "teach of route r saved"
-  std::optional<GroundTruth> truth;    ///< from the frame source, for evaluation only
+  std::optional<GroundTruth> truth;       ///< from the frame source, for evaluation only
   std::shared_ptr<const FrameView> view;  ///< only when an observer wants images
 };
 

@@ -16,10 +16,10 @@
 namespace vtr::runtime::testing {
 
 struct FakeBehaviour {
-  std::chrono::milliseconds work{0};        ///< processing time per frame
+  std::chrono::milliseconds work{0};  ///< processing time per frame
   control::VelocityCommand command{0.4, 0.1};
-  std::size_t repeat_frames = 1000000;      ///< the repeat completes after this many frames
-  std::size_t nan_at_frame = 0;             ///< > 0: this frame commands NaN
+  std::size_t repeat_frames = 1000000;  ///< the repeat completes after this many frames
+  std::size_t nan_at_frame = 0;         ///< > 0: this frame commands NaN
 };
 
 class FakePass final : public Pass {
@@ -134,7 +134,8 @@ class SlowFactory final : public PassFactory {
   std::unique_ptr<Pass> makeTeach(const TeachRequest& r, const std::filesystem::path& f) override {
     return std::make_unique<Slow>(inner_->makeTeach(r, f), work_);
   }
-  std::unique_ptr<Pass> makeRepeat(const RepeatRequest& r, const std::filesystem::path& f) override {
+  std::unique_ptr<Pass> makeRepeat(const RepeatRequest& r,
+                                   const std::filesystem::path& f) override {
     return std::make_unique<Slow>(inner_->makeRepeat(r, f), work_);
   }
 
