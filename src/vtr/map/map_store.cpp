@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,10 @@ bool isReplaceableStore(const fs::path& file) {
 }  // namespace
 
 struct MapStore::State {
+  /// Held by every call that uses the connection or its cached statements: SQLite runs
+  /// the connection in multi-thread mode (SQLITE_OPEN_NOMUTEX), which allows one thread
+  /// at a time, and loadSubmap() shares two prepared statements between calls.
+  std::mutex mutex;
   fs::path file;
   std::unique_ptr<SqliteDb> db;
   MapMetadata metadata;
@@ -100,6 +105,7 @@ MapStore MapStore::open(const fs::path& file) {
 }
 
 void MapStore::writeSubmap(const Submap& submap) {
+  const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
   const std::string what = "submap " + std::to_string(submap.id.value);
   if (!state_->writable) db.fail("cannot write " + what + ": opened read-only");
@@ -135,6 +141,7 @@ void MapStore::writeSubmap(const Submap& submap) {
 }
 
 void MapStore::finish() {
+  const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
   if (!state_->writable) db.fail("cannot finish: opened read-only");
   state_->metadata.state = "complete";
@@ -146,6 +153,7 @@ void MapStore::finish() {
 }
 
 Submap MapStore::loadSubmap(SubmapId id) const {
+  const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
   const std::string what = "submap " + std::to_string(id.value);
   if (!state_->select_submap) {
@@ -183,6 +191,7 @@ Submap MapStore::loadSubmap(SubmapId id) const {
 }
 
 std::vector<SubmapInfo> MapStore::listSubmaps() const {
+  const std::lock_guard lock(state_->mutex);
   SqliteStatement select(*state_->db, listSubmapsSql());
   std::vector<SubmapInfo> out;
   while (select.step()) {
@@ -203,6 +212,7 @@ std::vector<SubmapInfo> MapStore::listSubmaps() const {
 }
 
 std::vector<SubmapEdge> MapStore::edges() const {
+  const std::lock_guard lock(state_->mutex);
   SqliteStatement select(*state_->db,
                          "SELECT from_id, to_id, T_from_to FROM edges ORDER BY from_id, to_id");
   std::vector<SubmapEdge> out;
@@ -218,6 +228,7 @@ std::vector<SubmapEdge> MapStore::edges() const {
 }
 
 std::size_t MapStore::submapCount() const {
+  const std::lock_guard lock(state_->mutex);
   return static_cast<std::size_t>(state_->db->queryInt("SELECT count(*) FROM submaps"));
 }
 

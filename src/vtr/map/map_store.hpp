@@ -6,6 +6,15 @@
 // returned, and no partial one. The repeat pass opens it read-only and reads
 // submaps with loadSubmap() only, one at a time.
 //
+// Threads: one MapStore may be used from several threads at once. Every call that
+// touches the SQLite connection (writeSubmap, finish, loadSubmap, listSubmaps, edges,
+// submapCount) takes the store's mutex, so such calls run one after another: a call
+// on the main thread waits while another thread's loadSubmap() is reading (the repeat
+// pipeline loads the next submap on a std::async thread). file(), fileBytes() and
+// metadata() take no lock; metadata() is fixed once open() returns, but on a teach
+// store finish() updates it, so do not read metadata() while finish() runs. Do not
+// move or destroy a MapStore while another thread is inside one of its calls.
+//
 // Opening checks that the file is ours (application_id), of our format version
 // (user_version), not truncated and not corrupt (quick_check); loadSubmap()
 // checks every row it reads. Every problem throws MapStoreError naming the
