@@ -42,8 +42,17 @@ std::optional<cv::Point2d> SubpixelTracker::track(const cv::Mat& ref, int ur, in
   }
   const int n = side * side;
   mean_t /= n;
+  // The residual compares zero-mean patches, so its Jacobian is the zero-mean gradient;
+  // with the raw gradient the Hessian gains n * mean(g) mean(g)^T, the steps come out
+  // short along the mean gradient and the loop stops before it converges.
+  double mean_gx = 0.0, mean_gy = 0.0;
+  for (int k = 0; k < n; ++k) mean_gx += gx[k], mean_gy += gy[k];
+  mean_gx /= n;
+  mean_gy /= n;
   double hxx = 0, hxy = 0, hyy = 0;
   for (int k = 0; k < n; ++k) {
+    gx[k] -= mean_gx;
+    gy[k] -= mean_gy;
     hxx += gx[k] * gx[k];
     hxy += gx[k] * gy[k];
     hyy += gy[k] * gy[k];
