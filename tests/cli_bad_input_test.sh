@@ -26,6 +26,22 @@ expect() {
   else failed=$((failed + 1)); fi
 }
 
+# expect_ok NAME PATTERN... -- ARGS: vtr ARGS must exit 0 and print every PATTERN.
+expect_ok() {
+  local name="$1"; shift
+  local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+  shift
+  local out code
+  out=$("$VTR" "$@" 2>&1); code=$?
+  local ok=1
+  [ "$code" -eq 0 ] || { echo "FAIL $name: exit code $code (want 0): $out"; ok=0; }
+  for p in "${patterns[@]}"; do
+    grep -qF -- "$p" <<<"$out" || { echo "FAIL $name: output lacks '$p': $out"; ok=0; }
+  done
+  if [ $ok -eq 1 ]; then passed=$((passed + 1)); echo "ok   $name"; else failed=$((failed + 1)); fi
+}
+
 # A small dataset in vtr layout from three real KITTI frames.
 make_dataset() {
   local dir="$1" fx="$2" baseline="$3" width="${4:-1242}"
@@ -86,6 +102,25 @@ expect "repeat: zero gain" "--gain" -- \
   repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good" --gain 0
 expect "teach: zero stride" "--every" -- \
   teach --dataset "$WORK/good" --map "$WORK/t.vtrmap" --every 0
+
+# One frame with ground truth: the pose is written, the accuracy summary is skipped with a note.
+make_dataset "$WORK/one" 721.5377 0.5372
+rm "$WORK"/one/left/00000[12].png "$WORK"/one/right/00000[12].png
+echo "0.0" > "$WORK/one/times.txt"
+echo "0.0 0 0 0 0 0 0 1" > "$WORK/one/groundtruth_camera.tum"
+NOTE="accuracy not evaluated: 1 frame with both an estimate and ground truth"
+expect_ok "one frame: odometry" "$NOTE" "wrote 1 poses" -- \
+  odometry --dataset "$WORK/one" --out "$WORK/one.txt"
+if [ "$(wc -l < "$WORK/one.txt")" -eq 1 ]; then
+  passed=$((passed + 1)); echo "ok   one frame: 1 pose written"
+else
+  failed=$((failed + 1)); echo "FAIL one frame: $WORK/one.txt does not hold 1 pose"
+fi
+expect_ok "one frame: eval" "$NOTE" -- eval --estimate "$WORK/one.txt" --dataset "$WORK/one"
+expect_ok "kitti, 1 frame: odometry" "$NOTE" -- odometry --dataset "$2/kitti-raw-2011_09_26_drive_0001" \
+  --out "$WORK/k1.tum" --format tum --max-frames 1
+expect_ok "kitti, 1-frame estimate: eval" "$NOTE" -- \
+  eval --estimate "$WORK/k1.tum" --dataset "$2/kitti-raw-2011_09_26_drive_0001"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

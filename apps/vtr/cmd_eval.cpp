@@ -79,16 +79,20 @@ void runEval(const EvalOptions& opt) {
   if (!gt)
     throw std::runtime_error(opt.dataset + ": dataset has no ground truth to evaluate against");
   const Poses est = associate(estimate, *dataset, format, opt.estimate);
-  eval::DriftConfig config;
-  config.segment_lengths = opt.lengths;
-  config.start_step = opt.step;
-  const eval::DriftReport report =
-      eval::evaluateDrift(gt->T_w_c, est, gt->translation_only, config);
   std::cout << "estimate: " << opt.estimate << " (" << io::toString(format) << ", "
             << estimate.size() << " poses)\n"
             << "dataset:  " << dataset->name() << " (" << dataset->layout()
-            << "), ground truth: " << gt->source << "\n"
-            << eval::formatDriftReport(report);
+            << "), ground truth: " << gt->source << "\n";
+  const std::size_t paired = eval::pairedFrameCount(gt->T_w_c, est);
+  if (paired < eval::kMinDriftFrames) {
+    std::cout << eval::formatTooFewFramesNote(paired);
+    return;
+  }
+  eval::DriftConfig config;
+  config.segment_lengths = opt.lengths;
+  config.start_step = opt.step;
+  std::cout << eval::formatDriftReport(
+      eval::evaluateDrift(gt->T_w_c, est, gt->translation_only, config));
 }
 
 }  // namespace

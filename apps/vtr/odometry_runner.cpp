@@ -61,10 +61,15 @@ std::string formatOdometrySummary(const io::StereoDataset& dataset, const Odomet
     os << "no ground truth: accuracy not evaluated\n";
     return os.str();
   }
-  std::vector<geometry::Transform> est;
+  std::vector<std::optional<geometry::Transform>> est;
   for (const auto& p : run.poses) est.push_back(p.T);
   std::vector<std::optional<geometry::Transform>> gt_used(gt->T_w_c.begin(),
                                                           gt->T_w_c.begin() + est.size());
+  const std::size_t paired = eval::pairedFrameCount(gt_used, est);
+  if (paired < eval::kMinDriftFrames) {
+    os << eval::formatTooFewFramesNote(paired);
+    return os.str();
+  }
   os << eval::formatDriftReport(eval::evaluateDrift(gt_used, est, gt->translation_only));
   return os.str();
 }

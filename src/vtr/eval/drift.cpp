@@ -110,6 +110,14 @@ void fillMeans(DriftReport& r) {
 
 }  // namespace
 
+std::size_t pairedFrameCount(const std::vector<std::optional<Transform>>& T_w_c_gt,
+                             const std::vector<std::optional<Transform>>& T_o_c_est) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < std::min(T_w_c_gt.size(), T_o_c_est.size()); ++i)
+    if (T_w_c_gt[i] && T_o_c_est[i]) ++n;
+  return n;
+}
+
 DriftReport evaluateDrift(const std::vector<std::optional<Transform>>& T_w_c_gt,
                           const std::vector<std::optional<Transform>>& T_o_c_est,
                           bool translation_only, const DriftConfig& config) {
@@ -119,10 +127,9 @@ DriftReport evaluateDrift(const std::vector<std::optional<Transform>>& T_w_c_gt,
                                 " ground-truth frames");
   }
   Paired p = pairFrames(T_w_c_gt, T_o_c_est);
-  if (p.gt.size() < 2) {
-    throw std::invalid_argument(
-        "evaluateDrift: fewer than 2 frames have both an estimate and "
-        "ground truth");
+  if (p.gt.size() < kMinDriftFrames) {
+    throw std::invalid_argument("evaluateDrift: fewer than " + std::to_string(kMinDriftFrames) +
+                                " frames have both an estimate and ground truth");
   }
   align(p);
   DriftReport r;

@@ -53,6 +53,14 @@ struct DriftReport {
   double ate_rmse_m = 0.0;
 };
 
+/// Fewest frames with both an estimate and ground truth that evaluateDrift() accepts.
+inline constexpr std::size_t kMinDriftFrames = 2;
+
+/// Frames (over the shorter of the two) where both the ground truth and the estimate have
+/// a pose: evaluateDrift() needs at least kMinDriftFrames.
+std::size_t pairedFrameCount(const std::vector<std::optional<geometry::Transform>>& T_w_c_gt,
+                             const std::vector<std::optional<geometry::Transform>>& T_o_c_est);
+
 /// Drift of `T_o_c_est` (camera poses in any odometry frame) against
 /// `T_w_c_gt` (same frames, same length). Throws std::invalid_argument when
 /// the lengths differ or fewer than 2 frames have both.
@@ -65,5 +73,8 @@ DriftReport evaluateDrift(const std::vector<std::optional<geometry::Transform>>&
 
 /// The report as a small readable table (ends with a newline).
 std::string formatDriftReport(const DriftReport& report);
+/// The line printed instead of the table when only `paired` (< kMinDriftFrames) frames
+/// have both an estimate and ground truth (ends with a newline).
+std::string formatTooFewFramesNote(std::size_t paired);
 
 }  // namespace vtr::eval

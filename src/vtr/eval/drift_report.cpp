@@ -1,4 +1,5 @@
-// formatDriftReport() of drift.hpp: the table every command prints.
+// formatDriftReport() of drift.hpp: the table every command prints, and the note printed
+// instead when too few frames pair up.
 #include <cstdio>
 #include <string>
 
@@ -41,6 +42,13 @@ std::string formatDriftReport(const DriftReport& r) {
                 r.final_error_percent);
   out += format("ATE RMSE (SE(3) aligned): %.3f m\n", r.ate_rmse_m);
   return out;
+}
+
+std::string formatTooFewFramesNote(std::size_t paired) {
+  return format(
+      "accuracy not evaluated: %zu frame%s with both an estimate and ground truth, "
+      "drift needs at least %zu\n",
+      paired, paired == 1 ? "" : "s", kMinDriftFrames);
 }
 
 }  // namespace vtr::eval

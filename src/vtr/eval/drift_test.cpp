@@ -124,6 +124,20 @@ TEST(Drift, KittiStepAndCustomLengths) {
   EXPECT_NE(table.find("path length: 100.00 m"), std::string::npos) << table;
 }
 
+TEST(Drift, PairedFramesNeedBothPosesAndTooFewGetANote) {
+  GroundTruth gt = straightLine(5);
+  gt[1].reset();
+  std::vector<std::optional<Transform>> est(5, Transform::Identity());
+  est[3].reset();
+  EXPECT_EQ(pairedFrameCount(gt, est), 3u);  // frames 0, 2, 4
+  EXPECT_EQ(pairedFrameCount(gt, std::vector<std::optional<Transform>>(1, Transform())), 1u);
+  EXPECT_EQ(pairedFrameCount({}, est), 0u);
+  EXPECT_EQ(formatTooFewFramesNote(1),
+            "accuracy not evaluated: 1 frame with both an estimate and ground truth, drift "
+            "needs at least 2\n");
+  EXPECT_EQ(formatTooFewFramesNote(0).rfind("accuracy not evaluated: 0 frames with", 0), 0u);
+}
+
 TEST(Drift, RejectsMismatchedLengthsAndTooFewFrames) {
   const GroundTruth gt = straightLine(5);
   EXPECT_THROW(evaluateDrift(gt, std::vector<Transform>(4), false), std::invalid_argument);
