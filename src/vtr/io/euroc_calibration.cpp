@@ -3,8 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "vtr/io/dataset_files.hpp"
@@ -78,30 +76,26 @@ AslCamera readAslCamera(const fs::path& file) {
 StereoRectification rectifyStereo(const AslCamera& left, const AslCamera& right,
                                   const std::string& source) {
   if (left.size != right.size) throw DatasetError(source + ": cam0 and cam1 resolutions differ");
-  const geometry::Transform T_c1_c0 = right.T_b_c.inverse() * left.T_b_c;
-  cv::Matx33d R;
-  cv::Vec3d t;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) R(r, c) = T_c1_c0.linear()(r, c);
-    t[r] = T_c1_c0.translation()(r);
+  camera::RawStereo raw;
+  raw.size = left.size;
+  raw.left = {left.K,
+              {left.distortion[0], left.distortion[1], left.distortion[2], left.distortion[3]}};
+  raw.right = {
+      right.K,
+      {right.distortion[0], right.distortion[1], right.distortion[2], right.distortion[3]}};
+  raw.T_r_l = right.T_b_c.inverse() * left.T_b_c;
+  camera::RectifiedStereo rectified;
+  try {
+    rectified = camera::rectify(raw, source);
+  } catch (const std::invalid_argument& e) {
+    throw DatasetError(e.what());
   }
-  cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(left.K, left.distortion, right.K, right.distortion, left.size, R, t, R1, R2, P1,
-                    P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, left.size);
   StereoRectification out;
-  out.rig = {P1.at<double>(0, 0), P1.at<double>(1, 1), P1.at<double>(0, 2), P1.at<double>(1, 2),
-             cv::norm(t),         left.size.width,     left.size.height};
-  checkRig(out.rig, source);
-  out.maps.raw_size = left.size;
-  cv::initUndistortRectifyMap(left.K, left.distortion, R1, P1, left.size, CV_32FC1, out.maps.left_x,
-                              out.maps.left_y);
-  cv::initUndistortRectifyMap(right.K, right.distortion, R2, P2, right.size, CV_32FC1,
-                              out.maps.right_x, out.maps.right_y);
-  Eigen::Matrix3d C_r0_c0;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) C_r0_c0(r, c) = R1.at<double>(r, c);
-  }
-  out.T_b_r0 = left.T_b_c * geometry::makeTransform(C_r0_c0.transpose(), geometry::Vec3::Zero());
+  out.rig = rectified.rig;
+  out.raw = rectified.raw;
+  out.maps = camera::rectifyMaps(out.raw, out.rig);
+  out.T_b_r0 =
+      left.T_b_c * geometry::makeTransform(out.raw.C_lr_l.transpose(), geometry::Vec3::Zero());
   return out;
 }
 

@@ -1,13 +1,15 @@
 #pragma once
 // EuRoC / ASL camera calibration (mav0/camN/sensor.yaml: pinhole intrinsics,
 // radial-tangential distortion, T_BS = pose of the sensor in the body frame)
-// and the stereo rectification of a raw pair with OpenCV: cv::stereoRectify
-// (CALIB_ZERO_DISPARITY, alpha 0) once, maps for cv::remap per frame.
+// and the stereo rectification of a raw pair (camera/raw_stereo.hpp:
+// cv::stereoRectify with CALIB_ZERO_DISPARITY, alpha 0, once; maps for
+// cv::remap per frame).
 //
 // Rectified left camera r0: p_r0 = R_rect0 * p_c0, so T_b_r0 = T_b_c0 * [R_rect0^T | 0].
 #include <filesystem>
 #include <opencv2/core.hpp>
 
+#include "vtr/camera/raw_stereo.hpp"
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
 #include "vtr/io/file_stereo_dataset.hpp"
@@ -25,8 +27,9 @@ struct AslCamera {
 AslCamera readAslCamera(const std::filesystem::path& sensor_yaml);
 
 struct StereoRectification {
-  camera::StereoRig rig;  ///< of the rectified images
-  RectifyMaps maps;
+  camera::StereoRig rig;     ///< of the rectified images
+  camera::RawStereo raw;     ///< both cameras, extrinsics and rectifying rotations
+  camera::StereoRemap maps;  ///< raw -> rectified
   geometry::Transform T_b_r0 = geometry::Transform::Identity();  ///< rectified left in body
 };
 

@@ -1,7 +1,5 @@
 #include "vtr/io/file_stereo_dataset.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include "vtr/io/dataset_files.hpp"
 
 namespace vtr::io {
@@ -44,16 +42,20 @@ double FileStereoDataset::timestamp(std::size_t i) const {
 
 StereoImages FileStereoDataset::load(std::size_t i) const {
   checkIndex(i);
-  const cv::Size size = c_.rectify ? c_.rectify->raw_size : cv::Size(c_.rig.width, c_.rig.height);
+  const cv::Size size = c_.rectify ? c_.rectify->in_size : cv::Size(c_.rig.width, c_.rig.height);
   StereoImages out;
-  out.left = readGrayImage(c_.left_files[i], size);
-  out.right = readGrayImage(c_.right_files[i], size);
+  if (c_.side_by_side) {
+    const cv::Mat both = readGrayImage(c_.left_files[i], {2 * size.width, size.height});
+    out.left = both.colRange(0, size.width).clone();
+    out.right = both.colRange(size.width, 2 * size.width).clone();
+  } else {
+    out.left = readGrayImage(c_.left_files[i], size);
+    out.right = readGrayImage(c_.right_files[i], size);
+  }
   out.timestamp = c_.timestamps[i];
   if (c_.rectify) {
-    const RectifyMaps& m = *c_.rectify;
     cv::Mat left, right;
-    cv::remap(out.left, left, m.left_x, m.left_y, cv::INTER_LINEAR);
-    cv::remap(out.right, right, m.right_x, m.right_y, cv::INTER_LINEAR);
+    c_.rectify->apply(out.left, out.right, &left, &right);
     out.left = left;
     out.right = right;
   }

@@ -3,23 +3,20 @@
 // their timestamps, a rectified rig, and optional ground truth and mount. The
 // layout-specific openers (kitti_raw_dataset.hpp, ...) only fill in
 // DatasetContents; this class checks it and serves the frames. When `rectify`
-// is set (EuRoC's raw images) load() remaps both images with the precomputed
-// undistort-rectify maps.
+// is set (raw images: EuRoC, a vtr recording with a raw rig) load() remaps both
+// images with the precomputed undistort-rectify maps. When `side_by_side` is
+// set, left_files[i] holds both images (left half, right half) and
+// right_files[i] names the same file.
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "vtr/camera/raw_stereo.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 
 namespace vtr::io {
-
-/// Undistort + rectify lookup tables for raw images (cv::initUndistortRectifyMap).
-struct RectifyMaps {
-  cv::Size raw_size;
-  cv::Mat left_x, left_y, right_x, right_y;
-};
 
 struct DatasetContents {
   std::string name;
@@ -31,7 +28,8 @@ struct DatasetContents {
   std::vector<std::filesystem::path> right_files;
   std::vector<double> timestamps;
   std::optional<GroundTruth> ground_truth;
-  std::optional<RectifyMaps> rectify;
+  std::optional<camera::StereoRemap> rectify;  ///< raw -> rectified, in_size = raw size
+  bool side_by_side = false;
 };
 
 class FileStereoDataset : public StereoDataset {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/test_folder.hpp"
 
@@ -99,6 +102,67 @@ TEST(RigFile, RejectsNegativeFocalLengthZeroBaselineAndWrongTypes) {
   expectError(text.replace(text.find("width: 640"), 10, "width: wide"), "image.width");
   text = kGood;
   expectError(text.replace(text.find("cx: 320.5"), 9, "cx: 9999"), "cx (principal point)");
+}
+
+/// A raw pair as vtr calibrate writes it: two distorted cameras, rectified.
+RigFile rawRigFile() {
+  camera::RawStereo raw;
+  raw.size = {640, 480};
+  raw.left.K = {410, 0, 322, 0, 412, 238, 0, 0, 1};
+  raw.left.distortion = {-0.28, 0.08, 0.0005, -0.0003, 0.01};
+  raw.right.K = {405, 0, 318, 0, 405, 243, 0, 0, 1};
+  raw.right.distortion = {-0.27, 0.07, 0.0, 0.0};
+  raw.T_r_l = geometry::makeTransform(geometry::expSO3({0.009, 0.017, -0.004}), {-0.12, 0.002, 0});
+  const camera::RectifiedStereo r = camera::rectify(raw, "test");
+  RigFile f(r.rig);
+  f.raw = r.raw;
+  return f;
+}
+
+TEST(RigFile, RawSectionRoundTripsExactly) {
+  testing::TestFolder dir("rig");
+  RigFile f = rawRigFile();
+  f.frames = FrameLayout::kSideBySide;
+  writeRigFile(dir.path() / "rig.yaml", f);
+  const RigFile back = readRigFile(dir.path() / "rig.yaml");
+  ASSERT_TRUE(back.raw.has_value());
+  EXPECT_EQ(back.frames, FrameLayout::kSideBySide);
+  EXPECT_TRUE(camera::sameRig(back.rig, f.rig, 1e-15));
+  EXPECT_EQ(back.raw->size, f.raw->size);
+  EXPECT_EQ(back.raw->left.distortion, f.raw->left.distortion);
+  EXPECT_EQ(back.raw->right.distortion.size(), 4u);
+  EXPECT_EQ(back.raw->right.K(1, 2), 243.0);
+  EXPECT_LT((back.raw->T_r_l.matrix() - f.raw->T_r_l.matrix()).norm(), 1e-15);
+  EXPECT_LT((back.raw->C_rr_r - f.raw->C_rr_r).norm(), 1e-15);
+  EXPECT_EQ(back.storedImageSize(), cv::Size(640, 480));
+  // The old reader's view of the same file: the rectified rig.
+  EXPECT_TRUE(camera::sameRig(loadRigFile(dir.path() / "rig.yaml"), f.rig, 1e-15));
+}
+
+TEST(RigFile, BadRawSectionIsNamed) {
+  testing::TestFolder dir("rig");
+  const auto file = dir.path() / "rig.yaml";
+  writeRigFile(file, rawRigFile());
+  std::ifstream in(file);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  expectError(replaced("    distortion:", "    distortion_coeffs:"),
+              "raw.left.distortion_coeffs': unknown key");
+  expectError(replaced("  T_r_l: [", "  T_r_l: [7, "), "raw.T_r_l': needs 16 numbers, has 17");
+  expectError(replaced("baseline: 0.12", "baseline: 0.13"), "'raw': rectified right camera at");
+  expectError(replaced("  image: {width: 640, height: 480}\n  left",
+                       "  image: {width: 640, height: 490}\n  left"),
+              "'raw': rectified size 640x480 differs from the raw size 640x490");
+  expectError(replaced("    C_rect_raw: [0.", "    C_rect_raw: [2."),
+              "raw.left.C_rect_raw': not a rotation");
+  expectError(good + "frames: interleaved\n", "'frames': must be 'separate' or 'side-by-side'");
+  std::string no_right = good.substr(0, good.find("  right:"));
+  expectError(no_right, "'raw.right': missing");
 }
 
 TEST(RigFile, MissingFileIsNamed) {

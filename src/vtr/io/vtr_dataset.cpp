@@ -72,50 +72,88 @@ bool looksLikeVtrDataset(const fs::path& dir) {
   return fs::exists(dir / "rig.yaml") && fs::exists(dir / "times.txt");
 }
 
-std::unique_ptr<StereoDataset> openVtrDataset(const fs::path& dir) {
-  requireDirectory(dir, "dataset");
-  DatasetContents c;
-  c.layout = "vtr";
-  c.root = dir;
-  c.name = folderName(dir);
-  c.rig = loadRigFile(dir / "rig.yaml", &c.T_v_c);
-  c.timestamps = readTimes(dir / "times.txt");
+namespace {
+
+/// Frame files of the separate left/ and right/ folders or the side-by-side stereo/ folder.
+void listFrames(const fs::path& dir, FrameLayout layout, DatasetContents* c) {
+  if (layout == FrameLayout::kSideBySide) {
+    countPngs(dir / "stereo");
+    for (std::size_t i = 0; i < c->timestamps.size(); ++i) {
+      c->left_files.push_back(frameFile(dir / "stereo", i));
+      c->right_files.push_back(c->left_files.back());
+    }
+    c->side_by_side = true;
+    return;
+  }
   const std::size_t n_left = countPngs(dir / "left");
   const std::size_t n_right = countPngs(dir / "right");
   if (n_left != n_right) {
     throw DatasetError(dir.string() + ": left/right count mismatch: " + std::to_string(n_left) +
                        " left/*.png, " + std::to_string(n_right) + " right/*.png");
   }
-  for (std::size_t i = 0; i < c.timestamps.size(); ++i) {
-    c.left_files.push_back(frameFile(dir / "left", i));
-    c.right_files.push_back(frameFile(dir / "right", i));
+  for (std::size_t i = 0; i < c->timestamps.size(); ++i) {
+    c->left_files.push_back(frameFile(dir / "left", i));
+    c->right_files.push_back(frameFile(dir / "right", i));
   }
+}
+
+}  // namespace
+
+std::unique_ptr<StereoDataset> openVtrDataset(const fs::path& dir) {
+  requireDirectory(dir, "dataset");
+  DatasetContents c;
+  c.layout = "vtr";
+  c.root = dir;
+  c.name = folderName(dir);
+  const RigFile rig_file = readRigFile(dir / "rig.yaml");
+  c.rig = rig_file.rig;
+  c.T_v_c = rig_file.T_v_c;
+  if (rig_file.raw) c.rectify = camera::rectifyMaps(*rig_file.raw, rig_file.rig);
+  c.timestamps = readTimes(dir / "times.txt");
+  listFrames(dir, rig_file.frames, &c);
   c.ground_truth = readGroundTruth(dir, c.timestamps.size(), c.T_v_c);
   return std::make_unique<FileStereoDataset>(std::move(c));
 }
 
 VtrDatasetWriter::VtrDatasetWriter(fs::path dir, const camera::StereoRig& rig,
                                    const std::optional<geometry::Transform>& T_v_c)
-    : dir_(std::move(dir)), rig_(rig) {
-  fs::create_directories(dir_ / "left");
-  fs::create_directories(dir_ / "right");
-  saveRigFile(dir_ / "rig.yaml", rig_, T_v_c);
+    : VtrDatasetWriter(std::move(dir), RigFile(rig, T_v_c)) {}
+
+VtrDatasetWriter::VtrDatasetWriter(fs::path dir, RigFile rig_file)
+    : dir_(std::move(dir)), rig_file_(std::move(rig_file)) {
+  if (rig_file_.frames == FrameLayout::kSideBySide) {
+    fs::create_directories(dir_ / "stereo");
+  } else {
+    fs::create_directories(dir_ / "left");
+    fs::create_directories(dir_ / "right");
+  }
+  writeRigFile(dir_ / "rig.yaml", rig_file_);
 }
 
 void VtrDatasetWriter::add(const cv::Mat& left, const cv::Mat& right, double timestamp,
                            const std::optional<geometry::Transform>& T_w_c,
                            const std::optional<geometry::Transform>& T_w_v) {
-  const cv::Size size(rig_.width, rig_.height);
+  const cv::Size size = rig_file_.storedImageSize();
   if (left.type() != CV_8UC1 || right.type() != CV_8UC1 || left.size() != size ||
       right.size() != size) {
     throw DatasetError(dir_.string() + ": frame " + std::to_string(times_.size()) +
-                       ": images must be CV_8UC1 of the rig size");
+                       ": images must be CV_8UC1 of " + std::to_string(size.width) + "x" +
+                       std::to_string(size.height) + (rig_file_.raw ? " (raw size)" : ""));
   }
   const std::size_t i = times_.size();
-  if (!cv::imwrite(frameFile(dir_ / "left", i).string(), left) ||
-      !cv::imwrite(frameFile(dir_ / "right", i).string(), right)) {
-    throw DatasetError(frameFile(dir_ / "left", i).string() + ": cannot write image");
+  bool written = false;
+  fs::path file;
+  if (rig_file_.frames == FrameLayout::kSideBySide) {
+    cv::Mat both;
+    cv::hconcat(left, right, both);
+    file = frameFile(dir_ / "stereo", i);
+    written = cv::imwrite(file.string(), both);
+  } else {
+    file = frameFile(dir_ / "left", i);
+    written = cv::imwrite(file.string(), left) &&
+              cv::imwrite(frameFile(dir_ / "right", i).string(), right);
   }
+  if (!written) throw DatasetError(file.string() + ": cannot write image");
   times_.push_back(timestamp);
   if (T_w_c) camera_gt_.push_back({timestamp, *T_w_c});
   if (T_w_v) vehicle_gt_.push_back({timestamp, *T_w_v});

@@ -5,6 +5,10 @@
 //   DIR/rig.yaml                  rectified stereo rig (rig_file.hpp), optional T_v_c
 //   DIR/left/%06d.png             rectified 8-bit gray left images
 //   DIR/right/%06d.png            rectified 8-bit gray right images
+//   DIR/stereo/%06d.png           instead of left/ and right/ when rig.yaml says
+//                                 `frames: side-by-side`: left half | right half
+// When rig.yaml has a `raw` section the images are raw (distorted, unrectified)
+// and load() undistorts and rectifies them to the rig.
 //   DIR/times.txt                 one timestamp (s) per line, one line per frame
 //   DIR/groundtruth_camera.tum    optional T_w_c of the left camera, one per frame
 //   DIR/groundtruth_vehicle.tum   optional T_w_v, used when the camera file is absent
@@ -14,6 +18,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
+#include "vtr/io/rig_file.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_io.hpp"
 
@@ -31,7 +36,10 @@ class VtrDatasetWriter {
  public:
   VtrDatasetWriter(std::filesystem::path dir, const camera::StereoRig& rig,
                    const std::optional<geometry::Transform>& T_v_c = std::nullopt);
-  /// Adds one frame (CV_8UC1 images of the rig's size).
+  /// A recording of raw images (rig_file.raw set) and/or side-by-side frames.
+  VtrDatasetWriter(std::filesystem::path dir, RigFile rig_file);
+  /// Adds one frame (CV_8UC1 images of RigFile::storedImageSize(): the raw
+  /// size for a raw recording, else the rig's).
   void add(const cv::Mat& left, const cv::Mat& right, double timestamp,
            const std::optional<geometry::Transform>& T_w_c = std::nullopt,
            const std::optional<geometry::Transform>& T_w_v = std::nullopt);
@@ -39,7 +47,7 @@ class VtrDatasetWriter {
 
  private:
   std::filesystem::path dir_;
-  camera::StereoRig rig_;
+  RigFile rig_file_;
   std::vector<double> times_;
   std::vector<StampedPose> camera_gt_, vehicle_gt_;
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vtr/io/test_folder.hpp"
@@ -167,6 +168,79 @@ TEST(VtrDataset, BadTimesAndGroundTruthAreNamed) {
   const std::string error = errorOf([&] { openDataset(dir.path()); });
   EXPECT_CONTAINS(error, "groundtruth_camera.tum");
   EXPECT_CONTAINS(error, "1 poses for 3 frames");
+}
+
+/// A smooth random texture of the rig's size (interpolation barely changes it).
+cv::Mat texture(cv::Size size, int seed) {
+  cv::Mat noise(size, CV_8UC1);
+  cv::theRNG().state = static_cast<std::uint64_t>(seed);
+  cv::randu(noise, 0, 255);
+  cv::Mat smooth;
+  cv::GaussianBlur(noise, smooth, {0, 0}, 2.0);
+  cv::normalize(smooth, smooth, 0, 255, cv::NORM_MINMAX);
+  return smooth;
+}
+
+RigFile rawRig() {
+  camera::RawStereo raw;
+  raw.size = {160, 120};
+  raw.left.K = {101, 0, 81, 0, 102, 59, 0, 0, 1};
+  raw.left.distortion = {-0.25, 0.06, 0.001, 0.0, 0.0};
+  raw.right.K = {99, 0, 79, 0, 99, 61, 0, 0, 1};
+  raw.right.distortion = {-0.22, 0.05, 0.0, 0.0};
+  raw.T_r_l = geometry::makeTransform(geometry::expSO3({0.01, 0.02, -0.005}), {-0.1, 0.001, 0});
+  const camera::RectifiedStereo r = camera::rectify(raw, "test");
+  RigFile f(r.rig);
+  f.raw = r.raw;
+  return f;
+}
+
+double meanDifference(const cv::Mat& a, const cv::Mat& b, int margin) {
+  const cv::Rect inner(margin, margin, a.cols - 2 * margin, a.rows - 2 * margin);
+  cv::Mat diff;
+  cv::absdiff(a(inner), b(inner), diff);
+  return cv::mean(diff)[0];
+}
+
+TEST(VtrDataset, RawRecordingIsRectifiedOnReading) {
+  testing::TestFolder dir("vtr");
+  const RigFile rig_file = rawRig();
+  const cv::Size size(rig_file.rig.width, rig_file.rig.height);
+  const cv::Mat left = texture(size, 1), right = texture(size, 2);
+  cv::Mat raw_left, raw_right;
+  camera::distortMaps(*rig_file.raw, rig_file.rig).apply(left, right, &raw_left, &raw_right);
+  VtrDatasetWriter writer(dir.path(), rig_file);
+  writer.add(raw_left, raw_right, 0.0);
+  EXPECT_CONTAINS(errorOf([&] { writer.add(left(cv::Rect(0, 0, 80, 60)), right, 0.1); }),
+                  "160x120 (raw size)");
+  writer.finish();
+  const auto ds = openDataset(dir.path());
+  EXPECT_TRUE(camera::sameRig(ds->rig(), rig_file.rig, 1e-12));
+  const StereoImages back = ds->load(0);
+  EXPECT_NE(cv::norm(raw_left, left, cv::NORM_L1), 0.0);
+  // Distorted and rectified again: the same images up to two interpolations.
+  EXPECT_LT(meanDifference(back.left, left, 12), 2.0);
+  EXPECT_LT(meanDifference(back.right, right, 12), 2.0);
+}
+
+TEST(VtrDataset, SideBySideFramesAreSplit) {
+  testing::TestFolder dir("vtr");
+  RigFile rig_file(kRig);
+  rig_file.frames = FrameLayout::kSideBySide;
+  VtrDatasetWriter writer(dir.path(), rig_file);
+  for (int i = 0; i < 2; ++i) writer.add(pattern(i), pattern(i + 7), 0.1 * i);
+  writer.finish();
+  EXPECT_TRUE(fs::exists(dir.path() / "stereo/000001.png"));
+  EXPECT_FALSE(fs::exists(dir.path() / "left"));
+  const auto ds = openDataset(dir.path());
+  ASSERT_EQ(ds->size(), 2u);
+  const StereoImages images = ds->load(1);
+  EXPECT_EQ(cv::norm(images.left, pattern(1), cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(images.right, pattern(8), cv::NORM_INF), 0.0);
+  cv::imwrite((dir.path() / "stereo/000001.png").string(), pattern(1));
+  EXPECT_CONTAINS(errorOf([&] { openDataset(dir.path())->load(1); }), "128x48");
+  fs::remove_all(dir.path() / "stereo");
+  EXPECT_CONTAINS(errorOf([&] { openDataset(dir.path()); }), "stereo");
 }
 
 }  // namespace
