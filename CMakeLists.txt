@@ -17,7 +17,7 @@ include(cmake/CompilerOptions.cmake)
 include(cmake/VtrModule.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d aruco)
 find_package(yaml-cpp REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -32,7 +32,7 @@ endif()
 
 # Modules, bottom of the dependency graph first. Each folder holds one
 # namespace (vtr::<module>) and declares itself with vtr_add_module().
-set(VTR_MODULES core geometry camera vision odometry io plot eval map report localization control
+set(VTR_MODULES core geometry camera vision odometry io calibration plot eval map report localization control
     navigation sim runtime drivers config)
 foreach(module IN LISTS VTR_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/vtr/${module}/CMakeLists.txt)
