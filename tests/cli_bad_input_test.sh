@@ -87,5 +87,59 @@ expect "repeat: zero gain" "--gain" -- \
 expect "teach: zero stride" "--every" -- \
   teach --dataset "$WORK/good" --map "$WORK/t.vtrmap" --every 0
 
+# Calibration: bad folders, boards and views are refused with the reason.
+BOARDS="$2/opencv-stereo-calib"
+calib_dir() {  # calib_dir NAME LEFT_FILE RIGHT_FILE [LEFT_FILE RIGHT_FILE ...]: pairs 01, 02, ...
+  local dir="$WORK/$1" n=1; shift
+  mkdir -p "$dir"
+  while [ $# -ge 2 ]; do
+    cp "$1" "$dir/left0$n.jpg"; cp "$2" "$dir/right0$n.jpg"; n=$((n + 1)); shift 2
+  done
+}
+if "$VTR" calibrate --images "$BOARDS/chessboard" --board 9x6 --square 0.025 \
+     --out "$WORK/cal/rig.yaml" >"$WORK/cal-out.txt" 2>&1 &&
+   grep -q "used 14 of 14 pairs" "$WORK/cal-out.txt" && [ -s "$WORK/cal/rig.png" ] &&
+   grep -q "^raw:" "$WORK/cal/rig.yaml"; then
+  passed=$((passed + 1)); echo "ok   calibrate: OpenCV sample gives a rig file and a page"
+else
+  failed=$((failed + 1)); echo "FAIL calibrate on the OpenCV sample: $(cat "$WORK/cal-out.txt")"
+fi
+expect "calibrate: missing folder" "$WORK/no-boards" "folder not found" -- \
+  calibrate --images "$WORK/no-boards" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+mkdir -p "$WORK/empty-boards"
+expect "calibrate: no images" "no calibration images" -- \
+  calibrate --images "$WORK/empty-boards" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+expect "calibrate: board syntax" "9by6" "COLSxROWS" -- \
+  calibrate --images "$BOARDS/chessboard" --board 9by6 --square 0.025 --out "$WORK/r.yaml"
+expect "calibrate: board too small" "board 1x6" -- \
+  calibrate --images "$BOARDS/chessboard" --board 1x6 --square 0.025 --out "$WORK/r.yaml"
+expect "calibrate: zero square" "square size" -- \
+  calibrate --images "$BOARDS/chessboard" --board 9x6 --square 0 --out "$WORK/r.yaml"
+expect "calibrate: charuco without marker" "marker size" -- \
+  calibrate --images "$BOARDS/chessboard" --pattern charuco --board 8x6 --square 0.04 --out "$WORK/r.yaml"
+calib_dir one-view "$BOARDS/chessboard/left01.jpg" "$BOARDS/chessboard/right01.jpg"
+expect "calibrate: single view" "only 1 pair" -- \
+  calibrate --images "$WORK/one-view" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+cp "$BOARDS/chessboard/left02.jpg" "$WORK/one-view/left02.jpg"
+expect "calibrate: left/right counts" "left02.jpg: no right image" "2 left images, 1 right" -- \
+  calibrate --images "$WORK/one-view" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+calib_dir no-board "$BOARDS/left_right_pair/left.jpg" "$BOARDS/left_right_pair/right.jpg"
+expect "calibrate: no board in any image" "inner corners were not found" "check --board" -- \
+  calibrate --images "$WORK/no-board" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+calib_dir sizes "$BOARDS/chessboard/left01.jpg" "$BOARDS/aloe_middlebury/aloeR.jpg"
+expect "calibrate: left/right sizes" "right01.jpg: is 1282x1110 but left01.jpg is 640x480" -- \
+  calibrate --images "$WORK/sizes" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+calib_dir pair-sizes "$BOARDS/chessboard/left01.jpg" "$BOARDS/chessboard/right01.jpg" \
+  "$BOARDS/aloe_middlebury/aloeL.jpg" "$BOARDS/aloe_middlebury/aloeR.jpg"
+expect "calibrate: pair sizes" "left02.jpg: is 1282x1110 but the first pair is 640x480" -- \
+  calibrate --images "$WORK/pair-sizes" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+expect "check-rig: missing dataset" "$WORK/nothing-here" -- check-rig --dataset "$WORK/nothing-here"
+expect "sim record: raw rig without raw section" "needs a raw section" -- \
+  sim record --frames 1 --raw-rig "$WORK/good/rig.yaml" --out "$WORK/raw-sim"
+make_dataset "$WORK/bad-raw" 721.5377 0.5372
+printf 'raw:\n  image: {width: 1242, height: 375}\n  left: {intrinsics: {fx: 700}}\n' >> "$WORK/bad-raw/rig.yaml"
+expect "raw rig: incomplete raw section" "rig.yaml" "raw.left" -- \
+  odometry --dataset "$WORK/bad-raw" --out "$WORK/o.txt"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

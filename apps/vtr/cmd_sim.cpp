@@ -1,5 +1,6 @@
 // vtr sim: the closed-loop rover simulator's front end.
 //   vtr sim record  --world paper-route --out DIR   teach pass as a vtr-layout dataset
+//                   [--raw-rig RIG]                 ... as raw images of RIG's cameras
 //   vtr sim preview --world paper-route --out DIR   top-down map and sample frames
 #include <cmath>
 #include <cstdio>
@@ -7,12 +8,14 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
 #include "progress.hpp"
 #include "vtr/geometry/rotations.hpp"
+#include "vtr/io/rig_file.hpp"
 #include "vtr/io/vtr_dataset.hpp"
 #include "vtr/sim/simulator.hpp"
 #include "vtr/sim/teach_pilot.hpp"
@@ -36,6 +39,7 @@ struct SimOptions {
   double start_lateral = 0.0;
   double start_heading_deg = 0.0;
   int samples = 6;
+  std::string raw_rig;  // a rig file with a raw section: record raw images of its cameras
 };
 
 sim::SimulatorConfig simulatorConfig(const SimOptions& opt) {
@@ -54,14 +58,32 @@ std::size_t expectedFrames(const SimOptions& opt, const sim::Simulator& sim) {
   return static_cast<std::size_t>(metres / opt.speed * opt.rate * 1.05) + 1;
 }
 
+/// The recording's rig file: the simulator's camera, or with --raw-rig that
+/// file's rectified rig (which the simulator then renders) and raw cameras.
+io::RigFile recordingRig(const SimOptions& opt, sim::SimulatorConfig* config) {
+  io::RigFile rig_file;
+  if (!opt.raw_rig.empty()) {
+    rig_file = io::readRigFile(opt.raw_rig);
+    if (!rig_file.raw) throw std::invalid_argument(opt.raw_rig + ": --raw-rig needs a raw section");
+    config->camera.rig = rig_file.rig;
+  }
+  rig_file.rig = config->camera.rig;
+  rig_file.T_v_c = config->camera.T_v_c;
+  return rig_file;
+}
+
 void record(const SimOptions& opt) {
-  sim::Simulator sim(sim::loadWorld(opt.world), simulatorConfig(opt));
+  sim::SimulatorConfig config = simulatorConfig(opt);
+  const io::RigFile rig_file = recordingRig(opt, &config);
+  std::optional<camera::StereoRemap> to_raw;
+  if (rig_file.raw) to_raw = camera::distortMaps(*rig_file.raw, rig_file.rig);
+  sim::Simulator sim(sim::loadWorld(opt.world), config);
   sim.placeAtStart({0.0, opt.start_lateral, opt.start_heading_deg * kDeg});
   sim::TeachPilotConfig pilot_config;
   pilot_config.speed = opt.speed;
   pilot_config.seed = opt.seed;
   sim::TeachPilot pilot(sim.route(), pilot_config);
-  io::VtrDatasetWriter writer(opt.out, sim.camera().rig, sim.camera().T_v_c);
+  io::VtrDatasetWriter writer(opt.out, rig_file);
   constexpr int kSubsteps = 5;
   const double dt = 1.0 / (opt.rate * kSubsteps);
   const std::size_t total = expectedFrames(opt, sim);
@@ -69,7 +91,8 @@ void record(const SimOptions& opt) {
   double max_pitch = 0.0, max_roll = 0.0, odometer = 0.0;
   std::size_t frame = 0;
   for (bool done = false; !done && (opt.frames == 0 || frame < opt.frames); ++frame) {
-    const sim::StepResult r = sim.render();
+    sim::StepResult r = sim.render();
+    if (to_raw) to_raw->apply(r.left.clone(), r.right.clone(), &r.left, &r.right);
     writer.add(r.left, r.right, r.t, r.T_w_c, r.T_w_v);
     const auto ypr = geometry::toYawPitchRoll(r.T_w_v.linear());
     max_pitch = std::max(max_pitch, std::abs(ypr.pitch));
@@ -152,6 +175,9 @@ void addSimCommand(CLI::App& app) {
   rec->add_option("--start-lateral", opt->start_lateral,
                   "Start offset to the left of the route, m");
   rec->add_option("--start-heading", opt->start_heading_deg, "Start heading offset, degrees");
+  rec->add_option("--raw-rig", opt->raw_rig,
+                  "Rig file with a raw section: render its rectified rig, write raw images of "
+                  "its cameras (config/rig-sim-raw.yaml)");
   rec->callback([opt] { record(*opt); });
   auto* pre = sim->add_subcommand("preview", "Write a top-down map and sample stereo frames (PNG)");
   addCommonOptions(pre, opt.get());

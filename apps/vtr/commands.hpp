@@ -12,5 +12,7 @@ void addMapCommand(CLI::App& app);
 void addTeachCommand(CLI::App& app);
 void addRepeatCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addCalibrateCommand(CLI::App& app);
+void addCheckRigCommand(CLI::App& app);
 
 }  // namespace vtr::cli

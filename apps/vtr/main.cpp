@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   vtr::cli::addTeachCommand(app);
   vtr::cli::addRepeatCommand(app);
   vtr::cli::addDemoCommand(app);
+  vtr::cli::addCalibrateCommand(app);
+  vtr::cli::addCheckRigCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -122,13 +122,13 @@ CalibrationRun calibrateFolder(const std::filesystem::path& dir, const BoardConf
   }
   if (used.empty()) {
     const cv::Size inner = innerCorners(board);
-    throw CalibrationError(dir.string() + ": the " + std::to_string(inner.width) + "x" +
-                           std::to_string(inner.height) +
-                           " board's inner corners were not found "
-                           "in both images of any of the " +
-                           std::to_string(run.detections.size()) +
-                           " pairs; check --board (it counts inner corners: a chessboard of "
-                           "10x7 squares is 9x6) and --pattern");
+    const std::size_t n = run.detections.size();
+    throw CalibrationError(
+        dir.string() + ": the " + std::to_string(inner.width) + "x" + std::to_string(inner.height) +
+        " board's inner corners were not found in both images of " +
+        (n == 1 ? "the one pair" : "any of the " + std::to_string(n) + " pairs") +
+        "; check --board (it counts inner corners: a chessboard of 10x7 "
+        "squares is 9x6) and --pattern");
   }
   run.calibration = calibrateStereo(used, run.image_size, config);
   run.check = checkOnBoards(run.calibration.rectified, used, board.square);

@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "vtr/calibration/calibration_error.hpp"
 #include "vtr/calibration/calibration_page.hpp"
 #include "vtr/calibration/row_offset.hpp"
+#include "vtr/io/test_folder.hpp"
 
 namespace vtr::calibration {
 namespace {
@@ -77,6 +79,21 @@ TEST(CalibrateFolder, RectifiedPairsHaveMatchedFeaturesOnTheSameRow) {
   std::cout << all.size() << " matches in 14 rectified pairs, median |dy| " << dy << " px\n";
   EXPECT_GT(all.size(), 500u);
   EXPECT_LE(dy, 0.5);
+}
+
+TEST(CalibrateFolder, SideBySideImagesGiveTheSameCalibration) {
+  io::testing::TestFolder dir("sbs");
+  for (const PairDetection& d : sampleRun().detections) {
+    const PairImages images = loadPair(d.pair);
+    cv::Mat both;
+    cv::hconcat(images.left, images.right, both);
+    cv::imwrite((dir.path() / ("frame" + d.pair.name + ".png")).string(), both);
+  }
+  const CalibrationRun run = calibrateFolder(dir.path(), sampleBoard(), true);
+  EXPECT_EQ(run.image_size, cv::Size(640, 480));
+  EXPECT_NEAR(run.calibration.rms, sampleRun().calibration.rms, 1e-9);
+  EXPECT_NEAR(run.calibration.rectified.rig.baseline,
+              sampleRun().calibration.rectified.rig.baseline, 1e-9);
 }
 
 TEST(CalibrateFolder, PageShowsEveryPairAndARectifiedPair) {

@@ -85,6 +85,7 @@ FrameLayout frameLayout(const RigReader& r) {
 
 /// The shortest text that reads back as exactly `v` (0.24, not 0.23999999999999999).
 std::string num(double v) {
+  if (v == 0.0) v = 0.0;  // -0 as 0
   char text[32];
   const auto end = std::to_chars(text, text + sizeof(text), v).ptr;
   return std::string(text, end);
