@@ -1,6 +1,8 @@
 # Example stereo-rig file (format: docs/data-formats.md). Intrinsics are those of
 # the RECTIFIED images; the right camera sits `baseline` metres along the left
-# camera's +x axis.
+# camera's +x axis. A rig file written by `vtr calibrate` also has a `raw`
+# section (the cameras as calibrated, for raw recordings): see
+# config/rig-sim-raw.yaml and docs/cameras.md.
 vtr_stereo_rig: 1
 image: {width: 640, height: 480}
 intrinsics: {fx: 400.0, fy: 400.0, cx: 320.0, cy: 240.0}

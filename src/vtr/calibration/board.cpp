@@ -117,7 +117,8 @@ std::optional<std::string> validationError(const BoardConfig& b) {
     return os.str();
   }
   if (!(std::isfinite(b.square) && b.square > 0.0 && b.square < 1.0)) {
-    os << "square size " << b.square << " m: must be in (0, 1) metres";
+    os << "square size " << b.square << " m: must be in (0, 1) metres"
+       << (b.square >= 1.0 ? " (in metres: 25 mm is 0.025)" : "");
     return os.str();
   }
   if (!charuco) return std::nullopt;

@@ -104,6 +104,16 @@ TEST(RigFile, RejectsNegativeFocalLengthZeroBaselineAndWrongTypes) {
   expectError(text.replace(text.find("cx: 320.5"), 9, "cx: 9999"), "cx (principal point)");
 }
 
+TEST(RigFile, ShippedRawExampleLoads) {
+  const RigFile f = readRigFile(std::string(VTR_SOURCE_DIR) + "/config/rig-sim-raw.yaml");
+  ASSERT_TRUE(f.raw.has_value());
+  EXPECT_EQ(f.frames, FrameLayout::kSeparate);
+  EXPECT_DOUBLE_EQ(f.rig.fx, 400.0);  // the simulator's camera
+  EXPECT_DOUBLE_EQ(f.rig.baseline, 0.24);
+  EXPECT_EQ(f.raw->left.distortion.size(), 5u);
+  EXPECT_FALSE(f.T_v_c.has_value());
+}
+
 /// A raw pair as vtr calibrate writes it: two distorted cameras, rectified.
 RigFile rawRigFile() {
   camera::RawStereo raw;

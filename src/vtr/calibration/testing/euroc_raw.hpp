@@ -37,7 +37,7 @@ inline void writeEurocAsRaw(const std::filesystem::path& dir,
   for (std::size_t i = 0; std::getline(list, line);) {
     if (line.empty() || line[0] == '#') continue;
     const std::string file = line.substr(line.find(',') + 1);
-    char name[16];
+    char name[32];
     std::snprintf(name, sizeof(name), "%06zu.png", i++);
     fs::create_symlink(mav / "cam0/data" / file, dir / "left" / name);
     fs::create_symlink(mav / "cam1/data" / file, dir / "right" / name);

@@ -124,7 +124,7 @@ struct SyntheticRig {
     for (std::size_t i = 0; i < views.size(); ++i) {
       const geometry::Transform T_l_b =
           boardPose(board, views[i].centre, views[i].tilt_x, views[i].tilt_y);
-      char name[16];
+      char name[32];
       std::snprintf(name, sizeof(name), "%02zu.png", i);
       cv::imwrite(dir + "/left" + name, renderView(tex, K_left, T_l_b, size));
       cv::imwrite(dir + "/right" + name, renderView(tex, K_right, T_r_l * T_l_b, size));
