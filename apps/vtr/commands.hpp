@@ -13,5 +13,7 @@ void addTeachCommand(CLI::App& app);
 void addRepeatCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addConfigCommand(CLI::App& app);
+void addCalibrateCommand(CLI::App& app);
+void addCheckRigCommand(CLI::App& app);
 
 }  // namespace vtr::cli
