@@ -12,6 +12,7 @@ option(VTR_BUILD_TESTS "Build unit and regression tests" ON)
 option(VTR_BUILD_BENCHMARKS "Build benchmark programs" ON)
 option(VTR_WERROR "Treat warnings as errors" OFF)
 option(VTR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VTR_TSAN "Build with ThreadSanitizer (the threaded runtime tests)" OFF)
 
 include(cmake/CompilerOptions.cmake)
 include(cmake/VtrModule.cmake)
