@@ -190,5 +190,23 @@ printf 'raw:\n  image: {width: 1242, height: 375}\n  left: {intrinsics: {fx: 700
 expect "raw rig: incomplete raw section" "rig.yaml" "raw.left" -- \
   odometry --dataset "$WORK/bad-raw" --out "$WORK/o.txt"
 
+# The printed defaults as --config teach the same map as no --config; a misspelt key in a
+# --config file stops the teach before it starts, naming the key.
+KITTI_ROOT="$2/kitti-raw-2011_09_26_drive_0001"
+"$VTR" config > "$WORK/run.yaml"
+"$VTR" teach --dataset "$KITTI_ROOT" --map "$WORK/plain.vtrmap" --max-frames 40 >/dev/null 2>&1
+"$VTR" teach --dataset "$KITTI_ROOT" --map "$WORK/configured.vtrmap" --max-frames 40 \
+  --config "$WORK/run.yaml" >/dev/null 2>&1
+if plain=$("$VTR" map info "$WORK/plain.vtrmap" | sed -n '/^rig/,$p') &&
+   configured=$("$VTR" map info "$WORK/configured.vtrmap" | sed -n '/^rig/,$p') &&
+   [ -n "$plain" ] && [ "$plain" = "$configured" ]; then
+  passed=$((passed + 1)); echo "ok   config: teach --config (defaults) gives the same map"
+else
+  failed=$((failed + 1)); echo "FAIL config: teach --config (defaults) gave another map"
+fi
+expect "config: misspelt key stops a teach" "$WORK/misspelt.yaml" "odometry.max_depth" -- \
+  teach --dataset "$KITTI_ROOT" --map "$WORK/never.vtrmap" --config "$WORK/misspelt.yaml"
+[ ! -e "$WORK/never.vtrmap" ] || { failed=$((failed + 1)); echo "FAIL config: a map was created"; }
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
