@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "vtr/eval/drift.hpp"
 #include "vtr/io/stereo_dataset.hpp"
+#include "vtr/io/trajectory_association.hpp"
 #include "vtr/io/trajectory_io.hpp"
 
 namespace vtr::cli {
@@ -34,43 +35,6 @@ io::TrajectoryFormat resolveFormat(const EvalOptions& opt) {
   return *detected;
 }
 
-/// Index of the dataset frame at time t (within half a frame interval), if any.
-std::optional<std::size_t> frameAt(const io::StereoDataset& ds, double t) {
-  const std::size_t n = ds.size();
-  const double half = n > 1 ? 0.5 * (ds.timestamp(n - 1) - ds.timestamp(0)) / double(n - 1) : 0.0;
-  std::size_t lo = 0, hi = n;  // first frame with timestamp >= t
-  while (lo < hi) {
-    const std::size_t mid = (lo + hi) / 2;
-    (ds.timestamp(mid) < t ? lo = mid + 1 : hi = mid);
-  }
-  for (std::size_t k : {lo, lo - 1}) {
-    if (k < n && std::abs(ds.timestamp(k) - t) <= half) return k;
-  }
-  return std::nullopt;
-}
-
-Poses associate(const std::vector<io::StampedPose>& est, const io::StereoDataset& ds,
-                io::TrajectoryFormat format, const std::string& file) {
-  Poses out(ds.size());
-  if (est.size() == ds.size()) {
-    for (std::size_t i = 0; i < est.size(); ++i) out[i] = est[i].T;
-    return out;
-  }
-  std::ostringstream why;
-  why << file << ": " << est.size() << " poses but dataset " << ds.name() << " has " << ds.size()
-      << " frames";
-  if (format == io::TrajectoryFormat::kKitti) throw std::runtime_error(why.str());
-  for (const io::StampedPose& p : est) {
-    const auto k = frameAt(ds, p.t);
-    if (!k) {
-      why << ", and pose time " << std::to_string(p.t) << " matches no frame time";
-      throw std::runtime_error(why.str());
-    }
-    out[*k] = p.T;
-  }
-  return out;
-}
-
 void runEval(const EvalOptions& opt) {
   const io::TrajectoryFormat format = resolveFormat(opt);
   const auto estimate = io::readTrajectory(opt.estimate, format);
@@ -78,7 +42,7 @@ void runEval(const EvalOptions& opt) {
   const auto gt = dataset->groundTruth();
   if (!gt)
     throw std::runtime_error(opt.dataset + ": dataset has no ground truth to evaluate against");
-  const Poses est = associate(estimate, *dataset, format, opt.estimate);
+  const Poses est = io::associateWithFrames(estimate, *dataset, format, opt.estimate);
   std::cout << "estimate: " << opt.estimate << " (" << io::toString(format) << ", "
             << estimate.size() << " poses)\n"
             << "dataset:  " << dataset->name() << " (" << dataset->layout()

@@ -3,7 +3,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "odometry_runner.hpp"
+#include "config_option.hpp"
+#include "vtr/drivers/odometry_run.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_io.hpp"
 
@@ -12,7 +13,7 @@ namespace vtr::cli {
 void addOdometryCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("odometry", "Stereo visual odometry over a dataset");
   struct Options {
-    std::string dataset, out, format = "kitti";
+    std::string dataset, out, format = "kitti", config;
     std::size_t max_frames = 0;
   };
   auto opt = std::make_shared<Options>();
@@ -22,12 +23,15 @@ void addOdometryCommand(CLI::App& app) {
   cmd->add_option("--format", opt->format, "kitti (12 numbers per line) or tum")
       ->check(CLI::IsMember({"kitti", "tum"}));
   cmd->add_option("--max-frames", opt->max_frames, "Process at most this many frames (0: all)");
+  addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
     const auto format = io::parseTrajectoryFormat(opt->format);
+    const runtime::Config config = loadRunConfig(opt->config);
     const auto dataset = io::openDataset(opt->dataset);
-    const OdometryRun run = runOdometry(*dataset, opt->max_frames, true);
+    const drivers::OdometryRun run =
+        drivers::runOdometry(*dataset, opt->max_frames, true, config.front_end);
     io::writeTrajectory(opt->out, run.poses, format);
-    std::cout << formatOdometrySummary(*dataset, run);
+    std::cout << drivers::formatOdometrySummary(*dataset, run);
     std::cout << "wrote " << run.poses.size() << " poses to " << opt->out << "\n";
   });
 }

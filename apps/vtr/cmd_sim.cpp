@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "vtr/drivers/pilot_drive.hpp"
 #include "vtr/drivers/progress_line.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/io/rig_file.hpp"
@@ -84,34 +85,28 @@ void record(const SimOptions& opt) {
   pilot_config.seed = opt.seed;
   sim::TeachPilot pilot(sim.route(), pilot_config);
   io::VtrDatasetWriter writer(opt.out, rig_file);
-  constexpr int kSubsteps = 5;
-  const double dt = 1.0 / (opt.rate * kSubsteps);
   const std::size_t total = expectedFrames(opt, sim);
   drivers::ProgressLine progress("sim record " + opt.world, total);
-  double max_pitch = 0.0, max_roll = 0.0, odometer = 0.0;
-  std::size_t frame = 0;
-  for (bool done = false; !done && (opt.frames == 0 || frame < opt.frames); ++frame) {
-    sim::StepResult r = sim.render();
-    if (to_raw) to_raw->apply(r.left.clone(), r.right.clone(), &r.left, &r.right);
-    writer.add(r.left, r.right, r.t, r.T_w_c, r.T_w_v);
-    const auto ypr = geometry::toYawPitchRoll(r.T_w_v.linear());
-    max_pitch = std::max(max_pitch, std::abs(ypr.pitch));
-    max_roll = std::max(max_roll, std::abs(ypr.roll));
-    for (int k = 0; k < kSubsteps && !done; ++k) {
-      const sim::PilotCommand cmd = pilot.command(sim.state(), dt);
-      done = cmd.done || (opt.distance > 0 && odometer >= opt.distance);
-      sim.advance(cmd.v, cmd.omega, dt);
-      odometer += std::abs(sim.state().v) * dt;
-    }
-    char extra[96];
-    std::snprintf(extra, sizeof(extra), "%.1f / %.1f m", pilot.progress(), sim.route().length());
-    progress.update(std::min(frame + 1, total - 1), extra);
-  }
+  drivers::PilotDriveLimits limits;
+  limits.rate = opt.rate;
+  limits.max_odometer_m = opt.distance;
+  limits.max_frames = opt.frames;
+  std::size_t written = 0;
+  const drivers::PilotDriveSummary driven =
+      drivers::driveTeachPilot(sim, pilot, limits, [&](sim::StepResult& r, double) {
+        if (to_raw) to_raw->apply(r.left.clone(), r.right.clone(), &r.left, &r.right);
+        writer.add(r.left, r.right, r.t, r.T_w_c, r.T_w_v);
+        char extra[96];
+        std::snprintf(extra, sizeof(extra), "%.1f / %.1f m", pilot.progress(),
+                      sim.route().length());
+        progress.update(std::min(++written, total - 1), extra);
+      });
   progress.update(total, "done");
   writer.finish();
   std::printf(
       "wrote %zu stereo frames to %s: %.1f m driven, max |pitch| %.1f deg, max |roll| %.1f deg\n",
-      frame, opt.out.c_str(), odometer, max_pitch / kDeg, max_roll / kDeg);
+      driven.frames, opt.out.c_str(), driven.odometer_m, driven.max_abs_pitch / kDeg,
+      driven.max_abs_roll / kDeg);
 }
 
 void preview(const SimOptions& opt) {

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "vtr/drivers/latest_command.hpp"
+#include "vtr/drivers/pilot_drive.hpp"
 #include "vtr/drivers/progress_observer.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
@@ -70,7 +71,6 @@ void addAll(runtime::Runtime& rt, const Observers& observers) {
 
 SimTeachResult teachInSim(const sim::WorldSpec& world, const std::filesystem::path& map,
                           const SimTeachOptions& o, const Observers& observers) {
-  if (!(o.rate > 0.0 && o.rate <= 100.0)) throw std::invalid_argument("--rate must be in (0, 100]");
   const auto start = Clock::now();
   sim::Simulator sim(world, sim::SimulatorConfig{});
   sim::TeachPilotConfig pilot_config;
@@ -90,20 +90,16 @@ SimTeachResult teachInSim(const sim::WorldSpec& world, const std::filesystem::pa
   request.source = "sim world " + world.name;
   if (const runtime::CommandResult r = rt.startTeach(request); !r)
     throw std::runtime_error(r.reason);
-  const double dt = 1.0 / (o.rate * kSubsteps);
-  std::size_t frames = 0;
-  for (bool done = false; !done && (o.max_frames == 0 || frames < o.max_frames); ++frames) {
-    const auto render_start = Clock::now();
-    const sim::StepResult r = sim.render();
-    pushAndWait(rt, frameOf(r, 1e3 * secondsSince(render_start)));
+  PilotDriveLimits limits;
+  limits.rate = o.rate;
+  limits.substeps = kSubsteps;
+  limits.max_progress_m = length;
+  limits.max_frames = o.max_frames;
+  driveTeachPilot(sim, pilot, limits, [&rt](sim::StepResult& r, double render_ms) {
+    pushAndWait(rt, frameOf(r, render_ms));
     if (rt.mode() != runtime::Mode::kTeaching)
       throw std::runtime_error("teach stopped: " + rt.latest()->stop_reason);
-    for (int k = 0; k < kSubsteps && !done; ++k) {
-      const sim::PilotCommand cmd = pilot.command(sim.state(), dt);
-      done = cmd.done || pilot.progress() >= length;
-      sim.advance(cmd.v, cmd.omega, dt);
-    }
-  }
+  });
   const runtime::CommandResult ended = rt.endTeach();
   if (!ended || !ended.teach) throw std::runtime_error(ended.reason);
   if (o.progress) progress->done();

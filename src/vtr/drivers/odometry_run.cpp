@@ -1,4 +1,4 @@
-#include "odometry_runner.hpp"
+#include "vtr/drivers/odometry_run.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -9,7 +9,7 @@
 #include "vtr/odometry/visual_odometry.hpp"
 #include "vtr/vision/stereo_extractor.hpp"
 
-namespace vtr::cli {
+namespace vtr::drivers {
 namespace {
 
 double median(std::vector<double> v) {
@@ -21,11 +21,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 OdometryRun runOdometry(const io::StereoDataset& dataset, std::size_t max_frames,
-                        bool show_progress) {
+                        bool show_progress, const navigation::FrontEndConfig& config) {
   const std::size_t n = max_frames > 0 ? std::min(max_frames, dataset.size()) : dataset.size();
-  vision::StereoExtractor extractor(dataset.rig());
-  odometry::VisualOdometry vo(dataset.rig());
-  drivers::ProgressLine progress("odometry", n);
+  vision::StereoExtractor extractor(dataset.rig(), config.extractor);
+  odometry::VisualOdometry vo(dataset.rig(), config.odometry);
+  ProgressLine progress("odometry", n);
   OdometryRun run;
   for (std::size_t i = 0; i < n; ++i) {
     const io::StereoImages images = dataset.load(i);
@@ -74,4 +74,4 @@ std::string formatOdometrySummary(const io::StereoDataset& dataset, const Odomet
   return os.str();
 }
 
-}  // namespace vtr::cli
+}  // namespace vtr::drivers
