@@ -162,8 +162,8 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
   return waited;
 }
 
-void RepeatPipeline::fillRecord(const localization::LocalizationResult& loc,
-                                RepeatFrame& record) const {
+RepeatFrame RepeatPipeline::recordOf(const localization::LocalizationResult& loc) {
+  RepeatFrame record;
   record.localized = loc.localized;
   record.candidates = loc.candidates;
   record.matches = loc.matches;
@@ -171,17 +171,17 @@ void RepeatPipeline::fillRecord(const localization::LocalizationResult& loc,
   record.quality = loc.quality;
   record.localization_reason = loc.reason;
   record.features = loc.features;
+  return record;
 }
 
 RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
-  RepeatFrame record;
   const map::SubmapId first = chain_.at(start_place_.index);
   if (!current_) current_ = std::make_shared<map::Submap>(store_.loadSubmap(first));
   const std::size_t k = poseAt(*current_, start_place_.s, direction_);
   const geometry::Transform T_m_c0 = current_->T_m_v(k) * T_c_v_.inverse();
   localizer_->setSubmap(current_);
   const localization::LocalizationResult loc = localizer_->localize(tracked.frame, T_m_c0, true);
-  fillRecord(loc, record);
+  RepeatFrame record = recordOf(loc);
   if (!loc.localized && ++start_failures_ < config_.start_attempts) {
     record.starting = true;  // try the next frame, standing still
     return record;
@@ -220,20 +220,22 @@ void RepeatPipeline::setHold(bool hold) {
   hold_ = hold;
 }
 
-void RepeatPipeline::drive(double dt, RepeatFrame& record) {
-  RouteStatus status = route_.update({poseInP(), record.localized, record.distance_step});
+RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double distance_step) {
+  Driven out;
+  const RouteStatus& status = route_.update({poseInP(), localized, distance_step});
   if (status.state == RouteState::kHandoffDue) {
     const std::optional<bool> waited = tryHandoff();
-    record.handoff = waited.has_value();
-    record.handoff_waited = waited.value_or(false);
-    if (record.handoff) status = route_.update({poseInP(), record.localized, 0.0});
-    if (record.handoff_waited) ++handoff_waits_;
+    out.handoff = waited.has_value();
+    out.handoff_waited = waited.value_or(false);
+    if (out.handoff) route_.update({poseInP(), localized, 0.0});
+    if (out.handoff_waited) ++handoff_waits_;
   }
   if (!hold_ && !route_.finished()) {
-    const control::TrackerOutput out =
+    const control::TrackerOutput step =
         tracker_.stepProjected(route_.projection(), dt > 0 ? dt : 0.1);
-    record.command = route_.gate(out.command);
+    out.command = route_.gate(step.command);
   }
+  return out;
 }
 
 RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
@@ -244,7 +246,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
     record = startRoute(tracked);
   } else {
     const Localized loc = localizeFrame(tracked);
-    fillRecord(loc.result, record);
+    record = recordOf(loc.result);
     record.distance_step = loc.distance_step;
   }
   record.index = frames_++;
@@ -255,7 +257,10 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   if (!record.starting) {
     last_localized_ = record.localized;
     const auto control_start = Clock::now();
-    drive(dt, record);
+    const Driven driven = drive(dt, record.localized, record.distance_step);
+    record.handoff = driven.handoff;
+    record.handoff_waited = driven.handoff_waited;
+    record.command = driven.command;
     times.control_ms = msSince(control_start);
     record.submap = current_->id;
     record.route_index = chainIndex(current_->id);

@@ -88,12 +88,16 @@ class RepeatPipeline {
   };
   RepeatFrame startRoute(const TrackedFrame& frame);
   Localized localizeFrame(const TrackedFrame& frame);
-  void drive(double dt, RepeatFrame& record);
+  struct Driven {
+    bool handoff = false, handoff_waited = false;
+    control::VelocityCommand command;  ///< zero while held or stopped
+  };
+  Driven drive(double dt, bool localized, double distance_step);
   void preloadNext();
   std::optional<bool> tryHandoff();  ///< nullopt: failed (stopped); else whether it waited
   geometry::Pose2D poseInP() const;
   std::size_t chainIndex(map::SubmapId id) const;
-  void fillRecord(const localization::LocalizationResult& loc, RepeatFrame& record) const;
+  static RepeatFrame recordOf(const localization::LocalizationResult& loc);
 
   map::MapStore store_;
   camera::StereoRig rig_;
