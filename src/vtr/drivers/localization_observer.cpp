@@ -34,11 +34,10 @@ void LocalizationObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const std::size_t k = samples_.size();
   samples_.push_back(sample);
   if (!log_.is_open()) return;
-  const double quality = r.matches > 0 ? double(r.inliers) / r.matches : 0.0;
   char line[512];
   std::snprintf(line, sizeof line, "%zu,%zu,%.6f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.4f,", k,
                 first_ + k * every_, s->stamp, static_cast<long long>(r.submap),
-                r.localized ? 1 : 0, r.matches, r.inliers, quality, T_m_c.translation().x(),
+                r.localized ? 1 : 0, r.matches, r.inliers, r.quality, T_m_c.translation().x(),
                 T_m_c.translation().y(), T_m_c.translation().z());
   log_ << line << (sample.error_m ? std::to_string(*sample.error_m) : "") << ","
        << s->times.pipeline_ms << ",\"" << r.localization_reason << "\"\n";

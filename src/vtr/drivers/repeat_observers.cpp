@@ -87,7 +87,6 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const runtime::RepeatState& r = *s->repeat;
   const FrameTruth truth = projector_.project(s->truth->T_w_v);
   const geometry::Vec3 p = s->truth->T_w_v.translation();
-  const double quality = r.matches > 0 ? double(r.inliers) / r.matches : 0.0;
   const runtime::StageTimes& t = s->times;
   const std::string reason =
       r.localization_reason + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
@@ -96,7 +95,7 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
                 "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
                 "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,\"%s\"\n",
                 frames_++, s->stamp, static_cast<long long>(r.submap), r.localized, r.matches,
-                r.inliers, quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
+                r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
                 r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
                 truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
                 std::string(navigation::toString(r.route_state)).c_str(), r.handoff,

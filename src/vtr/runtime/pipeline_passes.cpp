@@ -74,6 +74,7 @@ RepeatState repeatState(const navigation::RepeatFrame& f, const navigation::Repe
   s.candidates = f.candidates;
   s.matches = f.matches;
   s.inliers = f.inliers;
+  s.quality = f.quality;
   s.localization_reason = f.localization_reason;
   s.unlocalized_distance = f.unlocalized_distance;
   s.route_distance = f.route_distance;

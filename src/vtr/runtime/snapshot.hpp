@@ -42,6 +42,7 @@ struct RepeatState {
   double heading_error = 0.0;  ///< rad (estimated)
   bool localized = false;
   int candidates = 0, matches = 0, inliers = 0;
+  double quality = 0.0;  ///< inliers / matches of the final estimate (0 if rejected before it)
   std::string localization_reason;    ///< why not localized
   double unlocalized_distance = 0.0;  ///< m on visual odometry alone
   double route_distance = 0.0;        ///< m along the route (driving direction)
