@@ -9,38 +9,25 @@ trap 'rm -rf "$WORK"' EXIT
 passed=0
 failed=0
 
-# expect NAME PATTERN... -- ARGS: vtr ARGS must exit 1 and print every PATTERN.
-expect() {
-  local name="$1"; shift
+# check WANT NAME PATTERN... -- ARGS: vtr ARGS must exit with WANT and print every PATTERN.
+check() {
+  local want="$1" name="$2"; shift 2
   local patterns=()
   while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
   shift
   local out code
   out=$("$VTR" "$@" 2>&1); code=$?
   local ok=1
-  [ "$code" -eq 1 ] || { echo "FAIL $name: exit code $code (want 1)"; ok=0; }
+  [ "$code" -eq "$want" ] || { echo "FAIL $name: exit code $code (want $want): $out"; ok=0; }
   for p in "${patterns[@]}"; do
-    grep -qF -- "$p" <<<"$out" || { echo "FAIL $name: message lacks '$p': $out"; ok=0; }
+    grep -qF -- "$p" <<<"$out" || { echo "FAIL $name: output lacks '$p': $out"; ok=0; }
   done
   if [ $ok -eq 1 ]; then passed=$((passed + 1)); echo "ok   $name: $out" | head -1;
   else failed=$((failed + 1)); fi
 }
-
-# expect_ok NAME PATTERN... -- ARGS: vtr ARGS must exit 0 and print every PATTERN.
-expect_ok() {
-  local name="$1"; shift
-  local patterns=()
-  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
-  shift
-  local out code
-  out=$("$VTR" "$@" 2>&1); code=$?
-  local ok=1
-  [ "$code" -eq 0 ] || { echo "FAIL $name: exit code $code (want 0): $out"; ok=0; }
-  for p in "${patterns[@]}"; do
-    grep -qF -- "$p" <<<"$out" || { echo "FAIL $name: output lacks '$p': $out"; ok=0; }
-  done
-  if [ $ok -eq 1 ]; then passed=$((passed + 1)); echo "ok   $name"; else failed=$((failed + 1)); fi
-}
+# expect: a refusal (exit 1) with a message; expect_ok: success (exit 0) with output.
+expect() { check 1 "$@"; }
+expect_ok() { check 0 "$@"; }
 
 # A small dataset in vtr layout from three real KITTI frames.
 make_dataset() {
