@@ -147,7 +147,7 @@ TEST_F(RuntimeTest, CommandIsZeroOnPauseStopAndEndAndNeverNaN) {
 
 TEST_F(RuntimeTest, WatchdogStopsARepeatWhoseFramesStop) {
   RuntimeSetup s = setup({}, FrameDelivery::kNewestWins);
-  s.config.runtime.watchdog_s = 0.2;
+  s.config.runtime.watchdog_s = 0.5;  // the default
   Runtime rt(s);
   ASSERT_TRUE(rt.startTeach(teach("r")));
   ASSERT_TRUE(rt.endTeach());
@@ -158,7 +158,7 @@ TEST_F(RuntimeTest, WatchdogStopsARepeatWhoseFramesStop) {
     std::this_thread::sleep_for(50ms);
   }
   EXPECT_EQ(rt.mode(), Mode::kRepeating);
-  for (int i = 0; i < 100 && rt.mode() == Mode::kRepeating; ++i) std::this_thread::sleep_for(20ms);
+  for (int i = 0; i < 150 && rt.mode() == Mode::kRepeating; ++i) std::this_thread::sleep_for(20ms);
   EXPECT_EQ(rt.mode(), Mode::kStopped);
   EXPECT_TRUE(has(rt.latest()->stop_reason, "watchdog: no camera frame"))
       << rt.latest()->stop_reason;
@@ -166,7 +166,7 @@ TEST_F(RuntimeTest, WatchdogStopsARepeatWhoseFramesStop) {
   // Not while paused, and not while idle.
   ASSERT_TRUE(rt.startRepeat(repeat("r")));
   ASSERT_TRUE(rt.pause());
-  std::this_thread::sleep_for(400ms);
+  std::this_thread::sleep_for(1000ms);
   EXPECT_EQ(rt.mode(), Mode::kPaused);
 }
 
@@ -225,7 +225,8 @@ TEST_F(RuntimeTest, ASlowObserverDoesNotSlowNavigation) {
   ASSERT_TRUE(rt.flush());
   EXPECT_EQ(inline_seen->frames(), 50u);
   EXPECT_LT(slow->frames(), 50u) << "the slow observer skips snapshots instead of queueing them";
-  std::this_thread::sleep_for(300ms);
+  for (int i = 0; i < 100 && !(slow->last() && slow->last()->stamp == 5.0); ++i)
+    std::this_thread::sleep_for(30ms);
   ASSERT_TRUE(slow->last());
   EXPECT_NEAR(slow->last()->stamp, 5.0, 1e-12) << "it catches up with the newest";
   ASSERT_TRUE(slow->last()->view);
