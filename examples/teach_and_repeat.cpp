@@ -85,9 +85,9 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 5; ++k) sim.advance(motors->command.v, motors->command.omega, 0.02);
   }
   const runtime::SnapshotPtr end = rt.latest();
-  std::printf("repeat: %s; lateral error RMS %.3f m (estimated) over %d frames\n",
-              end->mode == runtime::Mode::kStopped ? end->stop_reason.c_str()
-                                                   : end->last_event.c_str(),
-              std::sqrt(sum2 / std::max(frames, 1)), frames);
+  std::printf(
+      "repeat: %s; lateral error RMS %.3f m (estimated) over %d frames\n",
+      end->mode == runtime::Mode::kStopped ? end->stop_reason.c_str() : end->last_event.c_str(),
+      std::sqrt(sum2 / std::max(frames, 1)), frames);
   return end->mode == runtime::Mode::kIdle ? 0 : 1;
 }

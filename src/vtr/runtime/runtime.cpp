@@ -54,6 +54,10 @@ CommandResult Runtime::Impl::submit(const std::string& name, std::function<Comma
     return r;
   });
   std::future<CommandResult> answer = task.get_future();
+  if (std::this_thread::get_id() == worker_.get_id()) {  // from an inline observer or the sink
+    task();
+    return answer.get();
+  }
   {
     const std::lock_guard lock(mutex_);
     if (quit_) return {false, name + " refused: the runtime is shutting down", std::nullopt};

@@ -233,5 +233,35 @@ TEST_F(RuntimeTest, ASlowObserverDoesNotSlowNavigation) {
   EXPECT_EQ(slow->last()->view->left.rows, 4) << "the image rides along, shared";
 }
 
+/// Stops the runtime from inside its own processing thread, as a safety monitor might.
+class StopOnFrame final : public Observer {
+ public:
+  explicit StopOnFrame(Runtime*& rt) : rt_(rt) {}
+  void onSnapshot(const SnapshotPtr& s) override {
+    if (s->frame && s->mode == Mode::kRepeating) result = rt_->stop("observer saw enough");
+  }
+  CommandResult result;
+
+ private:
+  Runtime*& rt_;
+};
+
+TEST_F(RuntimeTest, AnInlineObserverMayCommandWithoutDeadlock) {
+  Runtime* self = nullptr;
+  auto monitor = std::make_shared<StopOnFrame>(self);
+  Runtime rt(setup());
+  self = &rt;
+  rt.addObserver(monitor);
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  rt.push(frame(0.1));
+  ASSERT_TRUE(rt.flush(5.0));
+  EXPECT_TRUE(monitor->result) << monitor->result.reason;
+  EXPECT_EQ(rt.mode(), Mode::kStopped);
+  EXPECT_EQ(rt.latest()->stop_reason, "observer saw enough");
+  EXPECT_EQ(sink_->commands().back().v, 0.0);
+}
+
 }  // namespace
 }  // namespace vtr::runtime
