@@ -153,19 +153,22 @@ void Runtime::Impl::publish(const SnapshotPtr& snapshot) {
     const std::lock_guard lock(latest_mutex_);
     latest_ = s;
   }
-  std::string failure;
+  // Called without the lock held: an observer may add observers or send commands.
+  std::vector<std::shared_ptr<Observer>> observers;
   {
     const std::lock_guard lock(observers_mutex_);
-    for (auto it = inline_observers_.begin(); it != inline_observers_.end();) {
-      try {
-        (*it)->onSnapshot(s);
-        ++it;
-      } catch (const std::exception& e) {
-        failure = e.what();
-        it = inline_observers_.erase(it);  // it will not be called again
-      }
-    }
+    observers = inline_observers_;
     for (const auto& t : observer_threads_) t->offer(s);
+  }
+  std::string failure;
+  for (const auto& o : observers) {
+    try {
+      o->onSnapshot(s);
+    } catch (const std::exception& e) {
+      failure = e.what();
+      const std::lock_guard lock(observers_mutex_);  // it will not be called again
+      std::erase(inline_observers_, o);
+    }
   }
   if (!failure.empty() && passRunning()) {
     stopWith("an observer failed: " + failure);
