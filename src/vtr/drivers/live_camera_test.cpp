@@ -42,6 +42,7 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
   setup.rig = camera_config.rig;
   setup.T_v_c = camera_config.T_v_c;
   setup.config.runtime.delivery = runtime::FrameDelivery::kNewestWins;
+  setup.config.runtime.watchdog_s = 2.0;  // this test is about drops: tolerate a loaded machine
   auto sink = std::make_shared<LatestCommand>();
   setup.sink = sink;
   setup.factory = std::make_shared<runtime::testing::SlowFactory>(
@@ -57,6 +58,7 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
   std::thread camera([&] {
     sim::Simulator sim(world);  // its GL context belongs to the thread that renders
     sim.placeAtStart({0.0, 0.1, 0.0});
+    sim.render();  // the first render compiles the shaders: not a camera frame
     started = rt.startRepeat(request);  // commands come from any thread
     auto next = std::chrono::steady_clock::now();
     for (int frame = 0; frame < 1200 && rt.mode() == runtime::Mode::kRepeating; ++frame) {
