@@ -58,7 +58,7 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
   std::thread camera([&] {
     sim::Simulator sim(world);  // its GL context belongs to the thread that renders
     sim.placeAtStart({0.0, 0.1, 0.0});
-    sim.render();  // the first render compiles the shaders: not a camera frame
+    sim.render();                       // the first render compiles the shaders: not a camera frame
     started = rt.startRepeat(request);  // commands come from any thread
     auto next = std::chrono::steady_clock::now();
     for (int frame = 0; frame < 1200 && rt.mode() == runtime::Mode::kRepeating; ++frame) {
