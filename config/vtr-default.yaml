@@ -191,6 +191,10 @@ localization:
   relocalize_gate_m: 2.0
   # gate after a dropout (deg); > 0
   relocalize_gate_deg: 20.0
+  # start search: radius around each start hypothesis (px), all candidates; > 0
+  search_radius_px: 40.0
+  # start search: smallest RANSAC fit re-matched and checked against relocalize_min_inliers; >= 3
+  search_min_ransac_inliers: 12
   # RANSAC seed (reseeded per frame)
   seed: 42
 
@@ -246,8 +250,24 @@ route_manager:
 repeat:
   # refuse a start farther than this from the path (m); > 0
   max_start_distance_m: 1.0
-  # frames the start may take to localize before it is refused; >= 1
-  start_attempts: 5
+  # the start search while the vehicle stands still
+  start:
+    # frames standing still before a refusal; >= 1
+    max_frames: 40
+    # searches per frame; >= 1
+    hypotheses_per_frame: 6
+    # submaps either side of the start submap also searched; >= 0
+    neighbours: 1
+    # start hypotheses moved across the path by +- this (m); >= 0
+    lateral_m: 0.35
+    # and turned by +- this (deg); >= 0
+    heading_deg: 7.0
+    # two frames that agree, each with at least this many inliers, also start; >= 3
+    agree_min_inliers: 25
+    # agreement in translation (m); > 0
+    agree_m: 0.05
+    # agreement in rotation (deg); > 0
+    agree_deg: 1.0
 
 # navigation runtime: frame delivery and timeouts
 runtime:

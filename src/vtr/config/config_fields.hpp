@@ -200,6 +200,11 @@ void fields(V& v, localization::LocalizationConfig& c) {
   v.field("gate_deg", c.gate_deg, positive(), "largest accepted correction of the prior (deg)");
   v.field("relocalize_gate_m", c.relocalize_gate_m, positive(), "gate after a dropout (m)");
   v.field("relocalize_gate_deg", c.relocalize_gate_deg, positive(), "gate after a dropout (deg)");
+  v.field("search_radius_px", c.search_radius_px, positive(),
+          "start search: radius around each start hypothesis (px), all candidates");
+  v.field(
+      "search_min_ransac_inliers", c.search_min_ransac_inliers, atLeast(3),
+      "start search: smallest RANSAC fit re-matched and checked against relocalize_min_inliers");
   v.field("seed", c.seed, "RANSAC seed (reseeded per frame)");
   v.check([&] { return localization::validationError(c); });
 }
@@ -246,13 +251,29 @@ void fields(V& v, navigation::RouteManagerConfig& c) {
   v.check([&] { return navigation::validationError(c); });
 }
 
+template <class V>
+void fields(V& v, navigation::StartSearchConfig& c) {
+  v.field("max_frames", c.max_frames, atLeast(1), "frames standing still before a refusal");
+  v.field("hypotheses_per_frame", c.hypotheses_per_frame, atLeast(1), "searches per frame");
+  v.field("neighbours", c.neighbours, atLeast(0),
+          "submaps either side of the start submap also searched");
+  v.field("lateral_m", c.lateral_m, atLeast(0.0),
+          "start hypotheses moved across the path by +- this (m)");
+  v.field("heading_deg", c.heading_deg, atLeast(0.0), "and turned by +- this (deg)");
+  v.field("agree_min_inliers", c.agree_min_inliers, atLeast(3),
+          "two frames that agree, each with at least this many inliers, also start");
+  v.field("agree_m", c.agree_m, positive(), "agreement in translation (m)");
+  v.field("agree_deg", c.agree_deg, positive(), "agreement in rotation (deg)");
+  v.check([&] { return navigation::validationError(c); });
+}
+
 /// Only the start of a repeat; its tracker, route and localization are sections of their own.
 template <class V>
 void fields(V& v, navigation::RepeatConfig& c) {
   v.field("max_start_distance_m", c.max_start_distance_m, positive(),
           "refuse a start farther than this from the path (m)");
-  v.field("start_attempts", c.start_attempts, atLeast(1),
-          "frames the start may take to localize before it is refused");
+  v.section("start", "the start search while the vehicle stands still",
+            [&] { fields(v, c.start); });
 }
 
 template <class V>

@@ -44,12 +44,13 @@ TEST(ConfigFile, EmptyTextIsTheDefaults) {
 
 TEST(ConfigFile, OneSectionChangesOnlyItsKeys) {
   const runtime::Config c = parseConfig(
-      "localization:\n  ransac:\n    threshold_px: 2.5\n  gate_m: 0.3\nrepeat: {start_attempts: "
-      "9}\n",
+      "localization:\n  ransac:\n    threshold_px: 2.5\n  gate_m: 0.3\nrepeat: {start: "
+      "{max_frames: 9}}\n",
       "one.yaml");
   EXPECT_EQ(c.repeat.localization.ransac.threshold_px, 2.5);
   EXPECT_EQ(c.repeat.localization.gate_m, 0.3);
-  EXPECT_EQ(c.repeat.start_attempts, 9);
+  EXPECT_EQ(c.repeat.start.max_frames, 9);
+  EXPECT_EQ(c.repeat.start.neighbours, 1);
   EXPECT_EQ(c.repeat.localization.ransac.max_iterations, 300);
   EXPECT_EQ(c.repeat.max_start_distance_m, 1.0);
   EXPECT_EQ(c.teach.builder.path_length_m, 5.0);

@@ -29,11 +29,15 @@ std::optional<std::string> validationError(const LocalizationConfig& c) {
       {"gate_deg", c.gate_deg},
       {"relocalize_gate_m", c.relocalize_gate_m},
       {"relocalize_gate_deg", c.relocalize_gate_deg},
+      {"search_radius_px", c.search_radius_px},
       {"cauchy_scale_px", c.cauchy_scale_px}};
   for (const auto& [name, value] : checks)
     if (auto error = positive(name, value)) return error;
   if (c.match.ratio > 1.0) return "match.ratio must be <= 1, got " + std::to_string(c.match.ratio);
   if (c.min_inliers < 3) return "min_inliers must be >= 3, got " + std::to_string(c.min_inliers);
+  if (c.search_min_ransac_inliers < 3)
+    return "search_min_ransac_inliers must be >= 3, got " +
+           std::to_string(c.search_min_ransac_inliers);
   if (c.ransac.min_iterations < 1 || c.ransac.min_iterations > c.ransac.max_iterations)
     return "ransac.min_iterations must be in [1, max_iterations], got " +
            std::to_string(c.ransac.min_iterations);

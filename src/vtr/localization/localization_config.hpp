@@ -32,6 +32,12 @@ struct LocalizationConfig {
   double gate_deg = 5.0;
   double relocalize_gate_m = 2.0;
   double relocalize_gate_deg = 20.0;
+  /// The start search (submap_localizer.hpp, search()): the vehicle stands still, so each
+  /// hypothesis is matched with all its candidates in this radius, and a RANSAC fit of at
+  /// least search_min_ransac_inliers is re-matched around its estimate and kept only when
+  /// the re-match confirms it with relocalize_min_inliers (relocalize gates apply).
+  double search_radius_px = 40.0;
+  int search_min_ransac_inliers = 12;
   unsigned seed = 42;  ///< RANSAC samples (reseeded per frame)
 };
 

@@ -1,5 +1,6 @@
 #include "vtr/localization/submap_localizer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -79,16 +80,43 @@ void SubmapLocalizer::setSubmap(std::shared_ptr<const map::Submap> submap) {
 }
 
 SubmapLocalizer::Mode SubmapLocalizer::mode(bool relocalizing) const {
+  const int cap = config_.final_search_radius_px > 0.0 ? config_.search_max_candidates
+                                                       : config_.match.max_candidates;
   if (relocalizing)
-    return {true, config_.relocalize_search_radius_px, config_.relocalize_min_inliers,
-            config_.relocalize_gate_m, config_.relocalize_gate_deg};
-  return {false, config_.match.search_radius_px, config_.min_inliers, config_.gate_m,
-          config_.gate_deg};
+    return {true,
+            config_.relocalize_search_radius_px,
+            config_.relocalize_min_inliers,
+            config_.relocalize_gate_m,
+            config_.relocalize_gate_deg,
+            config_.relocalize_min_inliers,
+            cap};
+  return {false,
+          config_.match.search_radius_px,
+          config_.min_inliers,
+          config_.gate_m,
+          config_.gate_deg,
+          config_.min_inliers,
+          cap};
 }
 
 LocalizationResult SubmapLocalizer::localize(const vision::StereoFrame& frame,
                                              const geometry::Transform& T_m_c_prior,
                                              bool relocalizing) const {
+  return run(frame, T_m_c_prior, mode(relocalizing));
+}
+
+LocalizationResult SubmapLocalizer::search(const vision::StereoFrame& frame,
+                                           const geometry::Transform& T_m_c_prior) const {
+  Mode m = mode(true);
+  m.radius_px = config_.search_radius_px;
+  m.min_ransac_inliers = std::min(config_.search_min_ransac_inliers, m.min_inliers);
+  m.max_candidates = 0;
+  return run(frame, T_m_c_prior, m);
+}
+
+LocalizationResult SubmapLocalizer::run(const vision::StereoFrame& frame,
+                                        const geometry::Transform& T_m_c_prior,
+                                        const Mode& m) const {
   const auto start = std::chrono::steady_clock::now();
   LocalizationResult result;
   result.T_m_c = T_m_c_prior;
@@ -106,7 +134,7 @@ LocalizationResult SubmapLocalizer::localize(const vision::StereoFrame& frame,
           " bytes wide (" + std::to_string(frame.descriptors.rows) + " rows for " +
           std::to_string(frame.size()) + " features), " + submapName(*submap_) + "'s " +
           std::to_string(submap_->descriptors.cols));
-    estimate(frame, mode(relocalizing), result);
+    estimate(frame, m, result);
   }
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -130,19 +158,21 @@ void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
 void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, const Mode& m,
                             LocalizationResult& result) const {
   const geometry::Transform T_c_m_prior = result.T_m_c.inverse();
-  Fit fit = matchAndFit(frame, T_c_m_prior, radius_px);
+  Fit fit = matchAndFit(frame, T_c_m_prior, radius_px, m.max_candidates);
   result.candidates = fit.candidates;
   result.matches = static_cast<int>(fit.cs.size());
   result.inliers = static_cast<int>(fit.inliers.size());
   result.features = matchedFeatures(fit.cs, fit.inliers);
-  if (result.matches < m.min_inliers) {
-    result.reason = countReason("matches", result.matches, result.candidates, m.min_inliers) +
-                    " candidate landmarks";
+  if (result.matches < m.min_ransac_inliers) {
+    result.reason =
+        countReason("matches", result.matches, result.candidates, m.min_ransac_inliers) +
+        " candidate landmarks";
     return;
   }
-  if (result.inliers < m.min_inliers) {
+  if (result.inliers < m.min_ransac_inliers) {
     result.reason =
-        countReason("RANSAC inliers", result.inliers, result.matches, m.min_inliers) + " matches";
+        countReason("RANSAC inliers", result.inliers, result.matches, m.min_ransac_inliers) +
+        " matches";
     return;
   }
   rematchAndRefine(frame, fit);
@@ -155,6 +185,7 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
   result.quality = static_cast<double>(result.inliers) / result.matches;
   result.correction_m = correction.translation().norm();
   result.correction_deg = geometry::rotationAngle(correction) * kRadToDeg;
+  result.fit = T_m_c;
   result.reason = gateReason(result, m);
   if (!result.reason.empty()) return;
   result.localized = true;
@@ -163,10 +194,10 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
 
 SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& frame,
                                                   const geometry::Transform& T_c_m_prior,
-                                                  double radius_px) const {
+                                                  double radius_px, int max_candidates) const {
   LandmarkMatchConfig match = config_.match;
   match.search_radius_px = radius_px;
-  if (config_.final_search_radius_px > 0.0) match.max_candidates = config_.search_max_candidates;
+  match.max_candidates = max_candidates;
   LandmarkMatches lm = matchLandmarks(rig_, *submap_, frame, T_c_m_prior, match);
   Fit fit;
   fit.candidates = lm.candidates;

@@ -21,6 +21,7 @@
 // localization never jumps the pose; the caller carries on with VO alone and
 // sets `relocalizing` until a frame is accepted again.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,8 @@ struct LocalizationResult {
   double correction_m = 0.0;
   double correction_deg = 0.0;
   double time_ms = 0.0;
+  /// The refined estimate when a fit was made, also when the gate rejected it.
+  std::optional<geometry::Transform> fit;
   /// The matches of the final search with their inlier flags (empty before matching).
   std::vector<MatchedFeature> features;
 };
@@ -78,6 +81,15 @@ class SubmapLocalizer {
                               const geometry::Transform& T_m_c_prior,
                               bool relocalizing = false) const;
 
+  /// The start search (the vehicle stands still; one of several start hypotheses):
+  /// every landmark candidate is matched within search_radius_px of T_m_c_prior, and a
+  /// RANSAC fit of at least search_min_ransac_inliers is re-matched around its estimate
+  /// and accepted only when the re-match gives relocalize_min_inliers inliers inside the
+  /// relocalize gates. A weak fit is confirmed or rejected by the re-match, not refused
+  /// before it.
+  LocalizationResult search(const vision::StereoFrame& frame,
+                            const geometry::Transform& T_m_c_prior) const;
+
  private:
   struct Mode {
     bool relocalizing;
@@ -85,7 +97,11 @@ class SubmapLocalizer {
     int min_inliers;
     double gate_m;
     double gate_deg;
+    int min_ransac_inliers;  ///< RANSAC fit needed before the re-match
+    int max_candidates;      ///< first search, evenly spread (0 = all)
   };
+  LocalizationResult run(const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior,
+                         const Mode& mode) const;
   Mode mode(bool relocalizing) const;
   void estimate(const vision::StereoFrame& frame, const Mode& mode,
                 LocalizationResult& result) const;
@@ -99,7 +115,7 @@ class SubmapLocalizer {
     double rms_px = 0.0;
   };
   Fit matchAndFit(const vision::StereoFrame& frame, const geometry::Transform& T_c_m_prior,
-                  double radius_px) const;
+                  double radius_px, int max_candidates) const;
   void rematchAndRefine(const vision::StereoFrame& frame, Fit& fit) const;
   std::string gateReason(const LocalizationResult& result, const Mode& mode) const;
 

@@ -20,6 +20,12 @@ class MapLocalizer {
   virtual localization::LocalizationResult localize(const vision::StereoFrame& frame,
                                                     const geometry::Transform& T_m_c_prior,
                                                     bool relocalizing) = 0;
+  /// The start search (start_search.hpp): the vehicle stands still, one hypothesis of
+  /// several; slower and more thorough. Defaults to a relocalizing localize().
+  virtual localization::LocalizationResult search(const vision::StereoFrame& frame,
+                                                  const geometry::Transform& T_m_c_prior) {
+    return localize(frame, T_m_c_prior, true);
+  }
 };
 
 }  // namespace vtr::navigation

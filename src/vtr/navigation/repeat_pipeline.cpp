@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "vtr/map/projection_frame.hpp"
+#include "vtr/navigation/start_search.hpp"
 #include "vtr/navigation/submap_localizer_adapter.hpp"
 
 namespace vtr::navigation {
@@ -174,24 +175,50 @@ RepeatFrame RepeatPipeline::recordOf(const localization::LocalizationResult& loc
   return record;
 }
 
+std::vector<StartCandidate> RepeatPipeline::startCandidates(std::size_t start_index) {
+  std::vector<StartCandidate> out{{current_, geometry::Transform::Identity()}};
+  for (int side : {1, -1}) {  // ahead in the driving direction first, then behind
+    const int step = direction_ == control::Direction::kForward ? side : -side;
+    std::shared_ptr<const map::Submap> previous = current_;
+    geometry::Transform T_ms_prev = geometry::Transform::Identity();
+    for (int d = 1; d <= config_.start.neighbours; ++d) {
+      const long index = static_cast<long>(start_index) + step * d;
+      if (index < 0 || index >= static_cast<long>(chain_.size())) break;
+      auto next = std::make_shared<const map::Submap>(
+          store_.loadSubmap(chain_[static_cast<std::size_t>(index)]));
+      const std::optional<geometry::Transform> T_prev_next = edgeTransform(*next, *previous);
+      if (!T_prev_next) break;
+      T_ms_prev = T_ms_prev * *T_prev_next;
+      out.push_back({next, T_ms_prev});
+      previous = std::move(next);
+    }
+  }
+  return out;
+}
+
 RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
   const map::SubmapId first = chain_.at(start_place_.index);
-  if (!current_) current_ = std::make_shared<map::Submap>(store_.loadSubmap(first));
-  const std::size_t k = poseAt(*current_, start_place_.s, direction_);
-  const geometry::Transform T_m_c0 = current_->T_m_v(k) * T_c_v_.inverse();
-  localizer_->setSubmap(current_);
-  const localization::LocalizationResult loc = localizer_->localize(tracked.frame, T_m_c0, true);
-  RepeatFrame record = recordOf(loc);
-  if (!loc.localized && ++start_failures_ < config_.start_attempts) {
-    record.starting = true;  // try the next frame, standing still
+  if (!search_) {
+    current_ = std::make_shared<map::Submap>(store_.loadSubmap(first));
+    const std::size_t k = poseAt(*current_, start_place_.s, direction_);
+    search_ = std::make_unique<StartSearch>(startCandidates(start_place_.index),
+                                            current_->T_m_v(k) * T_c_v_.inverse(), T_c_v_.inverse(),
+                                            config_.start);
+  }
+  const StartOutcome outcome = search_->step(tracked, *localizer_);
+  RepeatFrame record = recordOf(outcome.result);
+  if (outcome.state == StartOutcome::State::kSearching) {
+    record.starting = true;  // search on the next frame, standing still
+    record.localized = false;
     return record;
   }
-  if (!loc.localized)
-    throw RepeatRefused("start refused: " + std::to_string(config_.start_attempts) +
-                        " frames in a row do not localize against submap " +
+  localizer_->setSubmap(current_);
+  if (outcome.state == StartOutcome::State::kRefused)
+    throw RepeatRefused("start refused: no localization against submap " +
                         std::to_string(first.value) + " of " + store_.file().string() + " (" +
-                        loc.reason + "); is the vehicle at the start of the route?");
-  T_m_c_ = loc.T_m_c;
+                        outcome.reason + "); is the vehicle at the start of the route?");
+  record.localized = true;
+  T_m_c_ = outcome.T_ms_c;
   route_.start(RouteSubmapId{first.value}, referencePath2d(*current_));
   const double distance = route_.currentPath().project(poseInP()).distance_to_path;
   if (distance > config_.max_start_distance_m)

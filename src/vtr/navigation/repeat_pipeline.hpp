@@ -15,9 +15,10 @@
 // frame is ever skipped or processed against the wrong submap.
 //
 // Bad starts are refused with RepeatRefused before any command: a missing or corrupt
-// map (openRepeatStore), a map taught with another rig, a start that does not localize
-// within start_attempts frames (zero command meanwhile) or that puts the vehicle more
-// than max_start_distance_m from the path.
+// map (openRepeatStore), a map taught with another rig, a start that the start search
+// (start_search.hpp: hypotheses around the taught start pose on the start submap and its
+// neighbours, zero command meanwhile) does not localize within start.max_frames frames, or
+// that puts the vehicle more than max_start_distance_m from the path.
 //
 // Threads: one caller thread drives process(); the only other thread is the preload of
 // the next submap, which alone reads the store while it runs.
@@ -36,6 +37,7 @@
 #include "vtr/navigation/repeat_types.hpp"
 #include "vtr/navigation/route_geometry.hpp"
 #include "vtr/navigation/route_manager.hpp"
+#include "vtr/navigation/start_search.hpp"
 
 namespace vtr::navigation {
 
@@ -87,6 +89,7 @@ class RepeatPipeline {
     double distance_step = 0.0;
   };
   RepeatFrame startRoute(const TrackedFrame& frame);
+  std::vector<StartCandidate> startCandidates(std::size_t start_index);
   Localized localizeFrame(const TrackedFrame& frame);
   struct Driven {
     bool handoff = false, handoff_waited = false;
@@ -120,7 +123,7 @@ class RepeatPipeline {
   std::size_t frames_ = 0;
   std::size_t handoffs_ = 0;
   std::size_t handoff_waits_ = 0;
-  int start_failures_ = 0;
+  std::unique_ptr<StartSearch> search_;  ///< until the start is found
 };
 
 /// The submap ids of a store in route order, following its explicit edges. Throws

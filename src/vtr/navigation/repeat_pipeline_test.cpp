@@ -116,19 +116,23 @@ TEST_F(RepeatPipelineTest, RefusesAStartFarFromTheRoute) {
   RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
   const std::size_t far = route_->frameCount() / 2;  // 15 m along the route
   map::testing::SyntheticFrame f = route_->observedFrame(far, kRig);
-  // Refused within start_attempts frames, and no motion commanded before.
+  // Refused within start.max_frames frames, and no motion commanded before.
   bool refused = false;
-  for (int attempt = 0; attempt < RepeatConfig{}.start_attempts && !refused; ++attempt) {
+  int frames = 0;
+  for (int attempt = 0; attempt < RepeatConfig{}.start.max_frames && !refused; ++attempt) {
+    ++frames;
     try {
       const RepeatFrame r = repeat.process({f.frame, f.estimate}, 0.1);
       EXPECT_TRUE(r.starting);
       EXPECT_EQ(r.command.v, 0.0);
       EXPECT_EQ(r.command.omega, 0.0);
-    } catch (const RepeatRefused&) {
+    } catch (const RepeatRefused& e) {
       refused = true;
+      EXPECT_NE(std::string(e.what()).find("start hypotheses"), std::string::npos) << e.what();
     }
   }
   EXPECT_TRUE(refused);
+  EXPECT_EQ(frames, RepeatConfig{}.start.max_frames);
 }
 
 TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {

@@ -14,6 +14,7 @@
 #include "vtr/localization/submap_localizer.hpp"
 #include "vtr/map/submap_id.hpp"
 #include "vtr/navigation/route_types.hpp"
+#include "vtr/navigation/start_search_config.hpp"
 
 namespace vtr::navigation {
 
@@ -24,9 +25,9 @@ struct RepeatConfig {
   RouteManagerConfig route;
   localization::LocalizationConfig localization;
   double max_start_distance_m = 1.0;  ///< refuse a start farther than this from the path
-  /// Frames the start may take to localize (the vehicle stands still, zero command)
-  /// before the start is refused.
-  int start_attempts = 5;
+  /// How the start searches while the vehicle stands still (zero command) before it is
+  /// refused.
+  StartSearchConfig start;
 };
 
 /// Where a repeat starts: the route's start in the driving direction by default, or part way

@@ -19,6 +19,10 @@ class SubmapLocalizerAdapter final : public MapLocalizer {
                                             bool relocalizing) override {
     return localizer_.localize(frame, T_m_c_prior, relocalizing);
   }
+  localization::LocalizationResult search(const vision::StereoFrame& frame,
+                                          const geometry::Transform& T_m_c_prior) override {
+    return localizer_.search(frame, T_m_c_prior);
+  }
 
  private:
   localization::SubmapLocalizer localizer_;

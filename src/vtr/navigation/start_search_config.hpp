@@ -1,0 +1,22 @@
+#pragma once
+// Tuning of the repeat's start search (start_search.hpp).
+#include <optional>
+#include <string>
+
+namespace vtr::navigation {
+
+struct StartSearchConfig {
+  int max_frames = 40;           ///< frames standing still before the start is refused
+  int hypotheses_per_frame = 6;  ///< searches per frame
+  int neighbours = 1;            ///< submaps either side of the start submap also tried
+  double lateral_m = 0.35;       ///< hypotheses moved across the path by +-this
+  double heading_deg = 7.0;      ///< and turned by +-this
+  int agree_min_inliers = 25;    ///< inliers of each of two agreeing estimates
+  double agree_m = 0.05;         ///< two estimates agree within this translation
+  double agree_deg = 1.0;        ///< and this rotation
+};
+
+/// Describes the first bad value, or nothing.
+std::optional<std::string> validationError(const StartSearchConfig& config);
+
+}  // namespace vtr::navigation
