@@ -6,8 +6,8 @@ vtr_config: 1
 
 # stereo features: detector, bucketing grid, stereo matching
 extractor:
-  # keypoint detector and descriptor; one of orb
-  feature_type: orb
+  # keypoint detector and descriptor; one of orb, orb-upright
+  feature_type: orb-upright
   # ORB detector
   orb:
     # detector candidates before bucketing; >= 1
@@ -258,10 +258,14 @@ repeat:
     hypotheses_per_frame: 6
     # submaps either side of the start submap also searched; >= 0
     neighbours: 1
-    # start hypotheses moved across the path by +- this (m); >= 0
-    lateral_m: 0.35
-    # and turned by +- this (deg); >= 0
-    heading_deg: 7.0
+    # start hypotheses moved across the path in steps of this (m); >= 0
+    lateral_m: 0.25
+    # steps either side of the path; in [0, 10]
+    lateral_steps: 2
+    # and turned in steps of this (deg); >= 0
+    heading_deg: 5.0
+    # steps either way; in [0, 10]
+    heading_steps: 2
     # two frames that agree, each with at least this many inliers, also start; >= 3
     agree_min_inliers: 25
     # agreement in translation (m); > 0

@@ -2,11 +2,15 @@
 // times (plain x3, a lighting change, gravel shifted, in reverse) closed loop, and writes
 // a report folder: index.html with the figures and the table, summary.json, the
 // ground-truth vehicle tracks in TUM format and the per-frame logs.
-//   vtr demo --out DIR [--quick] [--world paper-route]
+//   vtr demo --out DIR [--quick] [--world paper-route] [--passes plain,lighting,...]
+//            [--start-lateral M] [--start-heading DEG]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -16,6 +20,7 @@
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/report/repeat_report.hpp"
+#include "vtr/sim/appearance.hpp"
 #include "vtr/sim/world_file.hpp"
 
 namespace vtr::cli {
@@ -29,6 +34,9 @@ struct DemoOptions {
   bool reuse_teach = false;
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::string config;
+  std::string passes;  ///< comma-separated pass kinds; empty: the default six (or one, quick)
+  double start_lateral = drivers::SimRepeatOptions{}.start_lateral;
+  double start_heading = drivers::SimRepeatOptions{}.start_heading_deg;
 };
 
 struct DemoRepeat {
@@ -43,6 +51,34 @@ std::vector<DemoRepeat> demoRepeats(bool quick) {
   return {{"plain-1", "none", 2, false},      {"reverse", "none", 7, true},
           {"lighting", "lighting", 5, false}, {"gravel", "gravel", 6, false},
           {"plain-2", "none", 3, false},      {"plain-3", "none", 4, false}};
+}
+
+/// Pass kinds for --passes: "plain", "reverse" or an appearance change ("lighting",
+/// "gravel", "gravel-all", "objects", "blur", "lowlight", or several joined by '+').
+/// Seeds follow the position in the list, so a list is reproducible.
+std::vector<DemoRepeat> parsePasses(const std::string& list) {
+  std::vector<DemoRepeat> out;
+  std::stringstream ss(list);
+  std::string kind;
+  int plain = 0;
+  while (std::getline(ss, kind, ',')) {
+    if (kind.empty()) continue;
+    const std::uint64_t seed = 2 + out.size();
+    if (kind == "plain") {
+      out.push_back({"plain-" + std::to_string(++plain), "none", seed, false});
+      continue;
+    }
+    if (kind == "reverse") {
+      out.push_back({"reverse", "none", seed, true});
+      continue;
+    }
+    std::string changes = kind;
+    std::replace(changes.begin(), changes.end(), '+', ',');
+    sim::parseChanges(changes, seed);  // throws naming an unknown change
+    out.push_back({kind, changes, seed, false});
+  }
+  if (out.empty()) throw std::invalid_argument("--passes: no passes in '" + list + "'");
+  return out;
 }
 
 eval::RepeatSummary refusedSummary(const std::string& name, const std::string& why) {
@@ -90,13 +126,17 @@ void runDemo(const DemoOptions& opt) {
   report.title = "vtr demo: " + opt.world;
   report.world = opt.world;
   report.teach = teach.track;
-  for (const DemoRepeat& r : demoRepeats(opt.quick)) {
+  const std::vector<DemoRepeat> passes =
+      opt.passes.empty() ? demoRepeats(opt.quick) : parsePasses(opt.passes);
+  for (const DemoRepeat& r : passes) {
     drivers::SimRepeatOptions o;
     o.name = r.name;
     o.map = out / "teach.vtrmap";
     o.changes = r.changes;
     o.seed = r.seed;
     o.reverse = r.reverse;
+    o.start_lateral = opt.start_lateral;
+    o.start_heading_deg = opt.start_heading;
     o.config = config;
     o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
     o.log_csv = out / ("repeat_" + r.name + ".csv");
@@ -123,6 +163,12 @@ void runDemo(const DemoOptions& opt) {
   report::writeRepeatReport(out, report);
   std::cout << eval::summaryTable(report.summaries) << wall
             << "report: " << (out / "index.html").string() << "\n";
+  int incomplete = 0;
+  for (const eval::RepeatSummary& summary : report.summaries) incomplete += !summary.completed;
+  if (incomplete > 0)  // the report is written; the exit status says not every pass made it
+    throw std::runtime_error(std::to_string(incomplete) + " of " +
+                             std::to_string(report.summaries.size()) +
+                             " repeats did not complete (see the table above)");
 }
 
 }  // namespace
@@ -140,6 +186,14 @@ void addDemoCommand(CLI::App& app) {
                   "Safety stop after driving this far (m) on visual odometry alone");
   cmd->add_flag("--reuse-teach", opt->reuse_teach,
                 "Reuse teach.vtrmap and teach_gt.tum already in --out");
+  cmd->add_option("--passes", opt->passes,
+                  "Repeats to run, e.g. plain,reverse,lighting,gravel,gravel-all,objects,lowlight "
+                  "(changes joined by '+'); default: the six of the demo");
+  cmd->add_option("--start-lateral", opt->start_lateral,
+                  "Start offset to the left of the route (m)")
+      ->check(CLI::Range(-2.0, 2.0));
+  cmd->add_option("--start-heading", opt->start_heading, "Start heading offset (degrees)")
+      ->check(CLI::Range(-45.0, 45.0));
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] { runDemo(*opt); });
 }

@@ -29,8 +29,8 @@ struct EnumName {
   E value;
 };
 
-inline constexpr std::array<EnumName<vision::FeatureType>, 1> kFeatureTypes{
-    {{"orb", vision::FeatureType::kOrb}}};
+inline constexpr std::array<EnumName<vision::FeatureType>, 2> kFeatureTypes{
+    {{"orb", vision::FeatureType::kOrb}, {"orb-upright", vision::FeatureType::kOrbUpright}}};
 inline constexpr std::array<EnumName<vision::StereoMethod>, 2> kStereoMethods{
     {{"patch", vision::StereoMethod::kPatch}, {"descriptor", vision::StereoMethod::kDescriptor}}};
 inline constexpr std::array<EnumName<runtime::FrameDelivery>, 2> kFrameDeliveries{
@@ -258,8 +258,10 @@ void fields(V& v, navigation::StartSearchConfig& c) {
   v.field("neighbours", c.neighbours, atLeast(0),
           "submaps either side of the start submap also searched");
   v.field("lateral_m", c.lateral_m, atLeast(0.0),
-          "start hypotheses moved across the path by +- this (m)");
-  v.field("heading_deg", c.heading_deg, atLeast(0.0), "and turned by +- this (deg)");
+          "start hypotheses moved across the path in steps of this (m)");
+  v.field("lateral_steps", c.lateral_steps, closed(0, 10), "steps either side of the path");
+  v.field("heading_deg", c.heading_deg, atLeast(0.0), "and turned in steps of this (deg)");
+  v.field("heading_steps", c.heading_steps, closed(0, 10), "steps either way");
   v.field("agree_min_inliers", c.agree_min_inliers, atLeast(3),
           "two frames that agree, each with at least this many inliers, also start");
   v.field("agree_m", c.agree_m, positive(), "agreement in translation (m)");

@@ -45,7 +45,7 @@ TEST(ConfigRoundTrip, EveryFieldKeepsANonDefaultValue) {
   runtime::Config changed;
   testing::Perturber perturb;
   fields(perturb, changed);
-  EXPECT_EQ(perturb.unchanged, 1);  // extractor.feature_type: ORB is the only detector
+  EXPECT_EQ(perturb.unchanged, 0);  // every field, the feature type too (orb, orb-upright)
   const auto defaults = flatFields(runtime::Config{});
   const auto moved = flatFields(changed);
   int same = 0;

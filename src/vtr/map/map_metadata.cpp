@@ -86,9 +86,13 @@ MapMetadata fromKeyValues(const std::map<std::string, std::string>& rows) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m.T_v_c.matrix()(r, c) = T[static_cast<std::size_t>(4 * r + c)];
   const std::string& type = require(rows, "feature_type");
-  if (type != vision::toString(vision::FeatureType::kOrb))
-    throw std::invalid_argument("metadata key 'feature_type' is '" + type + "', expected 'orb'");
-  m.feature_type = vision::FeatureType::kOrb;
+  if (type == vision::toString(vision::FeatureType::kOrb))
+    m.feature_type = vision::FeatureType::kOrb;
+  else if (type == vision::toString(vision::FeatureType::kOrbUpright))
+    m.feature_type = vision::FeatureType::kOrbUpright;
+  else
+    throw std::invalid_argument("metadata key 'feature_type' is '" + type +
+                                "', expected 'orb' or 'orb-upright'");
   m.descriptor_bytes = static_cast<int>(number(rows, "descriptor_bytes"));
   if (m.descriptor_bytes < 1 || m.descriptor_bytes > 256)
     throw std::invalid_argument("metadata key 'descriptor_bytes' must be in [1, 256]");

@@ -15,7 +15,7 @@ namespace vtr::map {
 struct MapMetadata {
   camera::StereoRig rig;
   geometry::Transform T_v_c = geometry::Transform::Identity();  ///< camera mount
-  vision::FeatureType feature_type = vision::FeatureType::kOrb;
+  vision::FeatureType feature_type = vision::FeatureType::kOrbUpright;
   int descriptor_bytes = 32;
   std::string config;              ///< the teach config (JSON or YAML text)
   std::string created_utc;         ///< ISO 8601, filled by MapStore::create if empty

@@ -198,6 +198,12 @@ std::vector<StartCandidate> RepeatPipeline::startCandidates(std::size_t start_in
 
 RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
   const map::SubmapId first = chain_.at(start_place_.index);
+  const vision::FeatureType taught = store_.metadata().feature_type;
+  if (tracked.frame.feature_type != taught)
+    throw RepeatRefused("map " + store_.file().string() + " was taught with '" +
+                        vision::toString(taught) + "' features, the front end makes '" +
+                        vision::toString(tracked.frame.feature_type) +
+                        "' (set front_end.extractor.feature_type to repeat it)");
   if (!search_) {
     current_ = std::make_shared<map::Submap>(store_.loadSubmap(first));
     const std::size_t k = poseAt(*current_, start_place_.s, direction_);

@@ -1,7 +1,9 @@
 #include "vtr/navigation/start_search.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,6 +35,8 @@ std::optional<std::string> validationError(const StartSearchConfig& c) {
   if (c.neighbours < 0) return "neighbours must be >= 0, got " + std::to_string(c.neighbours);
   if (!(c.lateral_m >= 0.0) || !(c.heading_deg >= 0.0))
     return "lateral_m and heading_deg must be >= 0";
+  if (c.lateral_steps < 0 || c.heading_steps < 0 || c.lateral_steps > 10 || c.heading_steps > 10)
+    return "lateral_steps and heading_steps must be in [0, 10]";
   if (c.agree_min_inliers < 3)
     return "agree_min_inliers must be >= 3, got " + std::to_string(c.agree_min_inliers);
   if (!(c.agree_m > 0.0) || !(c.agree_deg > 0.0)) return "agree_m and agree_deg must be > 0";
@@ -52,12 +56,18 @@ StartSearch::StartSearch(std::vector<StartCandidate> candidates, const geometry:
 void StartSearch::makeHypotheses(const geometry::Transform& T_ms_c0,
                                  const geometry::Transform& T_v_c) {
   const geometry::Transform T_ms_v0 = T_ms_c0 * T_v_c.inverse();
-  std::vector<double> across = {0.0}, turns = {0.0};
-  if (config_.lateral_m > 0.0) across = {0.0, config_.lateral_m, -config_.lateral_m};
-  if (config_.heading_deg > 0.0) turns = {0.0, config_.heading_deg, -config_.heading_deg};
-  std::vector<std::pair<double, double>> offsets;  // the unmoved pose first
-  for (double dl : across)
-    for (double dh : turns) offsets.emplace_back(dl, dh);
+  // The grid of offsets, nearest first.
+  std::vector<std::pair<int, int>> steps;
+  const int nl = config_.lateral_m > 0.0 ? config_.lateral_steps : 0;
+  const int nh = config_.heading_deg > 0.0 ? config_.heading_steps : 0;
+  for (int i = -nl; i <= nl; ++i)
+    for (int j = -nh; j <= nh; ++j) steps.emplace_back(i, j);
+  std::stable_sort(steps.begin(), steps.end(), [](const auto& a, const auto& b) {
+    return std::abs(a.first) + std::abs(a.second) < std::abs(b.first) + std::abs(b.second);
+  });
+  std::vector<std::pair<double, double>> offsets;
+  for (const auto& [i, j] : steps)
+    offsets.emplace_back(i * config_.lateral_m, j * config_.heading_deg);
   for (std::size_t c = 0; c < candidates_.size(); ++c)
     for (const auto& [dl, dh] : offsets) {
       const geometry::Transform T =
@@ -68,9 +78,9 @@ void StartSearch::makeHypotheses(const geometry::Transform& T_ms_c0,
 
 std::string StartSearch::describe(const Hypothesis& h) const {
   char text[160];
-  std::snprintf(text, sizeof text, "submap %lld, prior %+.2f m across, %+.1f deg",
+  std::snprintf(text, sizeof text, "submap %lld, prior %+.2f m across, %+.1f deg%s",
                 static_cast<long long>(candidates_[h.candidate].submap->id.value), h.lateral_m,
-                h.heading_deg);
+                h.heading_deg, h.lead ? " (refined)" : "");
   return text;
 }
 
@@ -86,37 +96,13 @@ StartOutcome StartSearch::step(const TrackedFrame& tracked, MapLocalizer& locali
   ++frames_;
   StartOutcome out;
   const std::size_t n = hypotheses_.size();
-  const std::size_t tries = std::min<std::size_t>(n, config_.hypotheses_per_frame);
+  const std::size_t tries = std::min<std::size_t>(n + 1, config_.hypotheses_per_frame);
   for (std::size_t t = 0; t < tries; ++t) {
-    const Hypothesis& h = hypotheses_[next_];
-    next_ = (next_ + 1) % n;
-    const StartCandidate& cand = candidates_[h.candidate];
-    localizer.setSubmap(cand.submap);
-    const geometry::Transform T_m_c_prior = cand.T_ms_m.inverse() * h.T_ms_c0 * T_c0_c_;
-    localization::LocalizationResult r = localizer.search(tracked.frame, T_m_c_prior);
-    if (r.inliers > best_.inliers || best_where_.empty()) {
-      best_ = r;
-      best_where_ = describe(h);
-    }
-    if (r.localized) {
-      out.state = StartOutcome::State::kFound;
-      out.T_ms_c = cand.T_ms_m * r.T_m_c;
-      out.result = std::move(r);
-      return out;
-    }
-    if (r.fit && r.inliers >= config_.agree_min_inliers) {
-      const Weak weak{frames_, r.inliers, cand.T_ms_m * *r.fit * T_c0_c_.inverse()};
-      if (const auto T_ms_c0 = agreeing(weak)) {
-        out.state = StartOutcome::State::kFound;
-        out.T_ms_c = *T_ms_c0 * T_c0_c_;
-        r.localized = true;
-        r.reason.clear();
-        r.T_m_c = cand.T_ms_m.inverse() * out.T_ms_c;
-        out.result = std::move(r);
-        return out;
-      }
-      weak_.push_back(weak);
-    }
+    // The lead (the best fit so far, an accurate prior) first, then the grid in turn.
+    const bool lead = t == 0 && lead_.has_value();
+    const Hypothesis h = lead ? *lead_ : hypotheses_[next_];
+    if (!lead) next_ = (next_ + 1) % n;
+    if (tryHypothesis(h, tracked.frame, localizer, out)) return out;
   }
   out.result = best_;
   if (frames_ >= config_.max_frames) {
@@ -124,6 +110,42 @@ StartOutcome StartSearch::step(const TrackedFrame& tracked, MapLocalizer& locali
     out.reason = refusal();
   }
   return out;
+}
+
+bool StartSearch::tryHypothesis(const Hypothesis& h, const vision::StereoFrame& frame,
+                                MapLocalizer& localizer, StartOutcome& out) {
+  const StartCandidate& cand = candidates_[h.candidate];
+  localizer.setSubmap(cand.submap);
+  const geometry::Transform T_m_c_prior = cand.T_ms_m.inverse() * h.T_ms_c0 * T_c0_c_;
+  localization::LocalizationResult r = localizer.search(frame, T_m_c_prior);
+  if (r.inliers > best_.inliers || best_where_.empty()) {
+    best_ = r;
+    best_where_ = describe(h);
+  }
+  if (r.localized) {
+    out.state = StartOutcome::State::kFound;
+    out.T_ms_c = cand.T_ms_m * r.T_m_c;
+    out.result = std::move(r);
+    return true;
+  }
+  if (!r.fit) return false;
+  const Weak weak{frames_, r.inliers, cand.T_ms_m * *r.fit * T_c0_c_.inverse()};
+  if (r.inliers > lead_inliers_) {  // follow the best fit: try it first on the next frame
+    lead_inliers_ = r.inliers;
+    lead_ = Hypothesis{h.candidate, weak.T_ms_c0, h.lateral_m, h.heading_deg, true};
+  }
+  if (r.inliers < config_.agree_min_inliers) return false;
+  if (const auto T_ms_c0 = agreeing(weak)) {
+    out.state = StartOutcome::State::kFound;
+    out.T_ms_c = *T_ms_c0 * T_c0_c_;
+    r.localized = true;
+    r.reason.clear();
+    r.T_m_c = cand.T_ms_m.inverse() * out.T_ms_c;
+    out.result = std::move(r);
+    return true;
+  }
+  weak_.push_back(weak);
+  return false;
 }
 
 std::string StartSearch::refusal() const {

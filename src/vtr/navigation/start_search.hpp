@@ -6,11 +6,13 @@
 // while it stands:
 //
 //   hypotheses = {the start submap, its neighbours up to `neighbours` along the route}
-//              x {the taught start pose moved across by {0, +-lateral_m}
-//                 and turned by {0, +-heading_deg}}
+//              x {the taught start pose moved across by k * lateral_m and turned by
+//                 l * heading_deg, |k| <= lateral_steps, |l| <= heading_steps}, nearest first
 //   each matched with MapLocalizer::search() (every candidate in a moderate radius; a weak
 //   RANSAC fit is re-matched around its estimate and confirmed or rejected by that), a few
 //   hypotheses per frame, cycling through them, the start submap's unmoved pose first.
+//   The best fit found so far (even a weak one) becomes the lead: an accurate prior, tried
+//   first on every following frame.
 //
 // Accepted: one estimate that passes the relocalize gates (relocalize_min_inliers inliers
 // after the re-match), or estimates from two different frames that agree to agree_m and
@@ -70,6 +72,7 @@ class StartSearch {
     std::size_t candidate = 0;
     geometry::Transform T_ms_c0 = geometry::Transform::Identity();  ///< prior, start frame
     double lateral_m = 0.0, heading_deg = 0.0;
+    bool lead = false;  ///< a fit found earlier, tried first
   };
   struct Weak {
     int frame = 0;
@@ -78,6 +81,9 @@ class StartSearch {
   };
   void makeHypotheses(const geometry::Transform& T_ms_c0, const geometry::Transform& T_v_c);
   std::string describe(const Hypothesis& h) const;
+  /// true when the start is found (out filled).
+  bool tryHypothesis(const Hypothesis& h, const vision::StereoFrame& frame, MapLocalizer& localizer,
+                     StartOutcome& out);
   std::optional<geometry::Transform> agreeing(const Weak& weak) const;
   std::string refusal() const;
 
@@ -88,6 +94,8 @@ class StartSearch {
   geometry::Transform T_c0_c_ = geometry::Transform::Identity();  ///< VO since the first frame
   std::size_t next_ = 0;
   int frames_ = 0;
+  std::optional<Hypothesis> lead_;  ///< the best fit so far as a prior
+  int lead_inliers_ = 0;
   localization::LocalizationResult best_;
   std::string best_where_;
 };

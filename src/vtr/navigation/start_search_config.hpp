@@ -9,8 +9,10 @@ struct StartSearchConfig {
   int max_frames = 40;           ///< frames standing still before the start is refused
   int hypotheses_per_frame = 6;  ///< searches per frame
   int neighbours = 1;            ///< submaps either side of the start submap also tried
-  double lateral_m = 0.35;       ///< hypotheses moved across the path by +-this
-  double heading_deg = 7.0;      ///< and turned by +-this
+  double lateral_m = 0.25;       ///< hypotheses moved across the path in steps of this
+  int lateral_steps = 2;         ///< steps either side (0, +-1, +-2 steps)
+  double heading_deg = 5.0;      ///< and turned in steps of this
+  int heading_steps = 2;         ///< steps either way
   int agree_min_inliers = 25;    ///< inliers of each of two agreeing estimates
   double agree_m = 0.05;         ///< two estimates agree within this translation
   double agree_deg = 1.0;        ///< and this rotation

@@ -100,8 +100,9 @@ class StartSearchTest : public ::testing::Test {
 
 TEST_F(StartSearchTest, FindsAnOffsetStartThroughItsHypotheses) {
   fake_.T_w_c = taught_ * pose(0, 0.35, 7);  // 0.35 m left, 7 deg: outside the basin
+  // of the unmoved prior, inside that of the grid's (0.25 m, 5 deg)
   StartSearch search(candidates(), taught_, T_v_c_, StartSearchConfig{});
-  EXPECT_EQ(search.hypothesisCount(), 27u);  // 3 submaps x 3 across x 3 turns
+  EXPECT_EQ(search.hypothesisCount(), 75u);  // 3 submaps x 5 across x 5 turns
   const StartOutcome out = run(search);
   ASSERT_EQ(out.state, StartOutcome::State::kFound) << out.reason;
   EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);
@@ -117,7 +118,7 @@ TEST_F(StartSearchTest, RefusesAfterMaxFramesWithTheBestTry) {
   ASSERT_EQ(out.state, StartOutcome::State::kRefused);
   EXPECT_EQ(search.frames(), 12);
   EXPECT_EQ(fake_.calls, 12 * config.hypotheses_per_frame);
-  EXPECT_NE(out.reason.find("27 start hypotheses on 3 submaps"), std::string::npos) << out.reason;
+  EXPECT_NE(out.reason.find("75 start hypotheses on 3 submaps"), std::string::npos) << out.reason;
   EXPECT_NE(out.reason.find("need 40"), std::string::npos) << out.reason;
 }
 
@@ -150,6 +151,7 @@ TEST_F(StartSearchTest, WeakFitsThatDisagreeAreRefused) {
   fake_.weak = true;
   fake_.weak_error_m = 0.0;
   fake_.weak_drift_m = 0.2;  // successive fits 0.2 m apart
+  fake_.basin_m = 1.0;       // each found again from the lead
   fake_.visible = {0};
   fake_.T_w_c = taught_;
   StartSearchConfig config;

@@ -140,6 +140,7 @@ class PipelineFactory final : public PassFactory {
     map::MapMetadata metadata;
     metadata.rig = rig_;
     metadata.T_v_c = T_v_c_;
+    metadata.feature_type = config_.front_end.extractor.feature_type;
     metadata.source = request.source;
     return std::make_unique<TeachPass>(store, metadata, config_, request.replace);
   }

@@ -30,6 +30,7 @@ struct OrbConfig {
   int patch_size = 31;
 };
 
-std::unique_ptr<FeatureDetector> makeOrbDetector(const OrbConfig& config);
+/// type: kOrb or kOrbUpright (stereo_frame.hpp); throws std::invalid_argument otherwise.
+std::unique_ptr<FeatureDetector> makeOrbDetector(const OrbConfig& config, FeatureType type);
 
 }  // namespace vtr::vision

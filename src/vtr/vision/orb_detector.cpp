@@ -1,4 +1,6 @@
 #include <opencv2/features2d.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "vtr/vision/feature_detector.hpp"
 
@@ -6,32 +8,47 @@ namespace vtr::vision {
 namespace {
 
 // ORB from OpenCV: FAST corners ranked by Harris score on an image pyramid,
-// oriented rBRIEF descriptors of 32 bytes (Hamming distance).
+// rBRIEF descriptors of 32 bytes (Hamming distance), steered by each keypoint's
+// orientation or, upright, all at angle 0 (the provided keypoints keep their angle in
+// compute()).
 class OrbDetector final : public FeatureDetector {
  public:
-  explicit OrbDetector(const OrbConfig& config)
+  OrbDetector(const OrbConfig& config, bool upright)
       : config_(config),
+        upright_(upright),
         orb_(cv::ORB::create(config.max_features, static_cast<float>(config.scale_factor),
                              config.levels, config.edge_threshold, 0, 2, cv::ORB::HARRIS_SCORE,
                              config.patch_size, config.fast_threshold)) {}
 
   void detectAndDescribe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints,
                          cv::Mat& descriptors) override {
-    orb_->detectAndCompute(image, cv::noArray(), keypoints, descriptors);
+    if (!upright_) {
+      orb_->detectAndCompute(image, cv::noArray(), keypoints, descriptors);
+      return;
+    }
+    orb_->detect(image, keypoints);
+    for (cv::KeyPoint& k : keypoints) k.angle = 0.0f;
+    orb_->compute(image, keypoints, descriptors);  // provided keypoints keep their angle
   }
 
-  FeatureType type() const override { return FeatureType::kOrb; }
+  FeatureType type() const override {
+    return upright_ ? FeatureType::kOrbUpright : FeatureType::kOrb;
+  }
   double scaleFactor() const override { return config_.scale_factor; }
 
  private:
   OrbConfig config_;
+  bool upright_;
   cv::Ptr<cv::ORB> orb_;
 };
 
 }  // namespace
 
-std::unique_ptr<FeatureDetector> makeOrbDetector(const OrbConfig& config) {
-  return std::make_unique<OrbDetector>(config);
+std::unique_ptr<FeatureDetector> makeOrbDetector(const OrbConfig& config, FeatureType type) {
+  if (type != FeatureType::kOrb && type != FeatureType::kOrbUpright)
+    throw std::invalid_argument(std::string("makeOrbDetector: not an ORB feature type: ") +
+                                toString(type));
+  return std::make_unique<OrbDetector>(config, type == FeatureType::kOrbUpright);
 }
 
 }  // namespace vtr::vision

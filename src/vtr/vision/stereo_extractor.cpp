@@ -33,7 +33,7 @@ void checkImage(const cv::Mat& image, const char* which, const camera::StereoRig
 StereoExtractor::StereoExtractor(const camera::StereoRig& rig, const StereoExtractorConfig& config)
     : rig_(rig),
       config_(config),
-      detector_(makeOrbDetector(config.orb)),
+      detector_(makeOrbDetector(config.orb, config.feature_type)),
       matcher_(config.stereo),
       patch_matcher_(config.patch) {
   camera::validateOrThrow(rig, "stereo extractor");

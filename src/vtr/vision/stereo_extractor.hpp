@@ -21,7 +21,7 @@ enum class StereoMethod {
 };
 
 struct StereoExtractorConfig {
-  FeatureType feature_type = FeatureType::kOrb;
+  FeatureType feature_type = FeatureType::kOrbUpright;
   OrbConfig orb;
   GridConfig grid;
   StereoMethod method = StereoMethod::kPatch;

@@ -6,6 +6,8 @@ const char* toString(FeatureType type) {
   switch (type) {
     case FeatureType::kOrb:
       return "orb";
+    case FeatureType::kOrbUpright:
+      return "orb-upright";
   }
   return "unknown";
 }

@@ -11,7 +11,11 @@
 
 namespace vtr::vision {
 
-enum class FeatureType : std::uint8_t { kOrb = 0 };
+/// kOrb: ORB with each keypoint's intensity-centroid orientation (rotation invariant);
+/// kOrbUpright: the same keypoints described at angle 0, which survives a moving sun far
+/// better (the orientation of a patch swings with its shading) and suits a camera that
+/// hardly rolls between teach and repeat. Maps record which one they were taught with.
+enum class FeatureType : std::uint8_t { kOrb = 0, kOrbUpright = 1 };
 
 const char* toString(FeatureType type);
 
@@ -25,7 +29,7 @@ struct StereoFeature {
 
 struct StereoFrame {
   double timestamp = 0.0;  ///< seconds
-  FeatureType feature_type = FeatureType::kOrb;
+  FeatureType feature_type = FeatureType::kOrbUpright;
   std::vector<StereoFeature> features;
   /// One row per feature; CV_8U (binary, Hamming distance) for ORB.
   cv::Mat descriptors;
