@@ -69,6 +69,7 @@ ErrorStats errorStats(std::vector<double> a) {
 void summarizeRepeat(const std::vector<RepeatSample>& samples, RepeatSummary& out) {
   std::vector<double> lateral, heading, ms;
   std::size_t localized = 0;
+  double localized_m = 0.0, previous = samples.empty() ? 0.0 : samples.front().distance;
   double dropout_start = 0.0;
   bool in_dropout = false;
   out.longest_dropout_m = 0.0;
@@ -78,8 +79,11 @@ void summarizeRepeat(const std::vector<RepeatSample>& samples, RepeatSummary& ou
     heading.push_back(s.heading_true * 180.0 / std::numbers::pi);
     ms.push_back(s.processing_ms);
     if (s.handoff_waited) ++out.handoff_waits;
+    const double step = s.distance - previous;
+    previous = s.distance;
     if (s.localized) {
       ++localized;
+      localized_m += step;
       if (in_dropout)
         out.longest_dropout_m = std::max(out.longest_dropout_m, s.distance - dropout_start);
       in_dropout = false;
@@ -93,8 +97,12 @@ void summarizeRepeat(const std::vector<RepeatSample>& samples, RepeatSummary& ou
   out.distance_m = samples.empty() ? 0.0 : samples.back().distance;
   out.lateral = errorStats(lateral);
   out.heading_deg = errorStats(heading);
-  out.localized_percent =
-      samples.empty() ? 0.0 : 100.0 * double(localized) / double(samples.size());
+  const double driven = samples.empty() ? 0.0 : samples.back().distance - samples.front().distance;
+  if (driven > 0.0)
+    out.localized_percent = 100.0 * localized_m / driven;
+  else
+    out.localized_percent =
+        samples.empty() ? 0.0 : 100.0 * double(localized) / double(samples.size());
   out.median_ms = quantile(ms, 0.5);
   out.p95_ms = quantile(ms, 0.95);
 }

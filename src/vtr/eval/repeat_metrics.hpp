@@ -57,6 +57,8 @@ struct RepeatSummary {
   double distance_m = 0.0;
   ErrorStats lateral;      ///< m, |lateral_true|
   ErrorStats heading_deg;  ///< deg, |heading_true|
+  /// Share of the distance driven while localized (a step counts as localized when the frame
+  /// that ends it is); of the frames when the vehicle did not move.
   double localized_percent = 0.0;
   double longest_dropout_m = 0.0;
   double median_ms = 0.0, p95_ms = 0.0;

@@ -44,10 +44,28 @@ TEST(RepeatMetrics, ErrorStatsAndDropouts) {
   EXPECT_NEAR(summary.lateral.max, 0.5, 1e-12);
   EXPECT_NEAR(summary.lateral.rms, std::sqrt((99 * 0.01 + 0.25) / 100), 1e-12);
   EXPECT_NEAR(summary.lateral.p95, 0.1, 1e-12);
-  EXPECT_NEAR(summary.localized_percent, 90.0, 1e-12);
+  EXPECT_NEAR(summary.localized_percent, 100.0 * 8.9 / 9.9, 1e-9);  // 1.0 m of 9.9 m on VO
   EXPECT_NEAR(summary.longest_dropout_m, 1.0,
               1e-9);  // first unlocalized at 2.0 m, relocalized at 3.0 m
   EXPECT_NEAR(summary.median_ms, 49.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace vtr::eval
+
+namespace vtr::eval {
+namespace {
+
+TEST(RepeatMetrics, FramesStandingStillAtTheStartDoNotCountAgainstLocalization) {
+  std::vector<RepeatSample> samples(30);
+  for (int i = 0; i < 30; ++i) {
+    samples[i].distance = i < 20 ? 0.0 : 0.1 * (i - 19);  // 20 frames searching the start
+    samples[i].localized = i >= 19;
+  }
+  RepeatSummary summary;
+  summarizeRepeat(samples, summary);
+  EXPECT_NEAR(summary.localized_percent, 100.0, 1e-9);
+  EXPECT_NEAR(summary.longest_dropout_m, 0.0, 1e-12);
 }
 
 }  // namespace
