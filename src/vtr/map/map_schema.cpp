@@ -7,7 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "vtr/map/experience_table.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/submap_table.hpp"
 
@@ -48,6 +50,7 @@ void createTables(SqliteDb& db) {
   db.exec(kMetaTable);
   db.exec(createSubmapTableSql());
   db.exec(kEdgeTable);
+  db.exec(experience_table::createSql());
 }
 
 void checkFileHeader(const std::filesystem::path& file) {
@@ -73,7 +76,7 @@ void checkFileHeader(const std::filesystem::path& file) {
                    std::to_string(expected) + ")");
 }
 
-void checkIdentity(SqliteDb& db) {
+int checkIdentity(SqliteDb& db) {
   const std::int64_t app = db.queryInt("PRAGMA application_id");
   if (app != kMapApplicationId) {
     char text[64];
@@ -82,17 +85,27 @@ void checkIdentity(SqliteDb& db) {
             ", expected 0x76747231)");
   }
   const std::int64_t version = db.queryInt("PRAGMA user_version");
-  if (version != kMapFormatVersion)
-    db.fail("has map format version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kMapFormatVersion));
+  checkVersion(db, version);
   const std::string check = db.queryText("PRAGMA quick_check");
   if (check != "ok") db.fail("is corrupt (quick_check: " + check + ")");
-  for (const char* table : {"meta", "submaps", "edges"}) {
+  std::vector<std::string> tables = {"meta", "submaps", "edges"};
+  if (version >= 2) tables.insert(tables.end(), {"passes", "experiences"});
+  for (const std::string& table : tables) {
     const std::int64_t found = db.queryInt(
-        std::string("SELECT count(*) FROM sqlite_master WHERE type='table' AND name='") + table +
-        "'");
-    if (found != 1) db.fail(std::string("has no table '") + table + "'");
+        "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='" + table + "'");
+    if (found != 1) db.fail("has no table '" + table + "'");
   }
+  return static_cast<int>(version);
+}
+
+void checkVersion(SqliteDb& db, std::int64_t version) {
+  const std::string readable = "versions " + std::to_string(kOldestReadableVersion) + " to " +
+                               std::to_string(kMapFormatVersion);
+  if (version > kMapFormatVersion)
+    db.fail("has map format version " + std::to_string(version) +
+            ", newer than this build reads (" + readable + "): open it with a newer vtr");
+  if (version < kOldestReadableVersion)
+    db.fail("has map format version " + std::to_string(version) + ", this build reads " + readable);
 }
 
 MapMetadata readMetadata(SqliteDb& db) {

@@ -1,6 +1,9 @@
 #pragma once
 // The store's schema (version kMapFormatVersion) and the checks made when a
 // store is opened. Internal to MapStore; docs/map-format.md documents it.
+// Version 1: meta, submaps, edges. Version 2 adds passes and experiences
+// (experience_table.hpp); map_migration.hpp upgrades a version-1 store.
+#include <cstdint>
 #include <filesystem>
 
 #include "vtr/map/map_metadata.hpp"
@@ -8,16 +11,24 @@
 
 namespace vtr::map::schema {
 
-/// Creates the tables and sets application_id and user_version ; call inside a transaction.
+/// Creates the tables of kMapFormatVersion and sets application_id and user_version; call
+/// inside a transaction.
 void createTables(SqliteDb& db);
+
+/// The oldest format version this build opens (read-only, or upgraded for writing).
+inline constexpr int kOldestReadableVersion = 1;
 
 /// Throws MapStoreError when `file` is missing, empty, not an SQLite database or
 /// shorter than its header says (truncated).
 void checkFileHeader(const std::filesystem::path& file);
 
-/// Throws MapStoreError when the database is not ours, of another version,
-/// missing a table, or fails SQLite's quick_check.
-void checkIdentity(SqliteDb& db);
+/// Throws MapStoreError when the database is not ours, of a version this build does not
+/// read, missing a table of its version, or fails SQLite's quick_check. Returns the
+/// version (kOldestReadableVersion to kMapFormatVersion).
+int checkIdentity(SqliteDb& db);
+
+/// Throws MapStoreError naming the version when this build does not read `version`.
+void checkVersion(SqliteDb& db, std::int64_t version);
 
 MapMetadata readMetadata(SqliteDb& db);
 void writeMetadata(SqliteDb& db, const MapMetadata& metadata);

@@ -2,12 +2,14 @@
 
 #include <sqlite3.h>
 
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "vtr/map/experience_table.hpp"
+#include "vtr/map/map_migration.hpp"
 #include "vtr/map/map_schema.hpp"
+#include "vtr/map/map_store_state.hpp"
 #include "vtr/map/sqlite_db.hpp"
 #include "vtr/map/submap_codec.hpp"
 #include "vtr/map/submap_table.hpp"
@@ -36,20 +38,28 @@ bool isReplaceableStore(const fs::path& file) {
   }
 }
 
-}  // namespace
+bool hasRollbackJournal(const fs::path& file) {
+  std::error_code ec;
+  const auto size = fs::file_size(file.string() + "-journal", ec);
+  return !ec && size > 0;
+}
 
-struct MapStore::State {
-  /// Held by every call that uses the connection or its cached statements: SQLite runs
-  /// the connection in multi-thread mode (SQLITE_OPEN_NOMUTEX), which allows one thread
-  /// at a time, and loadSubmap() shares two prepared statements between calls.
-  std::mutex mutex;
-  fs::path file;
-  std::unique_ptr<SqliteDb> db;
-  MapMetadata metadata;
-  bool writable = false;
-  std::unique_ptr<SqliteStatement> select_submap;
-  std::unique_ptr<SqliteStatement> select_edges;
-};
+/// A write killed in journal_mode DELETE (an upgrade, say) leaves a hot journal that a
+/// read-only connection cannot roll back; a writable one does, restoring the file to its
+/// last commit, as any SQLite client would.
+void rollBackInterruptedWrite(const fs::path& file) {
+  try {
+    SqliteDb db(file, SqliteDb::Mode::kReadWrite);
+    db.queryInt("PRAGMA user_version");
+  } catch (const MapStoreError& e) {
+    throw MapStoreError(
+        "map store " + file.string() + ": a write to it was interrupted and its rollback journal " +
+        file.string() + "-journal cannot be applied here (" + e.what() +
+        "); open it once where it is writable, e.g. `vtr map upgrade " + file.string() + "`");
+  }
+}
+
+}  // namespace
 
 MapStore::MapStore(std::unique_ptr<State> state) : state_(std::move(state)) {}
 MapStore::~MapStore() = default;
@@ -58,6 +68,7 @@ MapStore& MapStore::operator=(MapStore&&) noexcept = default;
 
 const fs::path& MapStore::file() const { return state_->file; }
 const MapMetadata& MapStore::metadata() const { return state_->metadata; }
+int MapStore::formatVersion() const { return state_->format_version; }
 
 MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool replace) {
   const std::string name = "map store " + file.string();
@@ -81,6 +92,7 @@ MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool repla
     db.exec("BEGIN IMMEDIATE");
     schema::createTables(db);
     schema::writeMetadata(db, metadata);
+    experience_table::insertPass(db, migration::teachPass(metadata, 0.0));
     db.exec("COMMIT");
   }
   removeStoreFiles(file);
@@ -96,19 +108,54 @@ MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool repla
 
 MapStore MapStore::open(const fs::path& file) {
   schema::checkFileHeader(file);
+  const auto read = [&] {
+    auto state = std::make_unique<State>();
+    state->file = file;
+    state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadOnly);
+    state->format_version = schema::checkIdentity(*state->db);
+    state->opened_version = state->format_version;
+    state->metadata = schema::readMetadata(*state->db);
+    return MapStore(std::move(state));
+  };
+  try {
+    return read();
+  } catch (const MapStoreError&) {
+    if (!hasRollbackJournal(file)) throw;
+  }
+  rollBackInterruptedWrite(file);
+  return read();
+}
+
+MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStoreConfig& config) {
+  const std::string problem = validationError(config);
+  if (!problem.empty()) throw MapStoreError("map store " + file.string() + ": " + problem);
+  schema::checkFileHeader(file);
   auto state = std::make_unique<State>();
   state->file = file;
-  state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadOnly);
-  schema::checkIdentity(*state->db);
-  state->metadata = schema::readMetadata(*state->db);
+  state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadWrite);
+  SqliteDb& db = *state->db;
+  if (sqlite3_db_readonly(db.handle(), "main") == 1)
+    db.fail("cannot open for writing (the file or its folder is read-only)");
+  state->opened_version = schema::checkIdentity(db);
+  state->metadata = schema::readMetadata(db);
+  if (state->opened_version < 2) migration::upgradeToVersion2(db, state->metadata);
+  state->format_version = kMapFormatVersion;
+  db.exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");
+  state->writable = true;
+  state->experience_config = config;
   return MapStore(std::move(state));
+}
+
+StoreUpgrade MapStore::upgrade(const fs::path& file) {
+  const MapStore store = openForExperiences(file);
+  return {store.state_->opened_version, store.state_->format_version};
 }
 
 void MapStore::writeSubmap(const Submap& submap) {
   const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
   const std::string what = "submap " + std::to_string(submap.id.value);
-  if (!state_->writable) db.fail("cannot write " + what + ": opened read-only");
+  state_->requireWritable("write " + what);
   if (submap.landmarkCount() > 0 && submap.descriptors.cols != state_->metadata.descriptor_bytes)
     db.fail("cannot write " + what + ": descriptors of " + std::to_string(submap.descriptors.cols) +
             " bytes, the store holds " + std::to_string(state_->metadata.descriptor_bytes));
@@ -143,12 +190,14 @@ void MapStore::writeSubmap(const Submap& submap) {
 void MapStore::finish() {
   const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
-  if (!state_->writable) db.fail("cannot finish: opened read-only");
+  state_->requireWritable("finish");
   state_->metadata.state = "complete";
   state_->metadata.completed_utc = utcNow();
-  db.exec("BEGIN IMMEDIATE");
-  schema::writeMetadata(db, state_->metadata);
-  db.exec("COMMIT");
+  inTransaction(db, [&] {
+    schema::writeMetadata(db, state_->metadata);
+    experience_table::updatePass(
+        db, migration::teachPass(state_->metadata, migration::teachLengthM(db)));
+  });
   db.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE");
 }
 

@@ -216,7 +216,9 @@ TEST_F(MapStoreTest, RejectsAnotherFormatVersion) {
   const fs::path file = writeStore("old.vtrmap", 1);
   sql(file, "PRAGMA user_version = 7");
   const std::string error = errorOf([&] { MapStore::open(file); });
-  EXPECT_NE(error.find(file.string() + ": has map format version 7, this build reads version 1"),
+  EXPECT_NE(error.find(file.string() +
+                       ": has map format version 7, newer than this build reads (versions 1 to "
+                       "2): open it with a newer vtr"),
             std::string::npos)
       << error;
 }

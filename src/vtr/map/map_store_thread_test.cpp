@@ -18,6 +18,7 @@ namespace vtr::map {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::syntheticExperience;
 using testing::syntheticSubmap;
 
 constexpr int kSubmaps = 6;
@@ -86,6 +87,42 @@ TEST_F(MapStoreThreadTest, ListingsWhileAnotherThreadLoads) {
                               store.metadata().source == "thread test";
                      }),
             0);
+}
+
+TEST_F(MapStoreThreadTest, ExperiencesWrittenWhileOtherThreadsLoadAndRecordUses) {
+  MapStore store = MapStore::openForExperiences(file_, {3});
+  PassInfo info;
+  info.label = "threads";
+  const PassId first = store.beginPass(info);
+  for (int i = 0; i < kSubmaps; ++i)
+    store.appendExperience(syntheticExperience(SubmapId{i}, first, kLandmarks));
+  store.finishPass(first, {5.0, 1.0});
+  const PassId pass = store.beginPass(info);
+  EXPECT_EQ(failures(4, 30,
+                     [&](int t, int i) {
+                       const SubmapId id{i % kSubmaps};
+                       if (t == 0) {  // the writer: one new experience per submap
+                         if (i >= kSubmaps) return true;
+                         store.appendExperience(syntheticExperience(id, pass, kLandmarks));
+                         return true;
+                       }
+                       if (t == 1) return store.loadSubmap(id).landmarkCount() == 300u;
+                       if (t == 2) {
+                         const std::vector<SubmapExperience> loaded = store.loadExperiences(id);
+                         return !loaded.empty() && loaded.size() <= 2u &&
+                                loaded.back().pass == first &&
+                                loaded.back().landmarks_m ==
+                                    syntheticExperience(id, first, kLandmarks).landmarks_m;
+                       }
+                       store.recordUse(id, first, i % 2 == 0);
+                       return store.listExperiences(id).size() <= 2u;
+                     }),
+            0);
+  store.finishPass(pass, {5.0, 1.0});
+  std::int64_t selected = 0;
+  for (const ExperienceInfo& e : store.listExperiences()) selected += e.usage.times_selected;
+  EXPECT_EQ(store.listExperiences().size(), 2u * kSubmaps);
+  EXPECT_EQ(selected, 30);
 }
 
 }  // namespace

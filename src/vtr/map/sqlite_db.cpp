@@ -32,6 +32,10 @@ void SqliteDb::fail(const std::string& problem) const {
   throw MapStoreError("map store " + file_.string() + ": " + problem);
 }
 
+void SqliteDb::rollbackQuietly() noexcept {
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
 void SqliteDb::exec(const std::string& sql) {
   char* message = nullptr;
   const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message);

@@ -29,6 +29,8 @@ class SqliteDb {
   /// Throws MapStoreError "<store>: <what>: <sqlite message>" when rc is an error.
   void check(int rc, const std::string& what) const;
   [[noreturn]] void fail(const std::string& problem) const;
+  /// ROLLBACK, ignoring any error (for cleanup after a failed statement).
+  void rollbackQuietly() noexcept;
 
   sqlite3* handle() const { return db_; }
   const std::filesystem::path& file() const { return file_; }
@@ -37,6 +39,20 @@ class SqliteDb {
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
 };
+
+/// Runs `f` inside BEGIN IMMEDIATE ... COMMIT; rolls back and rethrows when `f` or the
+/// commit throws, so either everything `f` wrote is stored or nothing is.
+template <typename F>
+void inTransaction(SqliteDb& db, F&& f) {
+  db.exec("BEGIN IMMEDIATE");
+  try {
+    f();
+    db.exec("COMMIT");
+  } catch (...) {
+    db.rollbackQuietly();
+    throw;
+  }
+}
 
 class SqliteStatement {
  public:

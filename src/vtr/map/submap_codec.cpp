@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace vtr::map {
 namespace {
@@ -79,23 +80,42 @@ void decodePoses(const SubmapRecord& r, Submap& s) {
   }
 }
 
-void decodeLandmarks(const SubmapRecord& r, Submap& s) {
+}  // namespace
+
+LandmarkBlobs encodeLandmarks(const Eigen::Matrix3Xf& landmarks_m, const cv::Mat& descriptors,
+                              const std::vector<std::uint16_t>& observations) {
+  const auto N = static_cast<std::size_t>(landmarks_m.cols());
+  if (descriptors.rows != static_cast<int>(N) || observations.size() != N ||
+      (N > 0 && (!descriptors.isContinuous() || descriptors.type() != CV_8U)))
+    throw std::invalid_argument("landmark positions, descriptors and observations differ in count");
+  LandmarkBlobs b;
+  append(b.positions, landmarks_m.data(), N * 12);
+  append(b.descriptors, descriptors.data, N * static_cast<std::size_t>(descriptors.cols));
+  append(b.observations, observations.data(), N * 2);
+  return b;
+}
+
+DecodedLandmarks decodeLandmarks(const LandmarkRecord& r) {
+  if (r.landmark_count < 0 || r.landmark_count > 10000000)
+    bad("landmark_count", "is " + std::to_string(r.landmark_count));
+  if (r.descriptor_bytes < 1 || r.descriptor_bytes > 256)
+    bad("descriptor_bytes", "is " + std::to_string(r.descriptor_bytes));
   const auto N = static_cast<std::size_t>(r.landmark_count);
   const auto D = static_cast<std::size_t>(r.descriptor_bytes);
   const std::string n = std::to_string(N) + " landmarks";
   expectBytes(r.positions, N * 12, "landmark_positions", n + " x 3 float32");
   expectBytes(r.descriptors, N * D, "landmark_descriptors", n + " x " + std::to_string(D));
   expectBytes(r.observations, N * 2, "landmark_observations", n + " x uint16");
-  s.landmarks_m.resize(3, static_cast<Eigen::Index>(N));
-  if (N > 0) std::memcpy(s.landmarks_m.data(), r.positions.data(), N * 12);
-  if (!s.landmarks_m.allFinite()) bad("landmark_positions", "holds a non-finite number");
-  s.descriptors.create(static_cast<int>(N), static_cast<int>(D), CV_8U);
-  if (N > 0) std::memcpy(s.descriptors.data, r.descriptors.data(), N * D);
-  s.observations.resize(N);
-  if (N > 0) std::memcpy(s.observations.data(), r.observations.data(), N * 2);
+  DecodedLandmarks d;
+  d.landmarks_m.resize(3, static_cast<Eigen::Index>(N));
+  if (N > 0) std::memcpy(d.landmarks_m.data(), r.positions.data(), N * 12);
+  if (!d.landmarks_m.allFinite()) bad("landmark_positions", "holds a non-finite number");
+  d.descriptors.create(static_cast<int>(N), static_cast<int>(D), CV_8U);
+  if (N > 0) std::memcpy(d.descriptors.data, r.descriptors.data(), N * D);
+  d.observations.resize(N);
+  if (N > 0) std::memcpy(d.observations.data(), r.observations.data(), N * 2);
+  return d;
 }
-
-}  // namespace
 
 std::vector<std::uint8_t> encodeTransform(const Transform& T) {
   std::vector<std::uint8_t> out;
@@ -128,15 +148,14 @@ EncodedSubmap encodeSubmap(const Submap& s) {
     append(e.poses, &pose.timestamp, 8);
     append(e.poses, &pose.frame_index, 8);
   }
-  const std::size_t N = s.landmarkCount();
-  if (s.descriptors.rows != static_cast<int>(N) || s.observations.size() != N ||
-      (N > 0 && (!s.descriptors.isContinuous() || s.descriptors.type() != CV_8U)))
-    throw std::invalid_argument(
-        "submap " + std::to_string(r.id) +
-        ": landmark positions, descriptors and observations differ in count");
-  append(e.positions, s.landmarks_m.data(), N * 12);
-  append(e.descriptors, s.descriptors.data, N * static_cast<std::size_t>(r.descriptor_bytes));
-  append(e.observations, s.observations.data(), N * 2);
+  try {
+    LandmarkBlobs blobs = encodeLandmarks(s.landmarks_m, s.descriptors, s.observations);
+    e.positions = std::move(blobs.positions);
+    e.descriptors = std::move(blobs.descriptors);
+    e.observations = std::move(blobs.observations);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument("submap " + std::to_string(r.id) + ": " + error.what());
+  }
   r.T_m_p = e.T_m_p;
   r.T_o_m = e.T_o_m;
   r.poses = e.poses;
@@ -159,7 +178,11 @@ Submap decodeSubmap(const SubmapRecord& r) {
   s.T_m_p = decodeTransform(r.T_m_p, "T_m_p");
   s.T_o_m = decodeTransform(r.T_o_m, "T_o_m");
   decodePoses(r, s);
-  decodeLandmarks(r, s);
+  DecodedLandmarks d = decodeLandmarks(
+      {r.landmark_count, r.descriptor_bytes, r.positions, r.descriptors, r.observations});
+  s.landmarks_m = std::move(d.landmarks_m);
+  s.descriptors = std::move(d.descriptors);
+  s.observations = std::move(d.observations);
   return s;
 }
 

@@ -39,6 +39,34 @@ struct EncodedSubmap {
 
 EncodedSubmap encodeSubmap(const Submap& submap);
 
+/// The landmark BLOBs of a submap or an experience (landmark_positions, _descriptors,
+/// _observations): N float32 triples, N x descriptor_bytes, N uint16.
+struct LandmarkBlobs {
+  std::vector<std::uint8_t> positions, descriptors, observations;
+};
+
+/// Throws std::invalid_argument when the three differ in count or the descriptors are not
+/// continuous CV_8U.
+LandmarkBlobs encodeLandmarks(const Eigen::Matrix3Xf& landmarks_m, const cv::Mat& descriptors,
+                              const std::vector<std::uint16_t>& observations);
+
+/// Landmark BLOBs as read from a row, with the row's counts.
+struct LandmarkRecord {
+  std::int64_t landmark_count = 0;
+  std::int64_t descriptor_bytes = 0;
+  std::span<const std::uint8_t> positions, descriptors, observations;
+};
+
+struct DecodedLandmarks {
+  Eigen::Matrix3Xf landmarks_m;
+  cv::Mat descriptors;
+  std::vector<std::uint16_t> observations;
+};
+
+/// Checks every BLOB size against the counts and the positions for finiteness; throws
+/// std::invalid_argument naming the column.
+DecodedLandmarks decodeLandmarks(const LandmarkRecord& record);
+
 /// Decodes and validates a record (edges are not part of it).
 Submap decodeSubmap(const SubmapRecord& record);
 

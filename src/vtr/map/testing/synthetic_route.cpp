@@ -178,4 +178,24 @@ Submap syntheticSubmap(SubmapId id, int landmarks, int poses, unsigned seed) {
   return s;
 }
 
+SubmapExperience syntheticExperience(SubmapId submap, PassId pass, int landmarks, unsigned seed) {
+  std::mt19937_64 rng(seed * 104729ULL + static_cast<std::uint64_t>(pass.value) * 7919ULL +
+                      static_cast<std::uint64_t>(submap.value));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  SubmapExperience e;
+  e.pass = pass;
+  e.submap = submap;
+  e.landmarks_m.resize(3, landmarks);
+  for (int j = 0; j < landmarks; ++j)
+    e.landmarks_m.col(j) = Vec3(15 * u(rng), 3 * u(rng), 15 + 15 * u(rng)).cast<float>();
+  e.descriptors.create(landmarks, 32, CV_8U);
+  for (int j = 0; j < landmarks * 32; ++j) e.descriptors.data[j] = static_cast<std::uint8_t>(rng());
+  for (int j = 0; j < landmarks; ++j)
+    e.observations.push_back(static_cast<std::uint16_t>(2 + rng() % 30));
+  e.first_frame = 100 * pass.value + 10 * submap.value;
+  e.frame_count = 20 + static_cast<std::int64_t>(rng() % 40);
+  e.localized_fraction = 0.5 + 0.5 * std::abs(u(rng));
+  return e;
+}
+
 }  // namespace vtr::map::testing

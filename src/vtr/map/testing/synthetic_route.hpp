@@ -11,10 +11,12 @@
 // with exact odometry (o = the first camera frame) and track id = landmark index.
 //
 // syntheticSubmap: a random, self-consistent submap of a given size.
+// syntheticExperience: a random experience of a pass in a submap, the same for the same ids.
 #include <cstdint>
 
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
+#include "vtr/map/experience.hpp"
 #include "vtr/map/submap.hpp"
 #include "vtr/odometry/frame_estimate.hpp"
 #include "vtr/vision/stereo_frame.hpp"
@@ -79,5 +81,10 @@ class SyntheticRoute {
 
 /// A random valid submap with `landmarks` landmarks and `poses` reference poses.
 Submap syntheticSubmap(SubmapId id, int landmarks, int poses = 11, unsigned seed = 1);
+
+/// A random valid experience of `pass` in `submap` with `landmarks` landmarks (32-byte
+/// descriptors), determined by the ids and `seed`; created_utc left empty.
+SubmapExperience syntheticExperience(SubmapId submap, PassId pass, int landmarks,
+                                     unsigned seed = 1);
 
 }  // namespace vtr::map::testing
