@@ -1,10 +1,12 @@
 // vtr map: look at a taught route's map store.
-//   vtr map info ROUTE              metadata and the submap list
+//   vtr map info ROUTE              metadata, passes, the submap list and experiences
 //   vtr map show ROUTE --out DIR    figures like the paper's Fig. 4 and Fig. 5
+//   vtr map upgrade ROUTE           upgrade an older map format in place
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -30,19 +32,46 @@ double configNumber(const std::string& text, const std::string& key, double fall
   }
 }
 
+void printPasses(const map::MapStore& store) {
+  const std::vector<map::PassInfo> passes = store.listPasses();
+  std::map<std::int64_t, int> stored;  // experiences per pass
+  for (const map::ExperienceInfo& e : store.listExperiences()) ++stored[e.pass.value];
+  std::printf("passes     %zu\n", passes.size());
+  std::printf(
+      "  pass  kind    state     started               direction  length m  localized  "
+      "experiences  label\n");
+  for (const map::PassInfo& p : passes) {
+    std::string text = p.label.empty() ? "-" : p.label;
+    if (!p.changes.empty()) text += "  changes: " + p.changes;
+    if (!p.note.empty()) text += "  note: " + p.note;
+    const std::string count =
+        p.kind == map::PassKind::kTeach
+            ? std::string("(submaps)")
+            : std::to_string(stored.contains(p.id.value) ? stored[p.id.value] : 0);
+    std::printf("  %4lld  %-6s  %-8s  %-20s  %-9s  %8.1f  %7.1f %%  %11s  %s\n",
+                static_cast<long long>(p.id.value), map::toString(p.kind), map::toString(p.state),
+                p.started_utc.c_str(), map::toString(p.direction), p.length_m,
+                100.0 * p.localized_fraction, count.c_str(), text.c_str());
+  }
+}
+
 void printMetadata(const map::MapStore& store) {
   const map::MapMetadata& m = store.metadata();
   const camera::StereoRig& r = m.rig;
   const geometry::YawPitchRoll ypr = geometry::toYawPitchRoll(m.T_v_c.linear());
   const double deg = 180.0 / std::numbers::pi;
-  std::printf("map store  %s (format %d, %.2f MB)\n", store.file().c_str(), map::kMapFormatVersion,
-              static_cast<double>(store.fileBytes()) / 1e6);
+  std::printf("map store  %s (format %d, %.2f MB)%s\n", store.file().c_str(), store.formatVersion(),
+              static_cast<double>(store.fileBytes()) / 1e6,
+              store.formatVersion() < map::kMapFormatVersion
+                  ? ": older format, no experiences (`vtr map upgrade` upgrades it)"
+                  : "");
   std::printf("state      %s (created %s%s%s)%s\n", m.state.c_str(), m.created_utc.c_str(),
               m.completed_utc.empty() ? "" : ", completed ", m.completed_utc.c_str(),
               m.state == "complete"
                   ? ""
                   : ": teach interrupted or still running, holds the submaps finished so far");
   std::printf("source     %s\n", m.source.c_str());
+  printPasses(store);
   std::printf("rig        fx %.3f fy %.3f cx %.3f cy %.3f baseline %.4f m, %dx%d\n", r.fx, r.fy,
               r.cx, r.cy, r.baseline, r.width, r.height);
   std::printf("mount      T_v_c: r = (%.3f %.3f %.3f) m, yaw %.2f pitch %.2f roll %.2f deg\n",
@@ -53,19 +82,45 @@ void printMetadata(const map::MapStore& store) {
   std::printf("config     %s\n", m.config.c_str());
 }
 
+/// Stored experiences per submap id.
+std::map<std::int64_t, int> experienceCounts(const std::vector<map::ExperienceInfo>& experiences) {
+  std::map<std::int64_t, int> counts;
+  for (const map::ExperienceInfo& e : experiences) ++counts[e.submap.value];
+  return counts;
+}
+
+void printExperiences(const std::vector<map::ExperienceInfo>& experiences, std::size_t submaps,
+                      double route_m) {
+  double bytes = 0.0;
+  for (const map::ExperienceInfo& e : experiences) bytes += static_cast<double>(e.bytes);
+  std::map<int, std::size_t> histogram;  // experiences -> submaps holding that many
+  const std::map<std::int64_t, int> counts = experienceCounts(experiences);
+  for (const auto& [id, count] : counts) ++histogram[count];
+  if (submaps > counts.size()) histogram[0] += submaps - counts.size();
+  std::string text;
+  for (const auto& [count, n] : histogram)
+    text += (text.empty() ? "" : ", ") + std::to_string(n) + " with " + std::to_string(count);
+  std::printf("%zu experiences, %.2f MB (%.1f MB/km of route); submaps: %s\n", experiences.size(),
+              bytes / 1e6, route_m > 0.0 ? bytes / 1e6 / (route_m / 1000.0) : 0.0, text.c_str());
+}
+
 void printSubmaps(const map::MapStore& store) {
   const std::vector<map::SubmapInfo> list = store.listSubmaps();
   const std::vector<map::SubmapEdge> edges = store.edges();
+  const std::vector<map::ExperienceInfo> experiences = store.listExperiences();
+  const std::map<std::int64_t, int> counts = experienceCounts(experiences);
   double length = 0.0, bytes = 0.0, landmarks = 0.0;
   std::printf(
       "\n    id  path m  poses  landmarks     KB  plane normal n (m frame)  weighted  plane "
-      "method\n");
+      "method        experiences\n");
   for (const map::SubmapInfo& s : list) {
-    std::printf("%6lld  %6.2f  %5lld  %9lld  %5.1f  (%+.3f %+.3f %+.3f)  %8lld  %s\n",
+    const auto found = counts.find(s.id.value);
+    std::printf("%6lld  %6.2f  %5lld  %9lld  %5.1f  (%+.3f %+.3f %+.3f)  %8lld  %-20s  %d\n",
                 static_cast<long long>(s.id.value), s.path_length_m,
                 static_cast<long long>(s.pose_count), static_cast<long long>(s.landmark_count),
                 static_cast<double>(s.bytes) / 1e3, s.plane_n.x(), s.plane_n.y(), s.plane_n.z(),
-                static_cast<long long>(s.plane_weighted), map::toString(s.plane_method));
+                static_cast<long long>(s.plane_weighted), map::toString(s.plane_method),
+                found == counts.end() ? 0 : found->second);
     length += s.path_length_m;
     bytes += static_cast<double>(s.bytes);
     landmarks += static_cast<double>(s.landmark_count);
@@ -75,6 +130,21 @@ void printSubmaps(const map::MapStore& store) {
       "\n%zu submaps, %zu edges, summed path %.1f m (~%.1f m of route at 50%% overlap), "
       "%.0f landmarks and %.1f KB per submap\n",
       list.size(), edges.size(), length, length / 2.0, landmarks / n, bytes / n / 1e3);
+  const std::vector<map::PassInfo> passes = store.listPasses();
+  printExperiences(experiences, list.size(), passes.empty() ? 0.0 : passes.front().length_m);
+}
+
+void upgradeStore(const std::string& route) {
+  const map::StoreUpgrade done = map::MapStore::upgrade(route);
+  if (!done.changed()) {
+    std::printf("%s is map format %d already: nothing to do\n", route.c_str(), done.to_version);
+    return;
+  }
+  const map::MapStore store = map::MapStore::open(route);
+  std::printf(
+      "upgraded %s in place from map format %d to %d: added the passes and experiences tables "
+      "and the teach pass (pass 1); %zu submaps and %zu edges unchanged\n",
+      route.c_str(), done.from_version, done.to_version, store.submapCount(), store.edges().size());
 }
 
 /// Up to `count` submap ids following the edges from `start`.
@@ -140,6 +210,10 @@ void addMapCommand(CLI::App& app) {
   show->add_option("--submap", opt->submap, "Submap to draw (default: the middle one)");
   show->add_option("--count", opt->count, "Submaps in the Fig. 5 run")->check(CLI::Range(1, 50));
   show->callback([route, opt] { showFigures(*route, opt->out, opt->submap, opt->count); });
+  auto* upgrade = cmd->add_subcommand(
+      "upgrade", "Upgrade a map store of an older format in place (one transaction)");
+  upgrade->add_option("route", *route, "Map store file of the route")->required();
+  upgrade->callback([route] { upgradeStore(*route); });
 }
 
 }  // namespace vtr::cli
