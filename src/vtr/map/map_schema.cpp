@@ -38,6 +38,13 @@ std::uint32_t bigEndian32(const unsigned char* p) {
          std::uint32_t{p[3]};
 }
 
+/// A non-empty FILE-wal or FILE-journal beside the store.
+bool hasSidecar(const std::filesystem::path& file, const char* suffix) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file.string() + suffix, ec);
+  return !ec && size > 0;
+}
+
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& problem) {
   throw MapStoreError("map store " + file.string() + ": " + problem);
 }
@@ -71,7 +78,10 @@ void checkFileHeader(const std::filesystem::path& file) {
   // The in-header page count is valid when "version-valid-for" equals the change counter.
   const bool count_valid = bigEndian32(header + 92) == bigEndian32(header + 24) && pages > 0;
   const std::uint64_t expected = std::uint64_t{pages} * page_size;
-  if (count_valid && size < expected)
+  // A write killed mid-checkpoint (WAL) or mid-commit (rollback journal) can leave a header
+  // ahead of the file's end; SQLite completes or rolls back the write from the WAL or the
+  // journal on open, and quick_check catches what is really broken.
+  if (count_valid && size < expected && !hasSidecar(file, "-wal") && !hasSidecar(file, "-journal"))
     fail(file, "is truncated (" + std::to_string(size) + " bytes, its header says " +
                    std::to_string(expected) + ")");
 }

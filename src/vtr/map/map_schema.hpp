@@ -19,7 +19,8 @@ void createTables(SqliteDb& db);
 inline constexpr int kOldestReadableVersion = 1;
 
 /// Throws MapStoreError when `file` is missing, empty, not an SQLite database or
-/// shorter than its header says (truncated).
+/// shorter than its header says (truncated) while no WAL or rollback journal beside it
+/// holds the rest of an interrupted write.
 void checkFileHeader(const std::filesystem::path& file);
 
 /// Throws MapStoreError when the database is not ours, of a version this build does not

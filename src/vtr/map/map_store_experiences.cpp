@@ -22,15 +22,13 @@ std::string experienceName(const SubmapExperience& e) {
          std::to_string(e.submap.value);
 }
 
-/// WAL while a pass writes (readers are not blocked); a single file again after it.
+/// WAL while a pass writes (readers in other processes are not blocked), a single file
+/// again after it. Best effort both ways: the switch needs the file to itself, and with
+/// another connection open it fails and the store keeps its mode, which is as crash-safe.
 void setWal(SqliteDb& db, bool wal) {
-  if (wal) {
-    db.exec("PRAGMA journal_mode = WAL");
-    return;
-  }
-  // Best effort: with another connection open the switch fails and the store stays in
-  // WAL mode, which is as valid.
-  sqlite3_exec(db.handle(), "PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE",
+  sqlite3_exec(db.handle(),
+               wal ? "PRAGMA journal_mode = WAL"
+                   : "PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE",
                nullptr, nullptr, nullptr);
 }
 
