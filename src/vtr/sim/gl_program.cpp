@@ -16,8 +16,13 @@ layout(location = 2) in float a_albedo;
 layout(location = 3) in float a_indoor;
 layout(location = 4) in int a_material;
 uniform mat4 u_clip_from_model;
+uniform mat4 u_shadow_from_model;  // shadow-map (s, t, depth)
+uniform float u_normal_offset;     // metres, against shadow acne
+uniform mat4 u_rover_from_model;   // vehicle frame, for the rover's own shadow
 uniform vec3 u_origin;
 out vec2 v_uv;
+out vec3 v_shadow;
+out vec3 v_rover;
 out vec2 v_xy;
 out vec3 v_normal;
 out float v_albedo;
@@ -32,18 +37,31 @@ void main() {
   v_albedo = a_albedo;
   v_indoor = a_indoor;
   v_material = a_material;
+  v_shadow = (u_shadow_from_model * vec4(a_pos + u_normal_offset * a_normal, 1.0)).xyz;
+  v_rover = (u_rover_from_model * vec4(a_pos, 1.0)).xyz;
   gl_Position = u_clip_from_model * vec4(a_pos, 1.0);
 }
 )";
 
-constexpr const char* kFragmentShader = R"(#version 330 core
+// Preceded by "#version 330 core" and "#define SHADOW_TAPS n".
+constexpr const char* kFragmentShader = R"(
 in vec2 v_uv;
 in vec2 v_xy;
 in vec3 v_normal;
 in float v_albedo;
 in float v_indoor;
 flat in int v_material;
+in vec3 v_shadow;
+in vec3 v_rover;
 uniform sampler2DArray u_textures;
+uniform sampler2DShadow u_shadow_map;
+uniform int u_shadows;  // 0: no shadows
+uniform float u_pcf;    // PCF tap offset, texture units
+uniform int u_rover;    // 1: the rover's boxes cast
+uniform vec3 u_rover_inv_sun;  // 1 / (direction to the sun in the vehicle frame)
+uniform vec3 u_rover_lo[3];
+uniform vec3 u_rover_hi[3];
+uniform float u_rover_penumbra;
 uniform vec3 u_sun_dir;
 uniform float u_sun;
 uniform float u_ambient;
@@ -68,6 +86,37 @@ float gaussianNoise() {
   float s = float(h & 0xffffu) + float(h >> 16) + float(g & 0xffffu) + float(g >> 16);
   return (s / 65535.0 - 2.0) * 1.7320508;
 }
+// Fraction of the sun seen: SHADOW_TAPS bilinear depth comparisons (PCF; one tap
+// compares 2x2 texels, four at +-u_pcf cover 4x4). Straight-line code: in llvmpipe a
+// loop around the lookups costs more than the lookups.
+float sunVisible() {
+  vec3 s = vec3(v_shadow.xy, clamp(v_shadow.z, 0.0, 1.0));
+#if SHADOW_TAPS == 1
+  return texture(u_shadow_map, s);
+#else
+  return 0.25 * (texture(u_shadow_map, s + vec3(-u_pcf, -u_pcf, 0.0)) +
+                 texture(u_shadow_map, s + vec3(u_pcf, u_pcf, 0.0)) +
+                 texture(u_shadow_map, s + vec3(u_pcf, -u_pcf, 0.0)) +
+                 texture(u_shadow_map, s + vec3(-u_pcf, u_pcf, 0.0)));
+#endif
+}
+// How much a rover box hides the sun: the sun's ray from the fragment (slab test in the
+// vehicle frame) passes through the box for a chord of t_far - t_near metres.
+float boxShade(vec3 lo, vec3 hi) {
+  vec3 t1 = (lo - v_rover) * u_rover_inv_sun;
+  vec3 t2 = (hi - v_rover) * u_rover_inv_sun;
+  vec3 t_min = min(t1, t2);
+  vec3 t_max = max(t1, t2);
+  float t_near = max(max(t_min.x, t_min.y), max(t_min.z, 0.0));
+  float t_far = min(min(t_max.x, t_max.y), t_max.z);
+  return smoothstep(0.0, u_rover_penumbra, t_far - t_near);
+}
+float roverVisible() {
+  float body = boxShade(u_rover_lo[0], u_rover_hi[0]);
+  float mast = boxShade(u_rover_lo[1], u_rover_hi[1]);
+  float head = boxShade(u_rover_lo[2], u_rover_hi[2]);
+  return 1.0 - max(body, max(mast, head));
+}
 void main() {
   vec2 uv = v_uv;
   // Shifted gravel: only gravel surfaces whose world (x, y) lies in a shift rectangle
@@ -85,7 +134,10 @@ void main() {
   float coarse = texture(u_textures, vec3(uv2, layer)).r;
   float reflectance = v_albedo * (0.6 * fine + 0.4 * coarse);
   vec3 n = normalize(v_normal);
-  float outdoor = u_ambient + u_sun * max(dot(n, u_sun_dir), 0.0);
+  float direct = max(dot(n, u_sun_dir), 0.0);
+  if (u_shadows != 0 && direct > 0.0 && v_indoor < 1.0)
+    direct *= sunVisible() * (u_rover != 0 ? roverVisible() : 1.0);
+  float outdoor = u_ambient + u_sun * direct;
   float indoor = u_indoor * (0.8 + 0.2 * n.z);
   float value = u_exposure * reflectance * mix(outdoor, indoor, v_indoor);
   if (u_noise_sigma > 0.0) value += u_noise_sigma * gaussianNoise() / 255.0;
@@ -107,11 +159,19 @@ std::uint32_t compile(GLenum type, const char* source) {
   return shader;
 }
 
-}  // namespace
+constexpr const char* kDepthVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+uniform mat4 u_clip_from_model;
+void main() { gl_Position = u_clip_from_model * vec4(a_pos, 1.0); }
+)";
 
-std::uint32_t buildSceneProgram() {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+constexpr const char* kDepthFragmentShader = R"(#version 330 core
+void main() {}
+)";
+
+std::uint32_t link(const char* vertex_source, const char* fragment_source) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -127,5 +187,18 @@ std::uint32_t buildSceneProgram() {
   }
   return program;
 }
+
+}  // namespace
+
+std::uint32_t buildSceneProgram(int shadow_taps) {
+  if (shadow_taps != 1 && shadow_taps != 4)
+    throw std::invalid_argument("sim renderer: shadow taps must be 1 or 4, not " +
+                                std::to_string(shadow_taps));
+  const std::string fragment = "#version 330 core\n#define SHADOW_TAPS " +
+                               std::to_string(shadow_taps) + "\n" + kFragmentShader;
+  return link(kVertexShader, fragment.c_str());
+}
+
+std::uint32_t buildDepthProgram() { return link(kDepthVertexShader, kDepthFragmentShader); }
 
 }  // namespace vtr::sim

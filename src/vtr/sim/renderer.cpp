@@ -4,6 +4,7 @@
 #include <GL/glcorearb.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -11,30 +12,12 @@
 
 #include "vtr/sim/egl_context.hpp"
 #include "vtr/sim/gl_program.hpp"
+#include "vtr/sim/gpu_mesh.hpp"
 #include "vtr/sim/projection.hpp"
+#include "vtr/sim/shadow_map.hpp"
 #include "vtr/sim/texture_baker.hpp"
 
 namespace vtr::sim {
-namespace {
-
-struct GpuMesh {
-  GLuint vao = 0;
-  GLuint vbo = 0;
-  GLuint ibo = 0;
-  GLsizei index_count = 0;
-  geometry::Vec3 origin_w;
-  geometry::Vec3 centre_w;
-  double radius = 0.0;
-};
-
-void setAttribute(GLuint index, GLint count, std::size_t offset) {
-  glEnableVertexAttribArray(index);
-  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(offset));
-}
-
-}  // namespace
-
 struct Renderer::Impl {
   RendererConfig config;
   EglContext context;
@@ -46,15 +29,20 @@ struct Renderer::Impl {
   std::map<MeshHandle, GpuMesh> meshes;
   MeshHandle next_handle = 1;
   std::size_t last_triangles = 0;
+  std::unique_ptr<ShadowMap> shadow_map;     // none when config.shadow.map_size is 0
+  std::optional<LightView> light;            // this frame's sun view, when it casts shadows
+  std::optional<geometry::Transform> T_v_w;  // this frame's rover, when it casts
 
   explicit Impl(const RendererConfig& c) : config(c) {
-    program = buildSceneProgram();
+    program = buildSceneProgram(config.shadow.pcf_taps);
     createTextures();
     createFramebuffer();
+    if (config.shadow.map_size > 0) shadow_map = std::make_unique<ShadowMap>(config.shadow);
   }
 
   ~Impl() {
-    for (auto& [handle, mesh] : meshes) destroy(mesh);
+    for (auto& [handle, mesh] : meshes) destroyMesh(mesh);
+    shadow_map.reset();
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &color);
     glDeleteRenderbuffers(1, &depth);
@@ -97,17 +85,35 @@ struct Renderer::Impl {
       throw std::runtime_error("sim renderer: framebuffer incomplete");
   }
 
+  void setRoverUniforms() {
+    // Direction to the sun in the vehicle frame, as 1 / d per axis for the slab test.
+    const geometry::Vec3 sun_v = T_v_w->linear() * light->R_l_w.row(2).transpose();
+    geometry::Vec3 inv;
+    for (int i = 0; i < 3; ++i)
+      inv[i] = 1.0 / (std::abs(sun_v[i]) > 1e-6 ? sun_v[i] : std::copysign(1e-6, sun_v[i]));
+    glUniform3f(glGetUniformLocation(program, "u_rover_inv_sun"), float(inv.x()), float(inv.y()),
+                float(inv.z()));
+    const std::array<RoverBox, 3> boxes = roverBoxes(config.shadow.rover);
+    float lo[9], hi[9];
+    for (int b = 0; b < 3; ++b) {
+      for (int i = 0; i < 3; ++i) {
+        lo[3 * b + i] = float(boxes[b].lo[i]);
+        hi[3 * b + i] = float(boxes[b].hi[i]);
+      }
+    }
+    glUniform3fv(glGetUniformLocation(program, "u_rover_lo"), 3, lo);
+    glUniform3fv(glGetUniformLocation(program, "u_rover_hi"), 3, hi);
+    glUniform1f(glGetUniformLocation(program, "u_rover_penumbra"),
+                float(config.shadow.rover_penumbra));
+  }
+
   void checkSize(const camera::StereoRig& rig) const;
+  void prepareShadows(const Lighting& lighting, const FrameEffects& effects,
+                      const geometry::Transform& T_w_c);
   void beginFrame(const Lighting& lighting, const FrameEffects& effects);
   void drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c, std::uint32_t seed,
                 int x_offset);
   cv::Mat readBack(int width, int height) const;
-
-  static void destroy(GpuMesh& mesh) {
-    glDeleteVertexArrays(1, &mesh.vao);
-    glDeleteBuffers(1, &mesh.vbo);
-    glDeleteBuffers(1, &mesh.ibo);
-  }
 
   // Sphere outside the view frustum (or beyond far) of a camera at T_c_w.
   bool culled(const GpuMesh& mesh, const geometry::Transform& T_c_w,
@@ -144,6 +150,24 @@ struct Renderer::Impl {
       glUniform2f(glGetUniformLocation(program, ("u_shift_offset" + idx).c_str()), float(s.dx),
                   float(s.dy));
     }
+    setShadowUniforms();
+  }
+
+  void setShadowUniforms() {
+    glUniform1i(glGetUniformLocation(program, "u_shadows"), light ? 1 : 0);
+    glUniform1i(glGetUniformLocation(program, "u_shadow_map"), 1);
+    glUniform1i(glGetUniformLocation(program, "u_rover"), T_v_w ? 1 : 0);
+    if (!light) return;
+    glUniform1f(glGetUniformLocation(program, "u_pcf"),
+                float(config.shadow.pcf_texels / light->size));
+    const double texel_u = 2.0 * light->half_u / light->size;
+    const double texel_v = 2.0 * light->half_v / light->size;
+    glUniform1f(glGetUniformLocation(program, "u_normal_offset"),
+                float(config.shadow.normal_offset_texels * std::max(texel_u, texel_v)));
+    if (T_v_w) setRoverUniforms();
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, shadow_map->texture());
+    glActiveTexture(GL_TEXTURE0);
   }
 };
 
@@ -151,42 +175,31 @@ Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(
 Renderer::~Renderer() = default;
 
 Renderer::MeshHandle Renderer::upload(const Mesh& mesh) {
-  GpuMesh gpu;
-  gpu.origin_w = mesh.origin_w;
-  std::tie(gpu.centre_w, gpu.radius) = mesh.boundingSphere();
-  gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
-  glGenVertexArrays(1, &gpu.vao);
-  glBindVertexArray(gpu.vao);
-  glGenBuffers(1, &gpu.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
-  glBufferData(GL_ARRAY_BUFFER, mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(),
-               GL_STATIC_DRAW);
-  glGenBuffers(1, &gpu.ibo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t),
-               mesh.indices.data(), GL_STATIC_DRAW);
-  setAttribute(0, 3, offsetof(Vertex, x));
-  setAttribute(1, 3, offsetof(Vertex, nx));
-  setAttribute(2, 1, offsetof(Vertex, albedo));
-  setAttribute(3, 1, offsetof(Vertex, indoor));
-  glEnableVertexAttribArray(4);
-  glVertexAttribIPointer(4, 1, GL_INT, sizeof(Vertex),
-                         reinterpret_cast<const void*>(offsetof(Vertex, material)));
-  glBindVertexArray(0);
   const MeshHandle handle = impl_->next_handle++;
-  impl_->meshes.emplace(handle, gpu);
+  impl_->meshes.emplace(handle, uploadMesh(mesh));
   return handle;
 }
 
 void Renderer::release(MeshHandle handle) {
   auto it = impl_->meshes.find(handle);
   if (it == impl_->meshes.end()) return;
-  Impl::destroy(it->second);
+  destroyMesh(it->second);
   impl_->meshes.erase(it);
+}
+
+void Renderer::replace(MeshHandle handle, const Mesh& mesh) {
+  auto it = impl_->meshes.find(handle);
+  if (it == impl_->meshes.end())
+    throw std::invalid_argument("sim renderer: replace of unknown mesh " + std::to_string(handle));
+  destroyMesh(it->second);
+  it->second = uploadMesh(mesh);
 }
 
 std::size_t Renderer::meshCount() const { return impl_->meshes.size(); }
 std::size_t Renderer::lastTriangleCount() const { return impl_->last_triangles; }
+std::size_t Renderer::shadowMapDraws() const {
+  return impl_->shadow_map ? impl_->shadow_map->draws() : 0;
+}
 const RendererConfig& Renderer::config() const { return impl_->config; }
 
 void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
@@ -194,6 +207,21 @@ void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
   throw std::invalid_argument("sim renderer: rig is " + std::to_string(rig.width) + "x" +
                               std::to_string(rig.height) + " but the renderer was made for " +
                               std::to_string(config.width) + "x" + std::to_string(config.height));
+}
+
+void Renderer::Impl::prepareShadows(const Lighting& lighting, const FrameEffects& effects,
+                                    const geometry::Transform& T_w_c) {
+  light.reset();
+  T_v_w.reset();
+  if (!shadow_map || !lighting.shadows || lighting.sun <= 0.0) return;
+  light = lightView(lighting.sun_direction_w, T_w_c, config.shadow);
+  if (!light) return;
+  if (effects.T_w_v) T_v_w = effects.T_w_v->inverse();
+  std::vector<ShadowCaster> casters;
+  for (const auto& [handle, mesh] : meshes) {
+    if (light->touches(mesh.centre_w, mesh.radius)) casters.push_back({handle, &mesh});
+  }
+  shadow_map->update(*light, casters);
 }
 
 void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& effects) {
@@ -218,6 +246,9 @@ void Renderer::Impl::drawView(const camera::StereoRig& rig, const geometry::Tran
   const Eigen::Matrix4d P = clipFromCamera(rig, config.near, config.far);
   const GLint loc_clip = glGetUniformLocation(program, "u_clip_from_model");
   const GLint loc_origin = glGetUniformLocation(program, "u_origin");
+  const GLint loc_shadow = glGetUniformLocation(program, "u_shadow_from_model");
+  const GLint loc_rover = glGetUniformLocation(program, "u_rover_from_model");
+  const Eigen::Matrix4d S = light ? light->textureFromWorld() : Eigen::Matrix4d::Identity();
   // Front to back, so early depth rejection skips hidden fragments.
   std::vector<std::pair<double, const GpuMesh*>> visible;
   for (const auto& [handle, mesh] : meshes) {
@@ -227,10 +258,14 @@ void Renderer::Impl::drawView(const camera::StereoRig& rig, const geometry::Tran
   std::sort(visible.begin(), visible.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [distance, mesh] : visible) {
-    geometry::Transform T_w_m = geometry::Transform::Identity();
-    T_w_m.translation() = mesh->origin_w;
+    const geometry::Transform T_w_m = mesh->T_w_m();
     const Eigen::Matrix4f M = (P * (T_c_w * T_w_m).matrix()).cast<float>();
     glUniformMatrix4fv(loc_clip, 1, GL_FALSE, M.data());
+    const Eigen::Matrix4f M_shadow = (S * T_w_m.matrix()).cast<float>();
+    glUniformMatrix4fv(loc_shadow, 1, GL_FALSE, M_shadow.data());
+    const Eigen::Matrix4f M_rover = T_v_w ? Eigen::Matrix4f((*T_v_w * T_w_m).matrix().cast<float>())
+                                          : Eigen::Matrix4f::Identity();
+    glUniformMatrix4fv(loc_rover, 1, GL_FALSE, M_rover.data());
     glUniform3f(loc_origin, float(mesh->origin_w.x()), float(mesh->origin_w.y()),
                 float(mesh->origin_w.z()));
     glBindVertexArray(mesh->vao);
@@ -250,6 +285,7 @@ cv::Mat Renderer::Impl::readBack(int width, int height) const {
 cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                          const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
+  impl_->prepareShadows(lighting, effects, T_w_c);
   impl_->beginFrame(lighting, effects);
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
   return impl_->readBack(rig.width, rig.height);
@@ -258,6 +294,7 @@ cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform
 StereoImages Renderer::renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                                     const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
+  impl_->prepareShadows(lighting, effects, T_w_c);  // one sun view for both cameras
   impl_->beginFrame(lighting, effects);
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
   impl_->drawView(rig, rightCameraPose(rig, T_w_c), effects.noise_seed + 1, rig.width);

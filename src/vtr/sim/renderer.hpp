@@ -4,16 +4,22 @@
 // image (CV_8UC1) of everything in view from a camera pose T_w_c, using the
 // exact pinhole projection of projection.hpp. Meshes whose bounding sphere is
 // behind the camera, outside the view frustum or beyond `far` are culled.
-// The same meshes, pose, lighting and seed give the same image.
+// The sun casts shadows (shadow mapping, shadow_map.hpp): every uploaded mesh
+// casts, and so does the rover at FrameEffects::T_w_v, which the camera never
+// sees. The same meshes, pose, lighting and seed give the same image (a mesh
+// `replace`d by another level of detail casts as before until the sun's map is
+// next redrawn).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
 #include "vtr/sim/mesh.hpp"
+#include "vtr/sim/shadow_view.hpp"
 
 namespace vtr::sim {
 
@@ -24,6 +30,7 @@ struct Lighting {
   double indoor = 0.6;                              ///< lamp light in indoor zones
   double exposure = 1.15;                           ///< camera gain
   double sky = 0.85;                                ///< brightness of the background
+  bool shadows = true;  ///< the sun's light is blocked by what stands between it and a surface
 };
 
 /// Texture offset applied inside an axis-aligned world rectangle (gravel
@@ -40,6 +47,9 @@ struct FrameEffects {
   double noise_sigma = 1.0;  ///< sensor noise, gray levels
   std::uint32_t noise_seed = 0;
   std::vector<TextureShift> texture_shifts;  ///< at most kMaxTextureShifts
+  /// Rover pose: the rover (RendererConfig::shadow.rover) casts its shadow from here;
+  /// none: no rover in the scene.
+  std::optional<geometry::Transform> T_w_v;
 };
 
 struct StereoImages {
@@ -55,6 +65,7 @@ struct RendererConfig {
   std::uint64_t texture_seed = 7;
   double fine_scale = 8.0;     ///< metres covered by one fine texture period
   double coarse_scale = 29.3;  ///< metres covered by one coarse period
+  ShadowConfig shadow;         ///< map_size 0: no shadows whatever Lighting::shadows says
 };
 
 class Renderer {
@@ -70,6 +81,11 @@ class Renderer {
 
   MeshHandle upload(const Mesh& mesh);
   void release(MeshHandle handle);
+  /// New geometry for a mesh, keeping its handle: the same surface at another level of
+  /// detail. The sun's depth map is not redrawn for it (it is when the sun's box moves or
+  /// a mesh is uploaded or released): levels of detail differ by centimetres, inside the
+  /// shadow bias, and they change every few frames.
+  void replace(MeshHandle handle, const Mesh& mesh);
   std::size_t meshCount() const;
 
   /// Renders one image; rig.width/height must equal the configured size.
@@ -84,6 +100,9 @@ class Renderer {
 
   /// Triangles submitted by the last render (after culling).
   std::size_t lastTriangleCount() const;
+  /// How often the shadow casters were drawn into the sun's depth map (it is kept while
+  /// the sun's view box and the meshes in it stay the same).
+  std::size_t shadowMapDraws() const;
   const RendererConfig& config() const;
 
  private:

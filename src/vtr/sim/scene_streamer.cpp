@@ -139,12 +139,16 @@ void SceneStreamer::updateTerrain(const Vec3& p_w) {
       const int lod = levelFor(std::max(0.0, d - 0.5 * t));
       auto it = tiles_.find({ix, iy});
       if (it != tiles_.end() && it->second.lod == lod) continue;
-      if (it != tiles_.end()) renderer_.release(it->second.handle);
       const double spacing = lod == 0   ? config_.fine_spacing
                              : lod == 1 ? config_.mid_spacing
                                         : config_.coarse_spacing;
       const Mesh mesh = buildTerrainTile(world_, ix * t, iy * t, t, spacing);
-      tiles_[{ix, iy}] = {lod, renderer_.upload(mesh)};
+      if (it != tiles_.end()) {
+        renderer_.replace(it->second.handle, mesh);  // another level of detail
+        it->second.lod = lod;
+      } else {
+        tiles_[{ix, iy}] = {lod, renderer_.upload(mesh)};
+      }
     }
   }
   for (auto it = tiles_.begin(); it != tiles_.end();) {

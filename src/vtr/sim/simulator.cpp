@@ -15,6 +15,8 @@ Simulator::Simulator(WorldSpec spec, SimulatorConfig config) : config_(std::move
   world_ = std::make_unique<World>(applyAppearance(std::move(spec), config_.appearance));
   config_.renderer.width = config_.camera.rig.width;
   config_.renderer.height = config_.camera.rig.height;
+  config_.renderer.shadow.rover.mast_forward = config_.camera.T_v_c.translation().x();
+  config_.renderer.shadow.rover.mast_top = config_.camera.T_v_c.translation().z();
   renderer_ = std::make_unique<Renderer>(config_.renderer);
   streamer_ = std::make_unique<SceneStreamer>(*world_, *renderer_, config_.streamer);
   config_.rover.seed = config_.seed * 31 + 7;
@@ -57,9 +59,12 @@ geometry::Transform Simulator::interpolatedPose(double fraction) const {
                         yaw, config_.rover.wheelbase, config_.rover.track);
 }
 
-StereoImages Simulator::renderPair(const geometry::Transform& T_w_c, std::uint32_t seed) {
+StereoImages Simulator::renderPair(const geometry::Transform& T_w_v, std::uint32_t seed) {
   effects_.noise_seed = seed;
-  return renderer_->renderStereo(config_.camera.rig, T_w_c, world_->spec().lighting, effects_);
+  effects_.T_w_v.reset();
+  if (config_.rover_shadow) effects_.T_w_v = T_w_v;
+  return renderer_->renderStereo(config_.camera.rig, T_w_v * config_.camera.T_v_c,
+                                 world_->spec().lighting, effects_);
 }
 
 StepResult Simulator::render() {
@@ -75,7 +80,7 @@ StepResult Simulator::render() {
   if (config_.camera.exposure_time <= 0.0 || since_last <= 0.0 || n < 2) {
     previous_ = rover_->state();
     previous_t_ = t_;
-    StereoImages pair = renderPair(r.T_w_c, seed);
+    StereoImages pair = renderPair(r.T_w_v, seed);
     r.left = std::move(pair.left);
     r.right = std::move(pair.right);
     return r;
@@ -87,8 +92,7 @@ StepResult Simulator::render() {
   cv::Mat acc_r = acc_l.clone();
   for (int k = 0; k < n; ++k) {
     const double fraction = 1.0 - span * k / (n - 1);
-    const geometry::Transform T_w_c = interpolatedPose(fraction) * config_.camera.T_v_c;
-    const StereoImages pair = renderPair(T_w_c, seed + 7919u * k);
+    const StereoImages pair = renderPair(interpolatedPose(fraction), seed + 7919u * k);
     cv::accumulate(pair.left, acc_l);
     cv::accumulate(pair.right, acc_r);
   }

@@ -25,7 +25,9 @@ struct SimulatorConfig {
   RendererConfig renderer;  ///< width/height are taken from camera.rig
   StreamerConfig streamer;
   AppearanceConfig appearance;
-  std::uint64_t seed = 1;  ///< sensor noise and slip
+  std::uint64_t seed = 1;    ///< sensor noise and slip
+  bool rover_shadow = true;  ///< the rover casts its shadow (renderer.shadow.rover, its mast
+                             ///< placed at the camera mount)
 };
 
 struct StepResult {
@@ -67,7 +69,7 @@ class Simulator {
   Renderer& renderer() { return *renderer_; }
 
  private:
-  StereoImages renderPair(const geometry::Transform& T_w_c, std::uint32_t seed);
+  StereoImages renderPair(const geometry::Transform& T_w_v, std::uint32_t seed);
   geometry::Transform interpolatedPose(double fraction) const;
 
   SimulatorConfig config_;

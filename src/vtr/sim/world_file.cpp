@@ -39,6 +39,15 @@ class Reader {
       fail(key, "expected two numbers");
     }
   }
+  bool flag(const YAML::Node& n, const std::string& key, bool fallback) const {
+    const YAML::Node v = n[key];
+    if (!v) return fallback;
+    try {
+      return v.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false");
+    }
+  }
   std::string text(const YAML::Node& n, const std::string& key, const std::string& fallback) const {
     const YAML::Node v = n[key];
     return v ? v.as<std::string>() : fallback;
@@ -154,6 +163,7 @@ void readLighting(const Reader& r, const YAML::Node& n, Lighting& l) {
   l.indoor = r.number(n, "indoor", l.indoor);
   l.exposure = r.number(n, "exposure", l.exposure);
   l.sky = r.number(n, "sky", l.sky);
+  l.shadows = r.flag(n, "shadows", l.shadows);
 }
 
 }  // namespace

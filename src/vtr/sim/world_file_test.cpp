@@ -51,6 +51,17 @@ TEST(WorldFile, PaperRouteMatchesTheBrief) {
   EXPECT_LE(std::max(max_pitch, max_roll), 30.0 * kDeg);
 }
 
+TEST(WorldFile, ShadowsAreOnUnlessTheLightingSaysOtherwise) {
+  EXPECT_TRUE(loadWorld("paper-route").lighting.shadows);
+  const std::string off =
+      writeTemp("vtr_world_noshadows.yaml",
+                "vtr_world: 1\nlighting: {sun_elevation_deg: 30, shadows: false}\n"
+                "route: {waypoints: [[0,0],[5,0]]}\n");
+  const WorldSpec spec = loadWorldFile(off);
+  EXPECT_FALSE(spec.lighting.shadows);
+  EXPECT_NEAR(spec.lighting.sun_direction_w.z(), 0.5, 1e-12);
+}
+
 TEST(WorldFile, BadFilesNameTheFileAndTheKey) {
   const std::string missing_route = writeTemp("vtr_world_bad1.yaml", "vtr_world: 1\nname: x\n");
   try {
@@ -64,6 +75,16 @@ TEST(WorldFile, BadFilesNameTheFileAndTheKey) {
       "vtr_world_bad2.yaml",
       "vtr_world: 1\nterrain: {default_material: lava}\nroute: {waypoints: [[0,0],[5,0]]}\n");
   EXPECT_THROW(loadWorldFile(bad_material), std::invalid_argument);
+  const std::string bad_flag =
+      writeTemp("vtr_world_bad3.yaml",
+                "vtr_world: 1\nlighting: {shadows: maybe}\nroute: {waypoints: [[0,0],[5,0]]}\n");
+  try {
+    loadWorldFile(bad_flag);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("shadows: expected true or false"), std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(loadWorldFile("/nonexistent/world.yaml"), std::invalid_argument);
   EXPECT_THROW(loadWorld("no-such-world"), std::invalid_argument);
   EXPECT_THROW(loadWorld("generated:abc"), std::invalid_argument);
