@@ -1,5 +1,6 @@
 // vtr repeat: the repeat pass, through the runtime (vtr/drivers).
 //   vtr repeat --map ROUTE --sim WORLD [--reverse] [--changes lighting,gravel,blur,...]
+//              [--drift-pass K --drift-passes N --drift-seed S]
 //       drives the simulated rover closed loop from an offset start and logs every frame
 //       (CSV) and a summary; errors are measured against --teach-gt (a TUM track of the
 //       teach pass) or, without it, against the world's route.
@@ -17,6 +18,7 @@
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
+#include "vtr/sim/appearance_series.hpp"
 #include "vtr/sim/world.hpp"
 #include "vtr/sim/world_file.hpp"
 
@@ -32,6 +34,9 @@ struct RepeatOptions {
   std::size_t first = 0, every = 1;
   double gain = 1.0;
   std::string teach_dataset;
+  int drift_pass = -1;  // >= 0: pass K of a drift series (sim/appearance_series.hpp)
+  int drift_passes = sim::DriftSeriesConfig{}.passes;
+  std::uint64_t drift_seed = 1;
 };
 
 std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
@@ -63,6 +68,13 @@ void repeatSim(const RepeatOptions& opt) {
   o.name = opt.reverse ? "reverse" : "repeat";
   o.map = opt.map;
   o.changes = opt.changes;
+  if (opt.drift_pass >= 0) {
+    sim::DriftSeriesConfig drift;
+    drift.passes = opt.drift_passes;
+    drift.seed = opt.drift_seed;
+    o.appearance = sim::driftPass(world, opt.drift_pass, drift);
+    o.name = "drift-" + std::to_string(opt.drift_pass) + "-of-" + std::to_string(opt.drift_passes);
+  }
   o.seed = opt.seed;
   o.reverse = opt.reverse;
   o.start_lateral = opt.lateral;
@@ -139,6 +151,18 @@ void addRepeatCommand(CLI::App& app) {
   cmd->add_flag("--reverse", opt->reverse, "Drive the route backwards (from its end, in reverse)");
   cmd->add_option("--changes", opt->changes,
                   "Appearance changes: lighting,gravel,gravel-all,objects,blur,lowlight or none");
+  auto* drift =
+      cmd->add_option("--drift-pass", opt->drift_pass,
+                      "Appearance of pass K (0 = the teach's, N = dusk) of a drifting series: "
+                      "sun sinking to dusk, gravel re-laid, objects moved (instead of --changes)")
+          ->needs(sim);
+  drift->excludes("--changes");
+  cmd->add_option("--drift-passes", opt->drift_passes, "Passes N of the drift series")
+      ->capture_default_str()
+      ->needs(drift);
+  cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drift series")
+      ->capture_default_str()
+      ->needs(drift);
   cmd->add_option("--seed", opt->seed, "Simulator seed of this pass");
   cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m");
   cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees");

@@ -115,7 +115,7 @@ RepeatResult repeatInSim(const sim::WorldSpec& world, const std::vector<io::Stam
                          const SimRepeatOptions& o, const Observers& observers) {
   const auto start = Clock::now();
   sim::SimulatorConfig sim_config;
-  sim_config.appearance = sim::parseChanges(o.changes, o.seed);
+  sim_config.appearance = o.appearance ? *o.appearance : sim::parseChanges(o.changes, o.seed);
   sim_config.seed = o.seed;
   sim::Simulator sim(world, sim_config);
   {

@@ -11,12 +11,14 @@
 //           observers: metrics (eval), CSV log, progress line
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vtr/drivers/repeat_observers.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 #include "vtr/runtime/runtime_config.hpp"
+#include "vtr/sim/appearance.hpp"
 #include "vtr/sim/world.hpp"
 
 namespace vtr::drivers {
@@ -50,6 +52,8 @@ struct SimRepeatOptions {
   std::string name = "repeat";
   std::filesystem::path map;
   std::string changes = "none";
+  std::optional<sim::AppearanceConfig> appearance;  ///< when set, used instead of `changes`
+                                                    ///< (e.g. a pass of sim::driftSeries)
   std::uint64_t seed = 2;
   bool reverse = false;
   double start_lateral = 0.3;      ///< m to the left of the route's start

@@ -57,7 +57,27 @@ WorldSpec applyAppearance(WorldSpec spec, const AppearanceConfig& changes) {
       o.yaw += 0.35 * u(rng);
     }
   }
+  if (changes.sun) {
+    spec.lighting.sun_direction_w = sunDirection(*changes.sun);
+    spec.lighting.sun = changes.sun->sun;
+    spec.lighting.ambient = changes.sun->ambient;
+  }
+  for (const ObjectMove& m : changes.object_moves) {
+    if (m.index >= spec.objects.size())
+      throw std::invalid_argument("world " + spec.name + ": appearance moves object " +
+                                  std::to_string(m.index) + " but the world has " +
+                                  std::to_string(spec.objects.size()) + " objects");
+    Object& o = spec.objects[m.index];
+    o.centre += Vec2(m.dx, m.dy);
+    o.yaw += m.dyaw;
+  }
   return spec;
+}
+
+geometry::Vec3 sunDirection(const SunSetting& sun) {
+  const double a = sun.azimuth_deg * M_PI / 180.0;
+  const double e = sun.elevation_deg * M_PI / 180.0;
+  return {std::cos(a) * std::cos(e), std::sin(a) * std::cos(e), std::sin(e)};
 }
 
 StereoCameraConfig applyAppearance(StereoCameraConfig camera, const AppearanceConfig& changes) {
@@ -81,9 +101,10 @@ bool onGravel(const WorldSpec& spec, const Vec2& p) {
   return false;
 }
 
-// Axis-aligned boxes around route pieces of patch_length whose middle is on gravel,
-// clipped to the gravel region they are in.
-std::vector<TextureShift> trackPatches(const WorldSpec& spec, const GravelDisturbance& d) {
+}  // namespace
+
+// Axis-aligned boxes around route pieces of patch_length whose middle is on gravel.
+std::vector<TextureShift> gravelTrackPatches(const WorldSpec& spec, const GravelDisturbance& d) {
   std::vector<TextureShift> patches;
   if (spec.route_waypoints.size() < 2 || spec.gravel_regions.empty()) return patches;
   const Route route(spec.route_waypoints);
@@ -104,22 +125,32 @@ std::vector<TextureShift> trackPatches(const WorldSpec& spec, const GravelDistur
   return patches;
 }
 
+namespace {
+
+void checkPatchCount(const WorldSpec& spec, std::size_t n) {
+  if (n > kMaxTextureShifts)
+    throw std::invalid_argument("world " + spec.name + ": the gravel change needs " +
+                                std::to_string(n) + " texture patches, at most " +
+                                std::to_string(kMaxTextureShifts) +
+                                " are supported (fewer gravel regions or a longer patch_length)");
+}
+
 }  // namespace
 
 std::vector<TextureShift> gravelShifts(const WorldSpec& spec, const AppearanceConfig& changes,
                                        const GravelDisturbance& disturbance) {
+  if (!changes.gravel_laid.empty()) {
+    checkPatchCount(spec, changes.gravel_laid.size());
+    return changes.gravel_laid;
+  }
   std::vector<TextureShift> shifts;
   if (changes.gravel_all) {
     for (const MaterialRegion& r : spec.gravel_regions)
       shifts.push_back({r.min.x(), r.min.y(), r.max.x(), r.max.y(), 0.0, 0.0});
   } else if (changes.gravel) {
-    shifts = trackPatches(spec, disturbance);
+    shifts = gravelTrackPatches(spec, disturbance);
   }
-  if (shifts.size() > kMaxTextureShifts)
-    throw std::invalid_argument("world " + spec.name + ": the gravel change needs " +
-                                std::to_string(shifts.size()) + " texture patches, at most " +
-                                std::to_string(kMaxTextureShifts) +
-                                " are supported (fewer gravel regions or a longer patch_length)");
+  checkPatchCount(spec, shifts.size());
   std::mt19937_64 rng(changes.seed * 0xC2B2AE3D27D4EB4FULL + 5);
   std::uniform_real_distribution<double> magnitude(disturbance.min_shift, disturbance.max_shift);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
