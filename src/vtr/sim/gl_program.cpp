@@ -9,20 +9,26 @@
 namespace vtr::sim {
 namespace {
 
-constexpr const char* kVertexShader = R"(#version 330 core
+// Both shaders are preceded by a header: #version and the SHADOWS, ROVER_SHADOW and
+// SHADOW_TAPS defines (SceneProgramOptions).
+constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_albedo;
 layout(location = 3) in float a_indoor;
 layout(location = 4) in int a_material;
 uniform mat4 u_clip_from_model;
+uniform vec3 u_origin;
+#if SHADOWS
 uniform mat4 u_shadow_from_model;  // shadow-map (s, t, depth)
 uniform float u_normal_offset;     // metres, against shadow acne
-uniform mat4 u_rover_from_model;   // vehicle frame, for the rover's own shadow
-uniform vec3 u_origin;
-out vec2 v_uv;
 out vec3 v_shadow;
+#endif
+#if ROVER_SHADOW
+uniform mat4 u_rover_from_model;  // vehicle frame, for the rover's own shadow
 out vec3 v_rover;
+#endif
+out vec2 v_uv;
 out vec2 v_xy;
 out vec3 v_normal;
 out float v_albedo;
@@ -37,13 +43,16 @@ void main() {
   v_albedo = a_albedo;
   v_indoor = a_indoor;
   v_material = a_material;
+#if SHADOWS
   v_shadow = (u_shadow_from_model * vec4(a_pos + u_normal_offset * a_normal, 1.0)).xyz;
+#endif
+#if ROVER_SHADOW
   v_rover = (u_rover_from_model * vec4(a_pos, 1.0)).xyz;
+#endif
   gl_Position = u_clip_from_model * vec4(a_pos, 1.0);
 }
 )";
 
-// Preceded by "#version 330 core" and "#define SHADOW_TAPS n".
 constexpr const char* kFragmentShader = R"(
 in vec2 v_uv;
 in vec2 v_xy;
@@ -51,17 +60,7 @@ in vec3 v_normal;
 in float v_albedo;
 in float v_indoor;
 flat in int v_material;
-in vec3 v_shadow;
-in vec3 v_rover;
 uniform sampler2DArray u_textures;
-uniform sampler2DShadow u_shadow_map;
-uniform int u_shadows;  // 0: no shadows
-uniform float u_pcf;    // PCF tap offset, texture units
-uniform int u_rover;    // 1: the rover's boxes cast
-uniform vec3 u_rover_inv_sun;  // 1 / (direction to the sun in the vehicle frame)
-uniform vec3 u_rover_lo[3];
-uniform vec3 u_rover_hi[3];
-uniform float u_rover_penumbra;
 uniform vec3 u_sun_dir;
 uniform float u_sun;
 uniform float u_ambient;
@@ -86,6 +85,10 @@ float gaussianNoise() {
   float s = float(h & 0xffffu) + float(h >> 16) + float(g & 0xffffu) + float(g >> 16);
   return (s / 65535.0 - 2.0) * 1.7320508;
 }
+#if SHADOWS
+in vec3 v_shadow;
+uniform sampler2DShadow u_shadow_map;
+uniform float u_pcf;  // PCF tap offset, texture units
 // Fraction of the sun seen: SHADOW_TAPS bilinear depth comparisons (PCF; one tap
 // compares 2x2 texels, four at +-u_pcf cover 4x4). Straight-line code: in llvmpipe a
 // loop around the lookups costs more than the lookups.
@@ -100,6 +103,13 @@ float sunVisible() {
                  texture(u_shadow_map, s + vec3(-u_pcf, u_pcf, 0.0)));
 #endif
 }
+#endif
+#if ROVER_SHADOW
+in vec3 v_rover;
+uniform vec3 u_rover_inv_sun;  // 1 / (direction to the sun in the vehicle frame)
+uniform vec3 u_rover_lo[3];
+uniform vec3 u_rover_hi[3];
+uniform float u_rover_penumbra;
 // How much a rover box hides the sun: the sun's ray from the fragment (slab test in the
 // vehicle frame) passes through the box for a chord of t_far - t_near metres.
 float boxShade(vec3 lo, vec3 hi) {
@@ -117,6 +127,7 @@ float roverVisible() {
   float head = boxShade(u_rover_lo[2], u_rover_hi[2]);
   return 1.0 - max(body, max(mast, head));
 }
+#endif
 void main() {
   vec2 uv = v_uv;
   // Shifted gravel: only gravel surfaces whose world (x, y) lies in a shift rectangle
@@ -135,8 +146,12 @@ void main() {
   float reflectance = v_albedo * (0.6 * fine + 0.4 * coarse);
   vec3 n = normalize(v_normal);
   float direct = max(dot(n, u_sun_dir), 0.0);
-  if (u_shadows != 0 && direct > 0.0 && v_indoor < 1.0)
-    direct *= sunVisible() * (u_rover != 0 ? roverVisible() : 1.0);
+#if SHADOWS
+  if (direct > 0.0 && v_indoor < 1.0) direct *= sunVisible();
+#endif
+#if ROVER_SHADOW
+  if (direct > 0.0 && v_indoor < 1.0) direct *= roverVisible();
+#endif
   float outdoor = u_ambient + u_sun * direct;
   float indoor = u_indoor * (0.8 + 0.2 * n.z);
   float value = u_exposure * reflectance * mix(outdoor, indoor, v_indoor);
@@ -190,13 +205,15 @@ std::uint32_t link(const char* vertex_source, const char* fragment_source) {
 
 }  // namespace
 
-std::uint32_t buildSceneProgram(int shadow_taps) {
-  if (shadow_taps != 1 && shadow_taps != 4)
+std::uint32_t buildSceneProgram(const SceneProgramOptions& options) {
+  if (options.shadow_taps != 1 && options.shadow_taps != 4)
     throw std::invalid_argument("sim renderer: shadow taps must be 1 or 4, not " +
-                                std::to_string(shadow_taps));
-  const std::string fragment = "#version 330 core\n#define SHADOW_TAPS " +
-                               std::to_string(shadow_taps) + "\n" + kFragmentShader;
-  return link(kVertexShader, fragment.c_str());
+                                std::to_string(options.shadow_taps));
+  const std::string header = "#version 330 core\n#define SHADOWS " +
+                             std::to_string(options.shadows ? 1 : 0) + "\n#define ROVER_SHADOW " +
+                             std::to_string(options.rover_shadow ? 1 : 0) +
+                             "\n#define SHADOW_TAPS " + std::to_string(options.shadow_taps) + "\n";
+  return link((header + kVertexShader).c_str(), (header + kFragmentShader).c_str());
 }
 
 std::uint32_t buildDepthProgram() { return link(kDepthVertexShader, kDepthFragmentShader); }

@@ -12,9 +12,17 @@
 
 namespace vtr::sim {
 
+/// Which shadow code the scene program has (the plain one has none, so a frame
+/// without shadows costs what it did before shadows existed).
+struct SceneProgramOptions {
+  bool shadows = false;       ///< samples the sun's depth map (u_shadow_map, unit 1)
+  bool rover_shadow = false;  ///< traces the sun's ray against the rover's boxes
+  int shadow_taps = 1;        ///< 1 or 4 PCF taps
+};
+
 /// Returns the GL program name; throws std::runtime_error with the compile log, and
 /// std::invalid_argument unless shadow_taps is 1 or 4.
-std::uint32_t buildSceneProgram(int shadow_taps);
+std::uint32_t buildSceneProgram(const SceneProgramOptions& options);
 /// Depth only: u_clip_from_model, attribute 0 (position).
 std::uint32_t buildDepthProgram();
 

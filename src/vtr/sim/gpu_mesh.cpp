@@ -27,6 +27,7 @@ GpuMesh uploadMesh(const Mesh& mesh) {
   gpu.origin_w = mesh.origin_w;
   std::tie(gpu.centre_w, gpu.radius) = mesh.boundingSphere();
   gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+  for (const Vertex& v : mesh.vertices) gpu.outdoor = gpu.outdoor || v.indoor < 0.5f;
   glGenVertexArrays(1, &gpu.vao);
   glBindVertexArray(gpu.vao);
   glGenBuffers(1, &gpu.vbo);

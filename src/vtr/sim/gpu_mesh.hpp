@@ -16,6 +16,7 @@ struct GpuMesh {
   geometry::Vec3 origin_w = geometry::Vec3::Zero();
   geometry::Vec3 centre_w = geometry::Vec3::Zero();
   double radius = 0.0;
+  bool outdoor = false;  ///< some vertex is lit by the sun (not only by indoor lamps)
 
   /// Pose of the mesh's local frame: its origin, world-aligned.
   geometry::Transform T_w_m() const;

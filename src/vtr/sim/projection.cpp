@@ -1,5 +1,8 @@
 #include "vtr/sim/projection.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace vtr::sim {
 
 Eigen::Matrix4d clipFromCamera(const camera::StereoRig& rig, double near, double far) {
@@ -19,6 +22,17 @@ Eigen::Matrix4d clipFromCamera(const camera::StereoRig& rig, double near, double
 Eigen::Matrix4d clipFromWorld(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                               double near, double far) {
   return clipFromCamera(rig, near, far) * T_w_c.inverse().matrix();
+}
+
+bool sphereOutsideView(const camera::StereoRig& rig, const geometry::Transform& T_c_w,
+                       const geometry::Vec3& c_w, double r, double far) {
+  const geometry::Vec3 c = T_c_w * c_w;
+  if (c.z() < -r || c.z() - r > far) return true;
+  const double half_x = std::atan(std::max(rig.cx + 1, rig.width - rig.cx) / rig.fx);
+  const double half_y = std::atan(std::max(rig.cy + 1, rig.height - rig.cy) / rig.fy);
+  const double off_x = std::abs(c.x()) * std::cos(half_x) - c.z() * std::sin(half_x);
+  const double off_y = std::abs(c.y()) * std::cos(half_y) - c.z() * std::sin(half_y);
+  return off_x > r || off_y > r;
 }
 
 geometry::Transform rightCameraPose(const camera::StereoRig& rig,

@@ -23,6 +23,11 @@ Eigen::Matrix4d clipFromCamera(const camera::StereoRig& rig, double near, double
 Eigen::Matrix4d clipFromWorld(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                               double near, double far);
 
+/// Whether a sphere (centre c_w, radius r) lies wholly outside the view frustum of a
+/// camera at T_c_w, or beyond `far` metres (conservative: false when in doubt).
+bool sphereOutsideView(const camera::StereoRig& rig, const geometry::Transform& T_c_w,
+                       const geometry::Vec3& c_w, double r, double far);
+
 /// Pose of the right camera: the left one moved `baseline` along its own +x.
 geometry::Transform rightCameraPose(const camera::StereoRig& rig, const geometry::Transform& T_w_c);
 

@@ -14,14 +14,16 @@
 #include "vtr/sim/gl_program.hpp"
 #include "vtr/sim/gpu_mesh.hpp"
 #include "vtr/sim/projection.hpp"
-#include "vtr/sim/shadow_map.hpp"
+#include "vtr/sim/sun_shadows.hpp"
 #include "vtr/sim/texture_baker.hpp"
 
 namespace vtr::sim {
+
 struct Renderer::Impl {
   RendererConfig config;
   EglContext context;
-  GLuint program = 0;
+  std::array<GLuint, 3> programs{};  // by ShadowProgram: none, the sun's map, + the rover
+  GLuint program = 0;                // this frame's
   GLuint textures = 0;
   GLuint fbo = 0;
   GLuint color = 0;
@@ -29,25 +31,26 @@ struct Renderer::Impl {
   std::map<MeshHandle, GpuMesh> meshes;
   MeshHandle next_handle = 1;
   std::size_t last_triangles = 0;
-  std::unique_ptr<ShadowMap> shadow_map;     // none when config.shadow.map_size is 0
-  std::optional<LightView> light;            // this frame's sun view, when it casts shadows
-  std::optional<geometry::Transform> T_v_w;  // this frame's rover, when it casts
+  std::unique_ptr<SunShadows> shadows;
 
   explicit Impl(const RendererConfig& c) : config(c) {
-    program = buildSceneProgram(config.shadow.pcf_taps);
+    const int taps = config.shadow.pcf_taps;
+    programs = {buildSceneProgram({false, false, taps}), buildSceneProgram({true, false, taps}),
+                buildSceneProgram({true, true, taps})};
+    program = programs[0];
     createTextures();
     createFramebuffer();
-    if (config.shadow.map_size > 0) shadow_map = std::make_unique<ShadowMap>(config.shadow);
+    shadows = std::make_unique<SunShadows>(config.shadow);
   }
 
   ~Impl() {
     for (auto& [handle, mesh] : meshes) destroyMesh(mesh);
-    shadow_map.reset();
+    shadows.reset();
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &color);
     glDeleteRenderbuffers(1, &depth);
     glDeleteTextures(1, &textures);
-    glDeleteProgram(program);
+    for (GLuint p : programs) glDeleteProgram(p);
   }
 
   void createTextures() {
@@ -85,89 +88,39 @@ struct Renderer::Impl {
       throw std::runtime_error("sim renderer: framebuffer incomplete");
   }
 
-  void setRoverUniforms() {
-    // Direction to the sun in the vehicle frame, as 1 / d per axis for the slab test.
-    const geometry::Vec3 sun_v = T_v_w->linear() * light->R_l_w.row(2).transpose();
-    geometry::Vec3 inv;
-    for (int i = 0; i < 3; ++i)
-      inv[i] = 1.0 / (std::abs(sun_v[i]) > 1e-6 ? sun_v[i] : std::copysign(1e-6, sun_v[i]));
-    glUniform3f(glGetUniformLocation(program, "u_rover_inv_sun"), float(inv.x()), float(inv.y()),
-                float(inv.z()));
-    const std::array<RoverBox, 3> boxes = roverBoxes(config.shadow.rover);
-    float lo[9], hi[9];
-    for (int b = 0; b < 3; ++b) {
-      for (int i = 0; i < 3; ++i) {
-        lo[3 * b + i] = float(boxes[b].lo[i]);
-        hi[3 * b + i] = float(boxes[b].hi[i]);
-      }
-    }
-    glUniform3fv(glGetUniformLocation(program, "u_rover_lo"), 3, lo);
-    glUniform3fv(glGetUniformLocation(program, "u_rover_hi"), 3, hi);
-    glUniform1f(glGetUniformLocation(program, "u_rover_penumbra"),
-                float(config.shadow.rover_penumbra));
-  }
-
   void checkSize(const camera::StereoRig& rig) const;
-  void prepareShadows(const Lighting& lighting, const FrameEffects& effects,
-                      const geometry::Transform& T_w_c);
+  void prepareShadows(const camera::StereoRig& rig, const std::vector<geometry::Transform>& T_w_cs,
+                      const Lighting& lighting, const FrameEffects& effects);
   void beginFrame(const Lighting& lighting, const FrameEffects& effects);
   void drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c, std::uint32_t seed,
                 int x_offset);
+  void drawMeshes(GLuint p, const std::vector<const GpuMesh*>& list, const Eigen::Matrix4d& P,
+                  const geometry::Transform& T_c_w, std::uint32_t seed);
   cv::Mat readBack(int width, int height) const;
 
-  // Sphere outside the view frustum (or beyond far) of a camera at T_c_w.
-  bool culled(const GpuMesh& mesh, const geometry::Transform& T_c_w,
-              const camera::StereoRig& rig) const {
-    const geometry::Vec3 c = T_c_w * mesh.centre_w;
-    const double r = mesh.radius;
-    if (c.z() < -r || c.z() - r > config.far) return true;
-    const double half_x = std::atan(std::max(rig.cx + 1, rig.width - rig.cx) / rig.fx);
-    const double half_y = std::atan(std::max(rig.cy + 1, rig.height - rig.cy) / rig.fy);
-    const double off_x = std::abs(c.x()) * std::cos(half_x) - c.z() * std::sin(half_x);
-    const double off_y = std::abs(c.y()) * std::cos(half_y) - c.z() * std::sin(half_y);
-    return off_x > r || off_y > r;
-  }
-
-  void setLighting(const Lighting& l, const FrameEffects& e) {
+  void setLighting(GLuint p, const Lighting& l, const FrameEffects& e) {
     const geometry::Vec3 sun = l.sun_direction_w.normalized();
-    glUniform3f(glGetUniformLocation(program, "u_sun_dir"), float(sun.x()), float(sun.y()),
+    glUniform3f(glGetUniformLocation(p, "u_sun_dir"), float(sun.x()), float(sun.y()),
                 float(sun.z()));
-    glUniform1f(glGetUniformLocation(program, "u_sun"), float(l.sun));
-    glUniform1f(glGetUniformLocation(program, "u_ambient"), float(l.ambient));
-    glUniform1f(glGetUniformLocation(program, "u_indoor"), float(l.indoor));
-    glUniform1f(glGetUniformLocation(program, "u_exposure"), float(l.exposure));
-    glUniform1f(glGetUniformLocation(program, "u_noise_sigma"), float(e.noise_sigma));
-    glUniform1f(glGetUniformLocation(program, "u_inv_fine"), float(1.0 / config.fine_scale));
-    glUniform1f(glGetUniformLocation(program, "u_inv_coarse"), float(1.0 / config.coarse_scale));
-    glUniform1i(glGetUniformLocation(program, "u_textures"), 0);
+    glUniform1f(glGetUniformLocation(p, "u_sun"), float(l.sun));
+    glUniform1f(glGetUniformLocation(p, "u_ambient"), float(l.ambient));
+    glUniform1f(glGetUniformLocation(p, "u_indoor"), float(l.indoor));
+    glUniform1f(glGetUniformLocation(p, "u_exposure"), float(l.exposure));
+    glUniform1f(glGetUniformLocation(p, "u_noise_sigma"), float(e.noise_sigma));
+    glUniform1f(glGetUniformLocation(p, "u_inv_fine"), float(1.0 / config.fine_scale));
+    glUniform1f(glGetUniformLocation(p, "u_inv_coarse"), float(1.0 / config.coarse_scale));
+    glUniform1i(glGetUniformLocation(p, "u_textures"), 0);
     const int n = static_cast<int>(std::min(kMaxTextureShifts, e.texture_shifts.size()));
-    glUniform1i(glGetUniformLocation(program, "u_num_shifts"), n);
+    glUniform1i(glGetUniformLocation(p, "u_num_shifts"), n);
     for (int i = 0; i < n; ++i) {
       const TextureShift& s = e.texture_shifts[i];
       const std::string idx = "[" + std::to_string(i) + "]";
-      glUniform4f(glGetUniformLocation(program, ("u_shift_rect" + idx).c_str()), float(s.x_min),
+      glUniform4f(glGetUniformLocation(p, ("u_shift_rect" + idx).c_str()), float(s.x_min),
                   float(s.y_min), float(s.x_max), float(s.y_max));
-      glUniform2f(glGetUniformLocation(program, ("u_shift_offset" + idx).c_str()), float(s.dx),
+      glUniform2f(glGetUniformLocation(p, ("u_shift_offset" + idx).c_str()), float(s.dx),
                   float(s.dy));
     }
-    setShadowUniforms();
-  }
-
-  void setShadowUniforms() {
-    glUniform1i(glGetUniformLocation(program, "u_shadows"), light ? 1 : 0);
-    glUniform1i(glGetUniformLocation(program, "u_shadow_map"), 1);
-    glUniform1i(glGetUniformLocation(program, "u_rover"), T_v_w ? 1 : 0);
-    if (!light) return;
-    glUniform1f(glGetUniformLocation(program, "u_pcf"),
-                float(config.shadow.pcf_texels / light->size));
-    const double texel_u = 2.0 * light->half_u / light->size;
-    const double texel_v = 2.0 * light->half_v / light->size;
-    glUniform1f(glGetUniformLocation(program, "u_normal_offset"),
-                float(config.shadow.normal_offset_texels * std::max(texel_u, texel_v)));
-    if (T_v_w) setRoverUniforms();
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, shadow_map->texture());
-    glActiveTexture(GL_TEXTURE0);
+    shadows->setFrameUniforms(p);
   }
 };
 
@@ -197,9 +150,7 @@ void Renderer::replace(MeshHandle handle, const Mesh& mesh) {
 
 std::size_t Renderer::meshCount() const { return impl_->meshes.size(); }
 std::size_t Renderer::lastTriangleCount() const { return impl_->last_triangles; }
-std::size_t Renderer::shadowMapDraws() const {
-  return impl_->shadow_map ? impl_->shadow_map->draws() : 0;
-}
+std::size_t Renderer::shadowMapDraws() const { return impl_->shadows->mapDraws(); }
 const RendererConfig& Renderer::config() const { return impl_->config; }
 
 void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
@@ -209,19 +160,17 @@ void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
                               std::to_string(config.width) + "x" + std::to_string(config.height));
 }
 
-void Renderer::Impl::prepareShadows(const Lighting& lighting, const FrameEffects& effects,
-                                    const geometry::Transform& T_w_c) {
-  light.reset();
-  T_v_w.reset();
-  if (!shadow_map || !lighting.shadows || lighting.sun <= 0.0) return;
-  light = lightView(lighting.sun_direction_w, T_w_c, config.shadow);
-  if (!light) return;
-  if (effects.T_w_v) T_v_w = effects.T_w_v->inverse();
-  std::vector<ShadowCaster> casters;
-  for (const auto& [handle, mesh] : meshes) {
-    if (light->touches(mesh.centre_w, mesh.radius)) casters.push_back({handle, &mesh});
-  }
-  shadow_map->update(*light, casters);
+void Renderer::Impl::prepareShadows(const camera::StereoRig& rig,
+                                    const std::vector<geometry::Transform>& T_w_cs,
+                                    const Lighting& lighting, const FrameEffects& effects) {
+  ShadowFrameInput in;
+  in.sun_w = lighting.sun_direction_w;
+  in.shadows = lighting.shadows && lighting.sun > 0.0;
+  in.T_w_v = effects.T_w_v;
+  in.rig = &rig;
+  in.T_w_cs = T_w_cs;
+  in.far = config.far;
+  program = programs[static_cast<int>(shadows->prepare(in, meshes))];
 }
 
 void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& effects) {
@@ -231,8 +180,10 @@ void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& ef
   const float sky = static_cast<float>(std::clamp(lighting.sky, 0.0, 1.0));
   glClearColor(sky, sky, sky, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(program);
-  setLighting(lighting, effects);
+  for (GLuint p : {programs[0], program}) {
+    glUseProgram(p);
+    setLighting(p, lighting, effects);
+  }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D_ARRAY, textures);
   last_triangles = 0;
@@ -241,31 +192,39 @@ void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& ef
 void Renderer::Impl::drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                               std::uint32_t seed, int x_offset) {
   glViewport(x_offset, 0, rig.width, rig.height);
-  glUniform1ui(glGetUniformLocation(program, "u_seed"), seed);
   const geometry::Transform T_c_w = T_w_c.inverse();
   const Eigen::Matrix4d P = clipFromCamera(rig, config.near, config.far);
-  const GLint loc_clip = glGetUniformLocation(program, "u_clip_from_model");
-  const GLint loc_origin = glGetUniformLocation(program, "u_origin");
-  const GLint loc_shadow = glGetUniformLocation(program, "u_shadow_from_model");
-  const GLint loc_rover = glGetUniformLocation(program, "u_rover_from_model");
-  const Eigen::Matrix4d S = light ? light->textureFromWorld() : Eigen::Matrix4d::Identity();
   // Front to back, so early depth rejection skips hidden fragments.
   std::vector<std::pair<double, const GpuMesh*>> visible;
   for (const auto& [handle, mesh] : meshes) {
-    if (!culled(mesh, T_c_w, rig))
+    if (!sphereOutsideView(rig, T_c_w, mesh.centre_w, mesh.radius, config.far))
       visible.emplace_back((T_c_w * mesh.centre_w).norm() - mesh.radius, &mesh);
   }
   std::sort(visible.begin(), visible.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [distance, mesh] : visible) {
+  // With shadows, meshes lit only by indoor lamps go first, with the program that has no
+  // shadow code (the sun does not reach them), then the rest.
+  std::vector<const GpuMesh*> lamp_lit, rest;
+  for (const auto& [distance, mesh] : visible)
+    (program != programs[0] && !mesh->outdoor ? lamp_lit : rest).push_back(mesh);
+  if (!lamp_lit.empty()) drawMeshes(programs[0], lamp_lit, P, T_c_w, seed);
+  drawMeshes(program, rest, P, T_c_w, seed);
+}
+
+void Renderer::Impl::drawMeshes(GLuint p, const std::vector<const GpuMesh*>& list,
+                                const Eigen::Matrix4d& P, const geometry::Transform& T_c_w,
+                                std::uint32_t seed) {
+  glUseProgram(p);
+  glUniform1ui(glGetUniformLocation(p, "u_seed"), seed);
+  const GLint loc_clip = glGetUniformLocation(p, "u_clip_from_model");
+  const GLint loc_origin = glGetUniformLocation(p, "u_origin");
+  const GLint loc_shadow = glGetUniformLocation(p, "u_shadow_from_model");
+  const GLint loc_rover = glGetUniformLocation(p, "u_rover_from_model");
+  for (const GpuMesh* mesh : list) {
     const geometry::Transform T_w_m = mesh->T_w_m();
     const Eigen::Matrix4f M = (P * (T_c_w * T_w_m).matrix()).cast<float>();
     glUniformMatrix4fv(loc_clip, 1, GL_FALSE, M.data());
-    const Eigen::Matrix4f M_shadow = (S * T_w_m.matrix()).cast<float>();
-    glUniformMatrix4fv(loc_shadow, 1, GL_FALSE, M_shadow.data());
-    const Eigen::Matrix4f M_rover = T_v_w ? Eigen::Matrix4f((*T_v_w * T_w_m).matrix().cast<float>())
-                                          : Eigen::Matrix4f::Identity();
-    glUniformMatrix4fv(loc_rover, 1, GL_FALSE, M_rover.data());
+    shadows->setMeshUniforms(loc_shadow, loc_rover, T_w_m);
     glUniform3f(loc_origin, float(mesh->origin_w.x()), float(mesh->origin_w.y()),
                 float(mesh->origin_w.z()));
     glBindVertexArray(mesh->vao);
@@ -285,7 +244,7 @@ cv::Mat Renderer::Impl::readBack(int width, int height) const {
 cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                          const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
-  impl_->prepareShadows(lighting, effects, T_w_c);
+  impl_->prepareShadows(rig, {T_w_c}, lighting, effects);
   impl_->beginFrame(lighting, effects);
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
   return impl_->readBack(rig.width, rig.height);
@@ -294,10 +253,11 @@ cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform
 StereoImages Renderer::renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                                     const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
-  impl_->prepareShadows(lighting, effects, T_w_c);  // one sun view for both cameras
+  const geometry::Transform T_w_r = rightCameraPose(rig, T_w_c);
+  impl_->prepareShadows(rig, {T_w_c, T_w_r}, lighting, effects);  // one sun view for both
   impl_->beginFrame(lighting, effects);
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
-  impl_->drawView(rig, rightCameraPose(rig, T_w_c), effects.noise_seed + 1, rig.width);
+  impl_->drawView(rig, T_w_r, effects.noise_seed + 1, rig.width);
   const cv::Mat both = impl_->readBack(2 * rig.width, rig.height);
   return {both.colRange(0, rig.width).clone(), both.colRange(rig.width, 2 * rig.width).clone()};
 }

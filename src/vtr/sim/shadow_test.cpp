@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
@@ -159,6 +160,10 @@ TEST(Shadows, ABoxCastsAShadowOfHeightOverTanElevation) {
     const double sun_term = 255.0 * 0.6 * std::sin(elevation * kDeg);
     EXPECT_GT(on.lit_gray - on.shadow_gray, 0.95 * sun_term) << elevation;
     const double length = height / std::tan(elevation * kDeg);
+    std::printf(
+        "sun at %.0f deg: shadow %.2f m long (h / tan(el) = %.2f m), gray %.1f in it, "
+        "%.1f in the sun\n",
+        elevation, -0.5 - on.end_x, length, on.shadow_gray, on.lit_gray);
     EXPECT_NEAR(-0.5 - on.end_x, length, 0.15) << elevation;  // from the box's back face
     EXPECT_LT(on.lit_stddev, 1.0) << elevation;               // no acne on sunlit ground
     const BoxShadow off = renderBoxShadow(elevation, height, false);
@@ -218,6 +223,8 @@ TEST(Shadows, TheRoverCastsItsOwnShadowAheadUnderALowSunBehind) {
   const RoverView behind = renderRoverView(180.0, true);
   save(behind.image, "shadow_rover_sun_behind.png");
   const double sun_term = 255.0 * 0.6 * std::sin(15.0 * kDeg);  // 39.6 gray levels
+  std::printf("rover's shadow: gray %.1f ahead, %.1f beside\n", behind.behind_gray,
+              behind.beside_gray);
   EXPECT_GT(behind.beside_gray - behind.behind_gray, 0.9 * sun_term);
   const RoverView no_rover = renderRoverView(180.0, false);
   EXPECT_NEAR(no_rover.beside_gray, no_rover.behind_gray, 1.0);
@@ -246,8 +253,17 @@ TEST(Shadows, TheCachedSunMapGivesTheSameImagesAndIsRedrawnRarely) {
   EXPECT_LE(renderer.shadowMapDraws() - draws, 1u);
   effects.T_w_v = T_w_v;
   const cv::Mat again = renderer.render(rig, T_w_c, light, effects);
-  renderer.release(handle);
   EXPECT_EQ(cv::norm(first, again, cv::NORM_INF), 0.0);
+  // Another level of detail of the same mesh keeps the map; a new mesh redraws it.
+  const std::size_t before = renderer.shadowMapDraws();
+  renderer.replace(handle, groundWithBox(1.5));
+  renderer.render(rig, T_w_c, light, effects);
+  EXPECT_EQ(renderer.shadowMapDraws(), before);
+  const auto extra = renderer.upload(groundWithBox(0.5));
+  renderer.render(rig, T_w_c, light, effects);
+  EXPECT_EQ(renderer.shadowMapDraws(), before + 1);
+  renderer.release(extra);
+  renderer.release(handle);
 }
 
 TEST(Shadows, TheSunBoxIsSnappedToWholeTexelsAndCoversTheGroundAhead) {

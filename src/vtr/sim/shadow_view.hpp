@@ -36,17 +36,18 @@ struct RoverShape {
 };
 
 struct ShadowConfig {
-  int map_size = 2048;                ///< texels per side of the sun's depth map; 0: no shadows
+  int map_size = 1024;                ///< texels per side of the sun's depth map; 0: no shadows
   double radius = 30.0;               ///< metres of ground covered around the focus
   double ahead = 10.0;                ///< focus this far ahead of the camera, horizontally
   double height_range = 12.0;         ///< receivers within +- this of the camera height
   double reach = 100.0;               ///< casters up to this far towards the sun, metres
-  double snap = 2.0;                  ///< the box moves in steps of about this, metres
+  double snap = 4.0;                  ///< the box moves in steps of about this, metres
   double rover_penumbra = 0.03;       ///< the rover's shadow fades in over this chord, m
-  int pcf_taps = 1;                   ///< bilinear depth comparisons per pixel (1 to 4), each of
-                                      ///< 2x2 texels; more taps are softer and slower
-  double pcf_texels = 0.75;           ///< offset of the taps when there are more than one
-  double normal_offset_texels = 0.0;  ///< receiver lifted along its normal (no acne)
+  int pcf_taps = 1;                   ///< bilinear depth comparisons per pixel, 1 or 4 (each
+                                      ///< of 2x2 texels; 4 are softer and cost ~20 % more)
+  double pcf_texels = 0.75;           ///< offset of the 4 taps
+  double normal_offset_texels = 0.0;  ///< receivers lifted along their normal (against acne;
+                                      ///< shortens shadows by lift / tan(elevation))
   double slope_bias = 2.5;            ///< glPolygonOffset factor of the casters
   double constant_bias = 2.0;         ///< glPolygonOffset units of the casters
   RoverShape rover;
