@@ -9,7 +9,9 @@
 namespace vtr::sim {
 namespace {
 
-constexpr const char* kVertexShader = R"(#version 330 core
+// Both shaders are preceded by a header: #version and the SHADOWS, ROVER_SHADOW and
+// SHADOW_TAPS defines (SceneProgramOptions).
+constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_albedo;
@@ -17,6 +19,15 @@ layout(location = 3) in float a_indoor;
 layout(location = 4) in int a_material;
 uniform mat4 u_clip_from_model;
 uniform vec3 u_origin;
+#if SHADOWS
+uniform mat4 u_shadow_from_model;  // shadow-map (s, t, depth)
+uniform float u_normal_offset;     // metres, against shadow acne
+out vec3 v_shadow;
+#endif
+#if ROVER_SHADOW
+uniform mat4 u_rover_from_model;  // vehicle frame, for the rover's own shadow
+out vec3 v_rover;
+#endif
 out vec2 v_uv;
 out vec2 v_xy;
 out vec3 v_normal;
@@ -32,11 +43,17 @@ void main() {
   v_albedo = a_albedo;
   v_indoor = a_indoor;
   v_material = a_material;
+#if SHADOWS
+  v_shadow = (u_shadow_from_model * vec4(a_pos + u_normal_offset * a_normal, 1.0)).xyz;
+#endif
+#if ROVER_SHADOW
+  v_rover = (u_rover_from_model * vec4(a_pos, 1.0)).xyz;
+#endif
   gl_Position = u_clip_from_model * vec4(a_pos, 1.0);
 }
 )";
 
-constexpr const char* kFragmentShader = R"(#version 330 core
+constexpr const char* kFragmentShader = R"(
 in vec2 v_uv;
 in vec2 v_xy;
 in vec3 v_normal;
@@ -68,6 +85,49 @@ float gaussianNoise() {
   float s = float(h & 0xffffu) + float(h >> 16) + float(g & 0xffffu) + float(g >> 16);
   return (s / 65535.0 - 2.0) * 1.7320508;
 }
+#if SHADOWS
+in vec3 v_shadow;
+uniform sampler2DShadow u_shadow_map;
+uniform float u_pcf;  // PCF tap offset, texture units
+// Fraction of the sun seen: SHADOW_TAPS bilinear depth comparisons (PCF; one tap
+// compares 2x2 texels, four at +-u_pcf cover 4x4). Straight-line code: in llvmpipe a
+// loop around the lookups costs more than the lookups.
+float sunVisible() {
+  vec3 s = vec3(v_shadow.xy, clamp(v_shadow.z, 0.0, 1.0));
+#if SHADOW_TAPS == 1
+  return texture(u_shadow_map, s);
+#else
+  return 0.25 * (texture(u_shadow_map, s + vec3(-u_pcf, -u_pcf, 0.0)) +
+                 texture(u_shadow_map, s + vec3(u_pcf, u_pcf, 0.0)) +
+                 texture(u_shadow_map, s + vec3(u_pcf, -u_pcf, 0.0)) +
+                 texture(u_shadow_map, s + vec3(-u_pcf, u_pcf, 0.0)));
+#endif
+}
+#endif
+#if ROVER_SHADOW
+in vec3 v_rover;
+uniform vec3 u_rover_inv_sun;  // 1 / (direction to the sun in the vehicle frame)
+uniform vec3 u_rover_lo[3];
+uniform vec3 u_rover_hi[3];
+uniform float u_rover_penumbra;
+// How much a rover box hides the sun: the sun's ray from the fragment (slab test in the
+// vehicle frame) passes through the box for a chord of t_far - t_near metres.
+float boxShade(vec3 lo, vec3 hi) {
+  vec3 t1 = (lo - v_rover) * u_rover_inv_sun;
+  vec3 t2 = (hi - v_rover) * u_rover_inv_sun;
+  vec3 t_min = min(t1, t2);
+  vec3 t_max = max(t1, t2);
+  float t_near = max(max(t_min.x, t_min.y), max(t_min.z, 0.0));
+  float t_far = min(min(t_max.x, t_max.y), t_max.z);
+  return smoothstep(0.0, u_rover_penumbra, t_far - t_near);
+}
+float roverVisible() {
+  float body = boxShade(u_rover_lo[0], u_rover_hi[0]);
+  float mast = boxShade(u_rover_lo[1], u_rover_hi[1]);
+  float head = boxShade(u_rover_lo[2], u_rover_hi[2]);
+  return 1.0 - max(body, max(mast, head));
+}
+#endif
 void main() {
   vec2 uv = v_uv;
   // Shifted gravel: only gravel surfaces whose world (x, y) lies in a shift rectangle
@@ -85,7 +145,14 @@ void main() {
   float coarse = texture(u_textures, vec3(uv2, layer)).r;
   float reflectance = v_albedo * (0.6 * fine + 0.4 * coarse);
   vec3 n = normalize(v_normal);
-  float outdoor = u_ambient + u_sun * max(dot(n, u_sun_dir), 0.0);
+  float direct = max(dot(n, u_sun_dir), 0.0);
+#if SHADOWS
+  if (direct > 0.0 && v_indoor < 1.0) direct *= sunVisible();
+#endif
+#if ROVER_SHADOW
+  if (direct > 0.0 && v_indoor < 1.0) direct *= roverVisible();
+#endif
+  float outdoor = u_ambient + u_sun * direct;
   float indoor = u_indoor * (0.8 + 0.2 * n.z);
   float value = u_exposure * reflectance * mix(outdoor, indoor, v_indoor);
   if (u_noise_sigma > 0.0) value += u_noise_sigma * gaussianNoise() / 255.0;
@@ -107,11 +174,19 @@ std::uint32_t compile(GLenum type, const char* source) {
   return shader;
 }
 
-}  // namespace
+constexpr const char* kDepthVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+uniform mat4 u_clip_from_model;
+void main() { gl_Position = u_clip_from_model * vec4(a_pos, 1.0); }
+)";
 
-std::uint32_t buildSceneProgram() {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+constexpr const char* kDepthFragmentShader = R"(#version 330 core
+void main() {}
+)";
+
+std::uint32_t link(const char* vertex_source, const char* fragment_source) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -127,5 +202,20 @@ std::uint32_t buildSceneProgram() {
   }
   return program;
 }
+
+}  // namespace
+
+std::uint32_t buildSceneProgram(const SceneProgramOptions& options) {
+  if (options.shadow_taps != 1 && options.shadow_taps != 4)
+    throw std::invalid_argument("sim renderer: shadow taps must be 1 or 4, not " +
+                                std::to_string(options.shadow_taps));
+  const std::string header = "#version 330 core\n#define SHADOWS " +
+                             std::to_string(options.shadows ? 1 : 0) + "\n#define ROVER_SHADOW " +
+                             std::to_string(options.rover_shadow ? 1 : 0) +
+                             "\n#define SHADOW_TAPS " + std::to_string(options.shadow_taps) + "\n";
+  return link((header + kVertexShader).c_str(), (header + kFragmentShader).c_str());
+}
+
+std::uint32_t buildDepthProgram() { return link(kDepthVertexShader, kDepthFragmentShader); }
 
 }  // namespace vtr::sim

@@ -4,6 +4,7 @@
 #include <GL/glcorearb.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -11,34 +12,18 @@
 
 #include "vtr/sim/egl_context.hpp"
 #include "vtr/sim/gl_program.hpp"
+#include "vtr/sim/gpu_mesh.hpp"
 #include "vtr/sim/projection.hpp"
+#include "vtr/sim/sun_shadows.hpp"
 #include "vtr/sim/texture_baker.hpp"
 
 namespace vtr::sim {
-namespace {
-
-struct GpuMesh {
-  GLuint vao = 0;
-  GLuint vbo = 0;
-  GLuint ibo = 0;
-  GLsizei index_count = 0;
-  geometry::Vec3 origin_w;
-  geometry::Vec3 centre_w;
-  double radius = 0.0;
-};
-
-void setAttribute(GLuint index, GLint count, std::size_t offset) {
-  glEnableVertexAttribArray(index);
-  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(offset));
-}
-
-}  // namespace
 
 struct Renderer::Impl {
   RendererConfig config;
   EglContext context;
-  GLuint program = 0;
+  std::array<GLuint, 3> programs{};  // by ShadowProgram: none, the sun's map, + the rover
+  GLuint program = 0;                // this frame's
   GLuint textures = 0;
   GLuint fbo = 0;
   GLuint color = 0;
@@ -46,20 +31,26 @@ struct Renderer::Impl {
   std::map<MeshHandle, GpuMesh> meshes;
   MeshHandle next_handle = 1;
   std::size_t last_triangles = 0;
+  std::unique_ptr<SunShadows> shadows;
 
   explicit Impl(const RendererConfig& c) : config(c) {
-    program = buildSceneProgram();
+    const int taps = config.shadow.pcf_taps;
+    programs = {buildSceneProgram({false, false, taps}), buildSceneProgram({true, false, taps}),
+                buildSceneProgram({true, true, taps})};
+    program = programs[0];
     createTextures();
     createFramebuffer();
+    shadows = std::make_unique<SunShadows>(config.shadow);
   }
 
   ~Impl() {
-    for (auto& [handle, mesh] : meshes) destroy(mesh);
+    for (auto& [handle, mesh] : meshes) destroyMesh(mesh);
+    shadows.reset();
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &color);
     glDeleteRenderbuffers(1, &depth);
     glDeleteTextures(1, &textures);
-    glDeleteProgram(program);
+    for (GLuint p : programs) glDeleteProgram(p);
   }
 
   void createTextures() {
@@ -98,52 +89,38 @@ struct Renderer::Impl {
   }
 
   void checkSize(const camera::StereoRig& rig) const;
+  void prepareShadows(const camera::StereoRig& rig, const std::vector<geometry::Transform>& T_w_cs,
+                      const Lighting& lighting, const FrameEffects& effects);
   void beginFrame(const Lighting& lighting, const FrameEffects& effects);
   void drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c, std::uint32_t seed,
                 int x_offset);
+  void drawMeshes(GLuint p, const std::vector<const GpuMesh*>& list, const Eigen::Matrix4d& P,
+                  const geometry::Transform& T_c_w, std::uint32_t seed);
   cv::Mat readBack(int width, int height) const;
 
-  static void destroy(GpuMesh& mesh) {
-    glDeleteVertexArrays(1, &mesh.vao);
-    glDeleteBuffers(1, &mesh.vbo);
-    glDeleteBuffers(1, &mesh.ibo);
-  }
-
-  // Sphere outside the view frustum (or beyond far) of a camera at T_c_w.
-  bool culled(const GpuMesh& mesh, const geometry::Transform& T_c_w,
-              const camera::StereoRig& rig) const {
-    const geometry::Vec3 c = T_c_w * mesh.centre_w;
-    const double r = mesh.radius;
-    if (c.z() < -r || c.z() - r > config.far) return true;
-    const double half_x = std::atan(std::max(rig.cx + 1, rig.width - rig.cx) / rig.fx);
-    const double half_y = std::atan(std::max(rig.cy + 1, rig.height - rig.cy) / rig.fy);
-    const double off_x = std::abs(c.x()) * std::cos(half_x) - c.z() * std::sin(half_x);
-    const double off_y = std::abs(c.y()) * std::cos(half_y) - c.z() * std::sin(half_y);
-    return off_x > r || off_y > r;
-  }
-
-  void setLighting(const Lighting& l, const FrameEffects& e) {
+  void setLighting(GLuint p, const Lighting& l, const FrameEffects& e) {
     const geometry::Vec3 sun = l.sun_direction_w.normalized();
-    glUniform3f(glGetUniformLocation(program, "u_sun_dir"), float(sun.x()), float(sun.y()),
+    glUniform3f(glGetUniformLocation(p, "u_sun_dir"), float(sun.x()), float(sun.y()),
                 float(sun.z()));
-    glUniform1f(glGetUniformLocation(program, "u_sun"), float(l.sun));
-    glUniform1f(glGetUniformLocation(program, "u_ambient"), float(l.ambient));
-    glUniform1f(glGetUniformLocation(program, "u_indoor"), float(l.indoor));
-    glUniform1f(glGetUniformLocation(program, "u_exposure"), float(l.exposure));
-    glUniform1f(glGetUniformLocation(program, "u_noise_sigma"), float(e.noise_sigma));
-    glUniform1f(glGetUniformLocation(program, "u_inv_fine"), float(1.0 / config.fine_scale));
-    glUniform1f(glGetUniformLocation(program, "u_inv_coarse"), float(1.0 / config.coarse_scale));
-    glUniform1i(glGetUniformLocation(program, "u_textures"), 0);
+    glUniform1f(glGetUniformLocation(p, "u_sun"), float(l.sun));
+    glUniform1f(glGetUniformLocation(p, "u_ambient"), float(l.ambient));
+    glUniform1f(glGetUniformLocation(p, "u_indoor"), float(l.indoor));
+    glUniform1f(glGetUniformLocation(p, "u_exposure"), float(l.exposure));
+    glUniform1f(glGetUniformLocation(p, "u_noise_sigma"), float(e.noise_sigma));
+    glUniform1f(glGetUniformLocation(p, "u_inv_fine"), float(1.0 / config.fine_scale));
+    glUniform1f(glGetUniformLocation(p, "u_inv_coarse"), float(1.0 / config.coarse_scale));
+    glUniform1i(glGetUniformLocation(p, "u_textures"), 0);
     const int n = static_cast<int>(std::min(kMaxTextureShifts, e.texture_shifts.size()));
-    glUniform1i(glGetUniformLocation(program, "u_num_shifts"), n);
+    glUniform1i(glGetUniformLocation(p, "u_num_shifts"), n);
     for (int i = 0; i < n; ++i) {
       const TextureShift& s = e.texture_shifts[i];
       const std::string idx = "[" + std::to_string(i) + "]";
-      glUniform4f(glGetUniformLocation(program, ("u_shift_rect" + idx).c_str()), float(s.x_min),
+      glUniform4f(glGetUniformLocation(p, ("u_shift_rect" + idx).c_str()), float(s.x_min),
                   float(s.y_min), float(s.x_max), float(s.y_max));
-      glUniform2f(glGetUniformLocation(program, ("u_shift_offset" + idx).c_str()), float(s.dx),
+      glUniform2f(glGetUniformLocation(p, ("u_shift_offset" + idx).c_str()), float(s.dx),
                   float(s.dy));
     }
+    shadows->setFrameUniforms(p);
   }
 };
 
@@ -151,42 +128,29 @@ Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(
 Renderer::~Renderer() = default;
 
 Renderer::MeshHandle Renderer::upload(const Mesh& mesh) {
-  GpuMesh gpu;
-  gpu.origin_w = mesh.origin_w;
-  std::tie(gpu.centre_w, gpu.radius) = mesh.boundingSphere();
-  gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
-  glGenVertexArrays(1, &gpu.vao);
-  glBindVertexArray(gpu.vao);
-  glGenBuffers(1, &gpu.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
-  glBufferData(GL_ARRAY_BUFFER, mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(),
-               GL_STATIC_DRAW);
-  glGenBuffers(1, &gpu.ibo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t),
-               mesh.indices.data(), GL_STATIC_DRAW);
-  setAttribute(0, 3, offsetof(Vertex, x));
-  setAttribute(1, 3, offsetof(Vertex, nx));
-  setAttribute(2, 1, offsetof(Vertex, albedo));
-  setAttribute(3, 1, offsetof(Vertex, indoor));
-  glEnableVertexAttribArray(4);
-  glVertexAttribIPointer(4, 1, GL_INT, sizeof(Vertex),
-                         reinterpret_cast<const void*>(offsetof(Vertex, material)));
-  glBindVertexArray(0);
   const MeshHandle handle = impl_->next_handle++;
-  impl_->meshes.emplace(handle, gpu);
+  impl_->meshes.emplace(handle, uploadMesh(mesh));
   return handle;
 }
 
 void Renderer::release(MeshHandle handle) {
   auto it = impl_->meshes.find(handle);
   if (it == impl_->meshes.end()) return;
-  Impl::destroy(it->second);
+  destroyMesh(it->second);
   impl_->meshes.erase(it);
+}
+
+void Renderer::replace(MeshHandle handle, const Mesh& mesh) {
+  auto it = impl_->meshes.find(handle);
+  if (it == impl_->meshes.end())
+    throw std::invalid_argument("sim renderer: replace of unknown mesh " + std::to_string(handle));
+  destroyMesh(it->second);
+  it->second = uploadMesh(mesh);
 }
 
 std::size_t Renderer::meshCount() const { return impl_->meshes.size(); }
 std::size_t Renderer::lastTriangleCount() const { return impl_->last_triangles; }
+std::size_t Renderer::shadowMapDraws() const { return impl_->shadows->mapDraws(); }
 const RendererConfig& Renderer::config() const { return impl_->config; }
 
 void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
@@ -196,6 +160,19 @@ void Renderer::Impl::checkSize(const camera::StereoRig& rig) const {
                               std::to_string(config.width) + "x" + std::to_string(config.height));
 }
 
+void Renderer::Impl::prepareShadows(const camera::StereoRig& rig,
+                                    const std::vector<geometry::Transform>& T_w_cs,
+                                    const Lighting& lighting, const FrameEffects& effects) {
+  ShadowFrameInput in;
+  in.sun_w = lighting.sun_direction_w;
+  in.shadows = lighting.shadows && lighting.sun > 0.0;
+  in.T_w_v = effects.T_w_v;
+  in.rig = &rig;
+  in.T_w_cs = T_w_cs;
+  in.far = config.far;
+  program = programs[static_cast<int>(shadows->prepare(in, meshes))];
+}
+
 void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& effects) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glEnable(GL_DEPTH_TEST);
@@ -203,8 +180,10 @@ void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& ef
   const float sky = static_cast<float>(std::clamp(lighting.sky, 0.0, 1.0));
   glClearColor(sky, sky, sky, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(program);
-  setLighting(lighting, effects);
+  for (GLuint p : {programs[0], program}) {
+    glUseProgram(p);
+    setLighting(p, lighting, effects);
+  }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D_ARRAY, textures);
   last_triangles = 0;
@@ -213,24 +192,39 @@ void Renderer::Impl::beginFrame(const Lighting& lighting, const FrameEffects& ef
 void Renderer::Impl::drawView(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                               std::uint32_t seed, int x_offset) {
   glViewport(x_offset, 0, rig.width, rig.height);
-  glUniform1ui(glGetUniformLocation(program, "u_seed"), seed);
   const geometry::Transform T_c_w = T_w_c.inverse();
   const Eigen::Matrix4d P = clipFromCamera(rig, config.near, config.far);
-  const GLint loc_clip = glGetUniformLocation(program, "u_clip_from_model");
-  const GLint loc_origin = glGetUniformLocation(program, "u_origin");
   // Front to back, so early depth rejection skips hidden fragments.
   std::vector<std::pair<double, const GpuMesh*>> visible;
   for (const auto& [handle, mesh] : meshes) {
-    if (!culled(mesh, T_c_w, rig))
+    if (!sphereOutsideView(rig, T_c_w, mesh.centre_w, mesh.radius, config.far))
       visible.emplace_back((T_c_w * mesh.centre_w).norm() - mesh.radius, &mesh);
   }
   std::sort(visible.begin(), visible.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [distance, mesh] : visible) {
-    geometry::Transform T_w_m = geometry::Transform::Identity();
-    T_w_m.translation() = mesh->origin_w;
+  // With shadows, meshes lit only by indoor lamps go first, with the program that has no
+  // shadow code (the sun does not reach them), then the rest.
+  std::vector<const GpuMesh*> lamp_lit, rest;
+  for (const auto& [distance, mesh] : visible)
+    (program != programs[0] && !mesh->outdoor ? lamp_lit : rest).push_back(mesh);
+  if (!lamp_lit.empty()) drawMeshes(programs[0], lamp_lit, P, T_c_w, seed);
+  drawMeshes(program, rest, P, T_c_w, seed);
+}
+
+void Renderer::Impl::drawMeshes(GLuint p, const std::vector<const GpuMesh*>& list,
+                                const Eigen::Matrix4d& P, const geometry::Transform& T_c_w,
+                                std::uint32_t seed) {
+  glUseProgram(p);
+  glUniform1ui(glGetUniformLocation(p, "u_seed"), seed);
+  const GLint loc_clip = glGetUniformLocation(p, "u_clip_from_model");
+  const GLint loc_origin = glGetUniformLocation(p, "u_origin");
+  const GLint loc_shadow = glGetUniformLocation(p, "u_shadow_from_model");
+  const GLint loc_rover = glGetUniformLocation(p, "u_rover_from_model");
+  for (const GpuMesh* mesh : list) {
+    const geometry::Transform T_w_m = mesh->T_w_m();
     const Eigen::Matrix4f M = (P * (T_c_w * T_w_m).matrix()).cast<float>();
     glUniformMatrix4fv(loc_clip, 1, GL_FALSE, M.data());
+    shadows->setMeshUniforms(loc_shadow, loc_rover, T_w_m);
     glUniform3f(loc_origin, float(mesh->origin_w.x()), float(mesh->origin_w.y()),
                 float(mesh->origin_w.z()));
     glBindVertexArray(mesh->vao);
@@ -250,6 +244,7 @@ cv::Mat Renderer::Impl::readBack(int width, int height) const {
 cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                          const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
+  impl_->prepareShadows(rig, {T_w_c}, lighting, effects);
   impl_->beginFrame(lighting, effects);
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
   return impl_->readBack(rig.width, rig.height);
@@ -258,9 +253,11 @@ cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform
 StereoImages Renderer::renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
                                     const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
+  const geometry::Transform T_w_r = rightCameraPose(rig, T_w_c);
+  impl_->prepareShadows(rig, {T_w_c, T_w_r}, lighting, effects);  // one sun view for both
   impl_->beginFrame(lighting, effects);
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
-  impl_->drawView(rig, rightCameraPose(rig, T_w_c), effects.noise_seed + 1, rig.width);
+  impl_->drawView(rig, T_w_r, effects.noise_seed + 1, rig.width);
   const cv::Mat both = impl_->readBack(2 * rig.width, rig.height);
   return {both.colRange(0, rig.width).clone(), both.colRange(rig.width, 2 * rig.width).clone()};
 }
