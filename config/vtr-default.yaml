@@ -272,6 +272,34 @@ repeat:
     agree_m: 0.05
     # agreement in rotation (deg); > 0
     agree_deg: 1.0
+  # experiences: what a pass stores and what it localizes against
+  experiences:
+    # store this pass's experience of each submap it drives through
+    record: true
+    # stored experiences matched per frame besides the teach (0 = teach only); in [0, 16]
+    select: 4
+    # repeat experiences kept per submap; the least useful is dropped beyond it; >= 1
+    max_per_submap: 8
+    # frames on VO alone are stored up to this far past a localized one (m) ...; >= 0
+    dead_reckon_limit_m: 3.0
+    # ... if the next localization corrects VO by at most this (m); > 0
+    max_reacquire_correction_m: 0.1
+    # share of a submap's frames with a good pose needed to store its experience; in [0, 1]
+    min_usable_fraction: 0.5
+    # fewest landmarks of a stored experience; >= 3
+    min_landmarks: 100
+    # most landmarks stored (most observed); >= 3
+    max_landmarks: 1600
+    # landmarks seen in fewer frames are not stored; >= 1
+    min_track_frames: 2
+    # experiences are selected again every this many frames; >= 1
+    reselect_frames: 10
+    # a frame feature votes for an experience with a descriptor this close (Hamming); in [0, 256]
+    vote_distance: 40
+    # frame features that vote; >= 1
+    vote_features: 100
+    # weight of recent success along the pass against the vote share; >= 0
+    success_weight: 1.0
 
 # navigation runtime: frame delivery and timeouts
 runtime:

@@ -269,6 +269,33 @@ void fields(V& v, navigation::StartSearchConfig& c) {
   v.check([&] { return navigation::validationError(c); });
 }
 
+template <class V>
+void fields(V& v, navigation::ExperienceConfig& c) {
+  v.field("record", c.record, "store this pass's experience of each submap it drives through");
+  v.field("select", c.select, closed(0, 16),
+          "stored experiences matched per frame besides the teach (0 = teach only)");
+  v.field("max_per_submap", c.max_per_submap, atLeast(1),
+          "repeat experiences kept per submap; the least useful is dropped beyond it");
+  v.field("dead_reckon_limit_m", c.dead_reckon_limit_m, atLeast(0.0),
+          "frames on VO alone are stored up to this far past a localized one (m) ...");
+  v.field("max_reacquire_correction_m", c.max_reacquire_correction_m, positive(),
+          "... if the next localization corrects VO by at most this (m)");
+  v.field("min_usable_fraction", c.min_usable_fraction, closed(0.0, 1.0),
+          "share of a submap's frames with a good pose needed to store its experience");
+  v.field("min_landmarks", c.min_landmarks, atLeast(3), "fewest landmarks of a stored experience");
+  v.field("max_landmarks", c.max_landmarks, atLeast(3), "most landmarks stored (most observed)");
+  v.field("min_track_frames", c.min_track_frames, atLeast(1),
+          "landmarks seen in fewer frames are not stored");
+  v.field("reselect_frames", c.reselect_frames, atLeast(1),
+          "experiences are selected again every this many frames");
+  v.field("vote_distance", c.vote_distance, closed(0, 256),
+          "a frame feature votes for an experience with a descriptor this close (Hamming)");
+  v.field("vote_features", c.vote_features, atLeast(1), "frame features that vote");
+  v.field("success_weight", c.success_weight, atLeast(0.0),
+          "weight of recent success along the pass against the vote share");
+  v.check([&] { return navigation::validationError(c); });
+}
+
 /// Only the start of a repeat; its tracker, route and localization are sections of their own.
 template <class V>
 void fields(V& v, navigation::RepeatConfig& c) {
@@ -276,6 +303,8 @@ void fields(V& v, navigation::RepeatConfig& c) {
           "refuse a start farther than this from the path (m)");
   v.section("start", "the start search while the vehicle stands still",
             [&] { fields(v, c.start); });
+  v.section("experiences", "experiences: what a pass stores and what it localizes against",
+            [&] { fields(v, c.experiences); });
 }
 
 template <class V>

@@ -139,6 +139,8 @@ RepeatResult repeatInSim(const sim::WorldSpec& world, const std::vector<io::Stam
   runtime::RepeatRequest request;
   request.route = o.map.string();
   request.reverse = o.reverse;
+  request.label = o.name;
+  request.changes = o.appearance ? o.changes : (o.changes == "none" ? "" : o.changes);
   if (const runtime::CommandResult r = rt.startRepeat(request); !r)
     throw navigation::RepeatRefused(r.reason);
   const auto max_frames = static_cast<std::size_t>(3.0 * length / 0.05 + 200);

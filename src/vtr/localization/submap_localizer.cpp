@@ -186,6 +186,9 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
   result.correction_m = correction.translation().norm();
   result.correction_deg = geometry::rotationAngle(correction) * kRadToDeg;
   result.fit = T_m_c;
+  result.inlier_landmarks.clear();
+  for (int i : fit.inliers)
+    result.inlier_landmarks.push_back(fit.cs[static_cast<std::size_t>(i)].ref);
   result.reason = gateReason(result, m);
   if (!result.reason.empty()) return;
   result.localized = true;

@@ -58,6 +58,8 @@ struct LocalizationResult {
   double time_ms = 0.0;
   /// The refined estimate when a fit was made, also when the gate rejected it.
   std::optional<geometry::Transform> fit;
+  /// Landmark indices (into the submap's landmarks) of the inliers of the fit.
+  std::vector<int> inlier_landmarks;
   /// The matches of the final search with their inlier flags (empty before matching).
   std::vector<MatchedFeature> features;
 };

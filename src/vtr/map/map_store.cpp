@@ -70,6 +70,8 @@ const fs::path& MapStore::file() const { return state_->file; }
 const MapMetadata& MapStore::metadata() const { return state_->metadata; }
 int MapStore::formatVersion() const { return state_->format_version; }
 
+bool MapStore::writable() const { return state_->writable; }
+
 MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool replace) {
   const std::string name = "map store " + file.string();
   if (fs::exists(file)) {

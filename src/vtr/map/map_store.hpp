@@ -88,6 +88,8 @@ class MapStore {
   const MapMetadata& metadata() const;
   /// The format version of the file as opened (1 for an old store opened read-only).
   int formatVersion() const;
+  /// Opened for writing (create, or openForExperiences): passes and experiences can be stored.
+  bool writable() const;
 
   /// Writes the submap and its edges to submaps already stored, in one
   /// transaction. Throws for a duplicate id, a bad submap or a read-only store.

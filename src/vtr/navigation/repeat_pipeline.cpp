@@ -82,10 +82,12 @@ std::size_t poseAt(const map::Submap& submap, double s, control::Direction direc
 
 }  // namespace
 
-map::MapStore openRepeatStore(const std::filesystem::path& file) {
+map::MapStore openRepeatStore(const std::filesystem::path& file, bool for_experiences,
+                              const map::ExperienceStoreConfig& config) {
   if (!std::filesystem::exists(file))
     throw RepeatRefused("map " + file.string() + " does not exist");
   try {
+    if (for_experiences) return map::MapStore::openForExperiences(file, config);
     return map::MapStore::open(file);
   } catch (const std::exception& e) {
     throw RepeatRefused(std::string("cannot repeat on map ") + file.string() + ": " + e.what());
@@ -105,10 +107,122 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       start_place_(startPlace(geometry_, start, direction, store_.file().string())),
       route_(routeIds(chain_), direction, config_.route),
       tracker_(config_.tracker),
-      T_c_v_(store_.metadata().T_v_c.inverse()) {}
+      T_c_v_(store_.metadata().T_v_c.inverse()),
+      selector_(config_.experiences) {
+  report_.recording = config_.experiences.record && store_.writable();
+}
 
 RepeatPipeline::~RepeatPipeline() {
   if (next_.valid()) next_.wait();
+  try {
+    closePass("the repeat ended before its route did");
+  } catch (...) {  // a destructor must not throw; the pass stays "running" in the store
+  }
+}
+
+void RepeatPipeline::describePass(std::string label, std::string changes) {
+  pass_label_ = std::move(label);
+  pass_changes_ = std::move(changes);
+}
+
+void RepeatPipeline::stop(const std::string& why) {
+  route_.stop(why);
+  closePass(why);
+}
+
+RepeatPipeline::Loaded RepeatPipeline::load(map::SubmapId id) const {
+  Loaded out;
+  out.submap = std::make_shared<const map::Submap>(store_.loadSubmap(id));
+  if (config_.experiences.select > 0)
+    for (map::SubmapExperience& e : store_.loadExperiences(id))
+      out.experiences.push_back(std::make_shared<const map::SubmapExperience>(std::move(e)));
+  return out;
+}
+
+void RepeatPipeline::enterSubmap(Loaded loaded) {
+  current_ = std::move(loaded.submap);
+  current_experiences_ = std::move(loaded.experiences);
+  selector_.setSubmap(current_, current_experiences_);
+  localizer_->setSubmap(current_);
+  storeUses();
+}
+
+void RepeatPipeline::beginPass() {
+  if (!report_.recording) return;
+  map::PassInfo info;
+  info.kind = map::PassKind::kRepeat;
+  info.label = pass_label_;
+  info.changes = pass_changes_;
+  info.direction = direction_ == control::Direction::kForward ? map::PassDirection::kForward
+                                                              : map::PassDirection::kReverse;
+  try {
+    pass_ = store_.beginPass(info);
+    report_.pass = pass_->value;
+  } catch (const std::exception& e) {
+    report_.recording = false;
+    report_.errors.push_back(std::string("beginning the pass failed: ") + e.what());
+  }
+}
+
+void RepeatPipeline::recordExperience(const TrackedFrame& tracked,
+                                      const localization::LocalizationResult& result,
+                                      double distance_step, map::SubmapId submap) {
+  if (!pass_) return;
+  if (!recorder_)
+    recorder_.emplace(config_.experiences, tracked.frame.descriptors.cols > 0
+                                               ? tracked.frame.descriptors.cols
+                                               : store_.metadata().descriptor_bytes);
+  ExperienceFrame f;
+  f.submap = submap;
+  f.index = static_cast<std::int64_t>(frames_);
+  f.frame = &tracked.frame;
+  f.track_ids = &tracked.estimate.track_ids;
+  f.T_m_c = T_m_c_;
+  f.localized = result.localized;
+  f.correction_m = result.correction_m;
+  f.distance_step = distance_step;
+  recorder_->add(f);
+}
+
+void RepeatPipeline::storeFinished(std::vector<map::SubmapExperience> experiences) {
+  for (map::SubmapExperience& e : experiences) {
+    e.pass = *pass_;
+    try {
+      report_.dropped += store_.appendExperience(e).size();
+      ++report_.stored;
+    } catch (const std::exception& ex) {
+      report_.errors.push_back("storing the experience of submap " +
+                               std::to_string(e.submap.value) + " failed: " + ex.what());
+    }
+  }
+  if (recorder_) report_.skipped = recorder_->stats().skipped;
+}
+
+void RepeatPipeline::storeUses() {
+  const std::vector<map::ExperienceUse> uses = selector_.takeUses();
+  if (uses.empty() || !pass_) return;
+  try {
+    store_.recordUse(uses);
+  } catch (const std::exception& e) {
+    report_.errors.push_back(std::string("counting experience uses failed: ") + e.what());
+  }
+}
+
+void RepeatPipeline::closePass(const std::string& why) {
+  if (!pass_) return;
+  if (recorder_) storeFinished(recorder_->flush());
+  const std::vector<map::ExperienceUse> uses = selector_.takeUses(true);
+  report_.localized_fraction = report_.length_m > 0.0 ? localized_m_ / report_.length_m : 0.0;
+  try {
+    if (!uses.empty()) store_.recordUse(uses);
+    if (route_.status().state == RouteState::kComplete)
+      store_.finishPass(*pass_, {report_.length_m, report_.localized_fraction});
+    else
+      store_.abortPass(*pass_, why);
+  } catch (const std::exception& e) {
+    report_.errors.push_back(std::string("closing the pass failed: ") + e.what());
+  }
+  pass_.reset();
 }
 
 geometry::Pose2D RepeatPipeline::poseInP() const {
@@ -127,9 +241,7 @@ void RepeatPipeline::preloadNext() {
   if (direction_ == control::Direction::kReverse && index > 0) next_id_ = chain_[index - 1];
   if (!next_id_) return;
   const map::SubmapId id = *next_id_;
-  next_ = std::async(std::launch::async, [this, id] {
-    return std::shared_ptr<const map::Submap>(std::make_shared<map::Submap>(store_.loadSubmap(id)));
-  });
+  next_ = std::async(std::launch::async, [this, id] { return load(id); });
 }
 
 std::optional<bool> RepeatPipeline::tryHandoff() {
@@ -140,22 +252,21 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
   // Loaded on entering the current submap, so normally ready; if not, wait for it here
   // rather than drive on with the old submap or skip the frame.
   const bool waited = next_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
-  std::shared_ptr<const map::Submap> next;
+  Loaded next;
   try {
     next = next_.get();
   } catch (const std::exception& e) {
     route_.stop(std::string("loading the next submap failed: ") + e.what());
     return std::nullopt;
   }
-  const std::optional<geometry::Transform> T_mnew_mold = edgeTransform(*current_, *next);
+  const std::optional<geometry::Transform> T_mnew_mold = edgeTransform(*current_, *next.submap);
   if (!T_mnew_mold) {
     route_.stop("no edge between submaps " + std::to_string(current_->id.value) + " and " +
-                std::to_string(next->id.value));
+                std::to_string(next.submap->id.value));
     return std::nullopt;
   }
   T_m_c_ = *T_mnew_mold * T_m_c_;  // T_mnew_c = T_mnew_mold * T_mold_c
-  current_ = std::move(next);
-  localizer_->setSubmap(current_);
+  enterSubmap(std::move(next));
   route_.completeHandoff(RouteSubmapId{current_->id.value}, referencePath2d(*current_));
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
   ++handoffs_;
@@ -175,8 +286,15 @@ RepeatFrame RepeatPipeline::recordOf(const localization::LocalizationResult& loc
   return record;
 }
 
-std::vector<StartCandidate> RepeatPipeline::startCandidates(std::size_t start_index) {
-  std::vector<StartCandidate> out{{current_, geometry::Transform::Identity()}};
+std::vector<StartCandidate> RepeatPipeline::startCandidates(std::size_t start_index,
+                                                            const Loaded& start) {
+  // Standing still, cost does not matter: each submap with all its stored experiences.
+  auto combined = [](const Loaded& l) {
+    std::vector<const map::SubmapExperience*> all;
+    for (const auto& e : l.experiences) all.push_back(e.get());
+    return all.empty() ? l.submap : combineLandmarks(*l.submap, all);
+  };
+  std::vector<StartCandidate> out{{combined(start), geometry::Transform::Identity()}};
   for (int side : {1, -1}) {  // ahead in the driving direction first, then behind
     const int step = direction_ == control::Direction::kForward ? side : -side;
     std::shared_ptr<const map::Submap> previous = current_;
@@ -184,13 +302,12 @@ std::vector<StartCandidate> RepeatPipeline::startCandidates(std::size_t start_in
     for (int d = 1; d <= config_.start.neighbours; ++d) {
       const long index = static_cast<long>(start_index) + step * d;
       if (index < 0 || index >= static_cast<long>(chain_.size())) break;
-      auto next = std::make_shared<const map::Submap>(
-          store_.loadSubmap(chain_[static_cast<std::size_t>(index)]));
-      const std::optional<geometry::Transform> T_prev_next = edgeTransform(*next, *previous);
+      const Loaded next = load(chain_[static_cast<std::size_t>(index)]);
+      const std::optional<geometry::Transform> T_prev_next = edgeTransform(*next.submap, *previous);
       if (!T_prev_next) break;
       T_ms_prev = T_ms_prev * *T_prev_next;
-      out.push_back({next, T_ms_prev});
-      previous = std::move(next);
+      out.push_back({combined(next), T_ms_prev});
+      previous = next.submap;
     }
   }
   return out;
@@ -205,9 +322,10 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
                         vision::toString(tracked.frame.feature_type) +
                         "' (set front_end.extractor.feature_type to repeat it)");
   if (!search_) {
-    current_ = std::make_shared<map::Submap>(store_.loadSubmap(first));
+    start_loaded_ = load(first);
+    current_ = start_loaded_.submap;
     const std::size_t k = poseAt(*current_, start_place_.s, direction_);
-    search_ = std::make_unique<StartSearch>(startCandidates(start_place_.index),
+    search_ = std::make_unique<StartSearch>(startCandidates(start_place_.index, start_loaded_),
                                             current_->T_m_v(k) * T_c_v_.inverse(), T_c_v_.inverse(),
                                             config_.start);
   }
@@ -218,7 +336,7 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
     record.localized = false;
     return record;
   }
-  localizer_->setSubmap(current_);
+  enterSubmap(std::move(start_loaded_));
   if (outcome.state == StartOutcome::State::kRefused)
     throw RepeatRefused("start refused: no localization against submap " +
                         std::to_string(first.value) + " of " + store_.file().string() + " (" +
@@ -233,6 +351,7 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
                         std::to_string(config_.max_start_distance_m) + " m)");
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
   started_ = true;
+  beginPass();
   preloadNext();
   return record;
 }
@@ -241,7 +360,10 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
   const geometry::Transform& T_prev_c = tracked.estimate.T_prev_c;
   const geometry::Transform prior = T_m_c_ * T_prev_c;  // T_m_c = T_m_c_prev * T_prev_c
   Localized out;
+  if (std::shared_ptr<const map::Submap> landmarks = selector_.select(tracked.frame))
+    localizer_->setSubmap(std::move(landmarks));
   out.result = localizer_->localize(tracked.frame, prior, !last_localized_);
+  selector_.observe(out.result);
   T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized
   // Distance the vehicle origin moved: |r| of T_v_prev_v = T_v_c T_prev_c T_c_v.
   out.distance_step = (T_c_v_.inverse() * T_prev_c * T_c_v_).translation().norm();
@@ -281,6 +403,13 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
     const Localized loc = localizeFrame(tracked);
     record = recordOf(loc.result);
     record.distance_step = loc.distance_step;
+    for (const auto& [pass, n] : selector_.lastInliers())
+      if (pass != map::kTeachPass) record.experience_inliers += n;
+    record.experiences_selected =
+        selector_.blocks().empty() ? 0 : static_cast<int>(selector_.blocks().size()) - 1;
+    report_.length_m += loc.distance_step;
+    if (loc.result.localized) localized_m_ += loc.distance_step;
+    recordExperience(tracked, loc.result, loc.distance_step, current_->id);
   }
   record.index = frames_++;
   record.timestamp = tracked.frame.timestamp;
@@ -293,6 +422,8 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
     const Driven driven = drive(dt, record.localized, record.distance_step);
     record.handoff = driven.handoff;
     record.handoff_waited = driven.handoff_waited;
+    if (driven.handoff && recorder_ && pass_) storeFinished(recorder_->takeFinished());
+    if (route_.finished()) closePass(route_.status().message);
     record.command = driven.command;
     times.control_ms = msSince(control_start);
     record.submap = current_->id;

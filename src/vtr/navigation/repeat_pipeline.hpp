@@ -20,6 +20,14 @@
 // neighbours, zero command meanwhile) does not localize within start.max_frames frames, or
 // that puts the vehicle more than max_start_distance_m from the path.
 //
+// Experiences (map/experience.hpp): each frame is localized against the teach's landmarks
+// plus the stored experiences the selector picks (experience_selector.hpp); the next
+// submap's experiences load with it. When config.experiences.record is set and the store is
+// writable, the pass is begun in the store at the start, each submap's experience is written
+// (one transaction) once the vehicle has left it, uses are counted per submap, and the pass
+// is finished when the route completes or stops (aborted with the reason if the pipeline is
+// destroyed first). A failed experience write is reported and the pass carries on.
+//
 // Threads: one caller thread drives process(); the only other thread is the preload of
 // the next submap, which alone reads the store while it runs.
 #include <filesystem>
@@ -32,6 +40,8 @@
 
 #include "vtr/control/path_tracker.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/navigation/experience_recorder.hpp"
+#include "vtr/navigation/experience_selector.hpp"
 #include "vtr/navigation/front_end.hpp"
 #include "vtr/navigation/map_localizer.hpp"
 #include "vtr/navigation/repeat_types.hpp"
@@ -47,9 +57,11 @@ class RepeatRefused : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Opens a route's store for a repeat (read-only, checked). Throws RepeatRefused naming the
-/// file and the problem.
-map::MapStore openRepeatStore(const std::filesystem::path& file);
+/// Opens a route's store for a repeat (checked): read-only, or for storing the pass's
+/// experiences (a version-1 store is upgraded). Throws RepeatRefused naming the file and the
+/// problem.
+map::MapStore openRepeatStore(const std::filesystem::path& file, bool for_experiences = false,
+                              const map::ExperienceStoreConfig& config = {});
 
 class RepeatPipeline {
  public:
@@ -68,8 +80,11 @@ class RepeatPipeline {
   /// Held: frames are still localized and followed along the route, but the command is zero
   /// and the tracker ramps up from standstill on release (pause / resume).
   void setHold(bool hold);
-  /// Safety stop on request (zero command from now on).
-  void stop(const std::string& why) { route_.stop(why); }
+  /// Safety stop on request (zero command from now on); the pass is closed in the store.
+  void stop(const std::string& why);
+  /// Label and appearance changes stored with this pass (call before the first frame).
+  void describePass(std::string label, std::string changes);
+  const ExperienceReport& experienceReport() const { return report_; }
 
   bool finished() const { return route_.finished(); }
   const RouteStatus& status() const { return route_.status(); }
@@ -84,12 +99,24 @@ class RepeatPipeline {
   std::shared_ptr<const map::Submap> currentSubmap() const { return current_; }
 
  private:
+  struct Loaded {
+    std::shared_ptr<const map::Submap> submap;
+    std::vector<std::shared_ptr<const map::SubmapExperience>> experiences;
+  };
+  Loaded load(map::SubmapId id) const;
+  void enterSubmap(Loaded loaded);
+  void beginPass();
+  void recordExperience(const TrackedFrame& frame, const localization::LocalizationResult& result,
+                        double distance_step, map::SubmapId submap);
+  void storeFinished(std::vector<map::SubmapExperience> experiences);
+  void storeUses();
+  void closePass(const std::string& why);
   struct Localized {
     localization::LocalizationResult result;
     double distance_step = 0.0;
   };
   RepeatFrame startRoute(const TrackedFrame& frame);
-  std::vector<StartCandidate> startCandidates(std::size_t start_index);
+  std::vector<StartCandidate> startCandidates(std::size_t start_index, const Loaded& start);
   Localized localizeFrame(const TrackedFrame& frame);
   struct Driven {
     bool handoff = false, handoff_waited = false;
@@ -116,7 +143,14 @@ class RepeatPipeline {
   geometry::Transform T_m_c_ = geometry::Transform::Identity();
   std::shared_ptr<const map::Submap> current_;
   std::optional<map::SubmapId> next_id_;
-  std::future<std::shared_ptr<const map::Submap>> next_;
+  std::future<Loaded> next_;
+  std::vector<std::shared_ptr<const map::SubmapExperience>> current_experiences_;
+  ExperienceSelector selector_;
+  std::optional<ExperienceRecorder> recorder_;
+  std::optional<map::PassId> pass_;
+  std::string pass_label_, pass_changes_;
+  ExperienceReport report_;
+  double localized_m_ = 0.0;
   bool started_ = false;
   bool last_localized_ = false;
   bool hold_ = false;
@@ -124,6 +158,7 @@ class RepeatPipeline {
   std::size_t handoffs_ = 0;
   std::size_t handoff_waits_ = 0;
   std::unique_ptr<StartSearch> search_;  ///< until the start is found
+  Loaded start_loaded_;                  ///< the start submap while searching
 };
 
 /// The submap ids of a store in route order, following its explicit edges. Throws

@@ -2,6 +2,7 @@
 // Plain types of the repeat pass (repeat_pipeline.hpp): its configuration and the record
 // it logs for every frame.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "vtr/localization/localization_config.hpp"
 #include "vtr/localization/submap_localizer.hpp"
 #include "vtr/map/submap_id.hpp"
+#include "vtr/navigation/experience_config.hpp"
 #include "vtr/navigation/route_types.hpp"
 #include "vtr/navigation/start_search_config.hpp"
 
@@ -28,6 +30,21 @@ struct RepeatConfig {
   /// How the start searches while the vehicle stands still (zero command) before it is
   /// refused.
   StartSearchConfig start;
+  /// What the pass stores of what it saw, and how many stored experiences it localizes
+  /// against (experience_recorder.hpp, experience_selector.hpp).
+  ExperienceConfig experiences;
+};
+
+/// What a repeat pass did with experiences, for its summary.
+struct ExperienceReport {
+  bool recording = false;            ///< this pass stores its experiences
+  std::int64_t pass = 0;             ///< its pass id in the store (0: none)
+  std::size_t stored = 0;            ///< submap experiences written
+  std::size_t dropped = 0;           ///< older experiences dropped by the cap
+  std::vector<std::string> skipped;  ///< submaps not stored, with the reason
+  std::vector<std::string> errors;   ///< writes that failed (the pass carries on)
+  double length_m = 0.0;             ///< driven after the start
+  double localized_fraction = 0.0;   ///< of that distance
 };
 
 /// Where a repeat starts: the route's start in the driving direction by default, or part way
@@ -60,6 +77,8 @@ struct RepeatFrame {
   int candidates = 0;  ///< landmarks predicted in view
   int matches = 0;
   int inliers = 0;
+  int experience_inliers = 0;    ///< of the inliers, landmarks of stored repeat experiences
+  int experiences_selected = 0;  ///< stored experiences matched besides the teach
   double quality = 0.0;
   std::string localization_reason;                     ///< why not localized
   std::vector<localization::MatchedFeature> features;  ///< matched to the map, with inlier flags

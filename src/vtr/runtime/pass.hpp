@@ -25,6 +25,10 @@ struct RepeatRequest {
   std::string route;
   bool reverse = false;
   navigation::RepeatStart start;  ///< default: the start of the route in the driving direction
+  /// Store this pass's experiences (when the config's repeat.experiences.record is also on).
+  bool record_experience = true;
+  std::string label;    ///< stored with the pass ("repeat 3"); may be empty
+  std::string changes;  ///< appearance changes known to the caller ("gravel,lighting")
 };
 
 /// What a pass says about one frame.

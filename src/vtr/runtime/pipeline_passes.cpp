@@ -74,6 +74,9 @@ RepeatState repeatState(const navigation::RepeatFrame& f, const navigation::Repe
   s.candidates = f.candidates;
   s.matches = f.matches;
   s.inliers = f.inliers;
+  s.experience_inliers = f.experience_inliers;
+  s.experiences_selected = f.experiences_selected;
+  s.experiences_stored = p.experienceReport().stored;
   s.quality = f.quality;
   s.localization_reason = f.localization_reason;
   s.unlocalized_distance = f.unlocalized_distance;
@@ -88,15 +91,27 @@ RepeatState repeatState(const navigation::RepeatFrame& f, const navigation::Repe
   return s;
 }
 
+bool recording(const RepeatRequest& request, const Config& config) {
+  return request.record_experience && config.repeat.experiences.record;
+}
+
+navigation::RepeatConfig withRecording(navigation::RepeatConfig config, bool record) {
+  config.experiences.record = record;
+  return config;
+}
+
 class RepeatPass final : public Pass {
  public:
   RepeatPass(const std::filesystem::path& store, const camera::StereoRig& rig,
              const RepeatRequest& request, const Config& config)
       : front_(rig, config.front_end),
         reverse_(request.reverse),
-        repeat_(navigation::openRepeatStore(store), rig,
-                request.reverse ? control::Direction::kReverse : control::Direction::kForward,
-                config.repeat, request.start) {}
+        repeat_(navigation::openRepeatStore(store, recording(request, config),
+                                            {config.repeat.experiences.max_per_submap}),
+                rig, request.reverse ? control::Direction::kReverse : control::Direction::kForward,
+                withRecording(config.repeat, recording(request, config)), request.start) {
+    repeat_.describePass(request.label, request.changes);
+  }
 
   PassFrame process(const StereoInput& input, double dt) override {
     const navigation::TrackedFrame tracked = front_.process(input.left, input.right, input.stamp);

@@ -42,6 +42,9 @@ struct RepeatState {
   double heading_error = 0.0;  ///< rad (estimated)
   bool localized = false;
   int candidates = 0, matches = 0, inliers = 0;
+  int experience_inliers = 0;          ///< of the inliers, from stored repeat experiences
+  int experiences_selected = 0;        ///< stored experiences matched besides the teach
+  std::size_t experiences_stored = 0;  ///< by this pass so far
   double quality = 0.0;  ///< inliers / matches of the final estimate (0 if rejected before it)
   std::string localization_reason;    ///< why not localized
   double unlocalized_distance = 0.0;  ///< m on visual odometry alone
