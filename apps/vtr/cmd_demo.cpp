@@ -1,4 +1,6 @@
-// vtr demo: the README's main job. Teaches `paper-route` in the simulator, repeats it six
+// vtr demo: the README's main job. With --experiences N: the drifting series of
+// demo_experiences.hpp instead of the six repeats.
+// Teaches `paper-route` in the simulator, repeats it six
 // times (plain x3, a lighting change, gravel shifted, in reverse) closed loop, and writes
 // a report folder: index.html with the figures and the table, summary.json, the
 // ground-truth vehicle tracks in TUM format and the per-frame logs.
@@ -16,6 +18,7 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "demo_experiences.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
@@ -37,6 +40,8 @@ struct DemoOptions {
   std::string passes;  ///< comma-separated pass kinds; empty: the default six (or one, quick)
   double start_lateral = drivers::SimRepeatOptions{}.start_lateral;
   double start_heading = drivers::SimRepeatOptions{}.start_heading_deg;
+  int experiences = 0;  ///< > 0: the drifting series with and without experiences
+  std::uint64_t drift_seed = 1;
 };
 
 struct DemoRepeat {
@@ -122,6 +127,16 @@ void runDemo(const DemoOptions& opt) {
   const runtime::Config config = loadRunConfig(opt.config);
   const drivers::SimTeachResult teach = teachOrReuse(world, out, opt, config);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
+  if (opt.experiences > 0) {
+    ExperienceDemoOptions e;
+    e.passes = opt.experiences;
+    e.seed = opt.drift_seed;
+    e.start_lateral = opt.start_lateral;
+    e.start_heading_deg = opt.start_heading;
+    e.max_vo_distance = opt.max_vo_distance;
+    runExperienceDemo(world, opt.world, teach, out, config, e);
+    return;
+  }
   report::RepeatReport report;
   report.title = "vtr demo: " + opt.world;
   report.world = opt.world;
@@ -194,6 +209,13 @@ void addDemoCommand(CLI::App& app) {
       ->check(CLI::Range(-2.0, 2.0));
   cmd->add_option("--start-heading", opt->start_heading, "Start heading offset (degrees)")
       ->check(CLI::Range(-45.0, 45.0));
+  cmd->add_option("--experiences", opt->experiences,
+                  "Instead: N repeats whose appearance drifts (sun into dusk, gravel re-laid, "
+                  "objects moved), once storing and using experiences and once with the teach "
+                  "alone, compared in experiences.md")
+      ->check(CLI::Range(1, 50))
+      ->excludes("--passes");
+  cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drifting series");
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] { runDemo(*opt); });
 }
