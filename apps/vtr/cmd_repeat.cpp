@@ -18,6 +18,7 @@
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
+#include "vtr/map/map_store.hpp"
 #include "vtr/sim/appearance_series.hpp"
 #include "vtr/sim/world.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -37,6 +38,7 @@ struct RepeatOptions {
   int drift_pass = -1;  // >= 0: pass K of a drift series (sim/appearance_series.hpp)
   int drift_passes = sim::DriftSeriesConfig{}.passes;
   std::uint64_t drift_seed = 1;
+  bool no_experience = false;
 };
 
 std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
@@ -52,6 +54,22 @@ std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
 
 std::string defaultLog(const std::string& map, const char* extension) {
   return std::filesystem::path(map).replace_extension(extension).string();
+}
+
+/// What the pass left in the map: its experiences, or why none.
+std::string experienceLine(const std::filesystem::path& file, const runtime::Config& config) {
+  if (!config.repeat.experiences.record) return "experiences: not stored (--no-experience)\n";
+  const map::MapStore store = map::MapStore::open(file);
+  const map::PassInfo pass = store.listPasses().back();
+  if (pass.kind != map::PassKind::kRepeat) return "experiences: not stored (map read-only)\n";
+  std::size_t mine = 0, all = 0;
+  for (const map::ExperienceInfo& e : store.listExperiences()) {
+    ++all;
+    mine += e.pass == pass.id;
+  }
+  return "experiences: pass " + std::to_string(pass.id.value) + " (" + map::toString(pass.state) +
+         ") stored " + std::to_string(mine) + " submap experiences; the map holds " +
+         std::to_string(all) + "\n";
 }
 
 void repeatSim(const RepeatOptions& opt) {
@@ -80,10 +98,12 @@ void repeatSim(const RepeatOptions& opt) {
   o.start_lateral = opt.lateral;
   o.start_heading_deg = opt.heading_deg;
   o.config = loadRunConfig(opt.config);
+  if (opt.no_experience) o.config.repeat.experiences.record = false;
   o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
   o.log_csv = opt.log.empty() ? defaultLog(opt.map, ".repeat.csv") : opt.log;
   const drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
-  std::cout << eval::summaryTable({r.summary}) << "log: " << o.log_csv.string() << "\n";
+  std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
+            << "log: " << o.log_csv.string() << "\n";
   if (!opt.summary.empty())
     std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
   if (!r.summary.completed)
@@ -131,6 +151,7 @@ void repeatDataset(const RepeatOptions& opt) {
   o.reverse = opt.reverse;
   o.log = opt.log.empty() ? defaultLog(opt.map, ".open-loop.csv") : opt.log;
   o.config = loadRunConfig(opt.config);
+  if (opt.no_experience) o.config.repeat.experiences.record = false;
   const drivers::LocalizeResult r = drivers::localizeDataset(o);
   printLocalization(o, r);
   if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
@@ -179,6 +200,9 @@ void addRepeatCommand(CLI::App& app) {
                   "Dataset: the recording the map was taught from, for its ground truth "
                   "(default: --dataset)")
       ->needs(dataset);
+  cmd->add_flag("--no-experience", opt->no_experience,
+                "Do not store this pass's experiences in the map (they are stored by default; "
+                "stored ones are still used, see repeat.experiences.select)");
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
     if (opt->sim.empty() == opt->dataset.empty())

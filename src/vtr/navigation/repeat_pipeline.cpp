@@ -1,5 +1,7 @@
 #include "vtr/navigation/repeat_pipeline.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -86,8 +88,12 @@ map::MapStore openRepeatStore(const std::filesystem::path& file, bool for_experi
                               const map::ExperienceStoreConfig& config) {
   if (!std::filesystem::exists(file))
     throw RepeatRefused("map " + file.string() + " does not exist");
+  // A map that cannot be written (read-only file or folder: SQLite needs the folder for its
+  // journal) is repeated without storing experiences; the pipeline reports it.
+  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+  const bool can_write = ::access(file.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
   try {
-    if (for_experiences) return map::MapStore::openForExperiences(file, config);
+    if (for_experiences && can_write) return map::MapStore::openForExperiences(file, config);
     return map::MapStore::open(file);
   } catch (const std::exception& e) {
     throw RepeatRefused(std::string("cannot repeat on map ") + file.string() + ": " + e.what());
@@ -110,6 +116,9 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       T_c_v_(store_.metadata().T_v_c.inverse()),
       selector_(config_.experiences) {
   report_.recording = config_.experiences.record && store_.writable();
+  if (config_.experiences.record && !store_.writable())
+    report_.errors.push_back("experiences not stored: map " + store_.file().string() +
+                             " is opened read-only");
 }
 
 RepeatPipeline::~RepeatPipeline() {
@@ -181,7 +190,11 @@ void RepeatPipeline::recordExperience(const TrackedFrame& tracked,
   f.localized = result.localized;
   f.correction_m = result.correction_m;
   f.distance_step = distance_step;
-  recorder_->add(f);
+  try {
+    recorder_->add(f);
+  } catch (const std::invalid_argument& e) {  // a front end without track ids: not stored
+    if (report_.errors.size() < 10) report_.errors.push_back(e.what());
+  }
 }
 
 void RepeatPipeline::storeFinished(std::vector<map::SubmapExperience> experiences) {

@@ -186,3 +186,71 @@ TEST_F(RepeatPipelineTest, StartsPartWayAlongTheRoute) {
 
 }  // namespace
 }  // namespace vtr::navigation
+
+namespace vtr::navigation {
+namespace {
+
+/// Drives the synthetic route through a pipeline; returns the records. changed: every
+/// descriptor 24 bits away from the teach's (a new appearance, still matched by the teach).
+std::vector<RepeatFrame> driveRoute(RepeatPipeline& repeat,
+                                    const map::testing::SyntheticRoute& route,
+                                    bool changed = false) {
+  std::vector<RepeatFrame> out;
+  geometry::Transform T_o_prev = geometry::Transform::Identity();
+  for (std::size_t k = 0; k < route.frameCount() && !repeat.finished(); ++k) {
+    map::testing::SyntheticFrame f = route.observedFrame(k, kRig);
+    if (changed)
+      for (int i = 0; i < f.frame.descriptors.rows; ++i)
+        for (int b = 0; b < 3; ++b) f.frame.descriptors.at<std::uint8_t>(i, b) ^= 0xFF;
+    f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
+    T_o_prev = f.estimate.T_o_c;
+    out.push_back(repeat.process({f.frame, f.estimate}, 0.1));
+  }
+  return out;
+}
+
+TEST_F(RepeatPipelineTest, StoresItsExperiencesInTheSubmapFramesAndTheNextPassUsesThem) {
+  {
+    RepeatPipeline first(openRepeatStore(store(), true), kRig, control::Direction::kForward);
+    first.describePass("first", "none");
+    driveRoute(first, *route_, true);
+    ASSERT_TRUE(first.finished());
+    EXPECT_TRUE(first.experienceReport().errors.empty());
+    EXPECT_GE(first.experienceReport().stored, first.route().size() - 1);
+  }
+  const map::MapStore s = map::MapStore::open(store());
+  const std::vector<map::PassInfo> passes = s.listPasses();
+  ASSERT_EQ(passes.size(), 2u);
+  EXPECT_EQ(passes[1].state, map::PassState::kFinished);
+  EXPECT_EQ(passes[1].label, "first");
+  EXPECT_GT(passes[1].localized_fraction, 0.99);
+  EXPECT_GT(passes[1].length_m, 25.0);
+  // Every stored landmark lies on a taught one: the experience is in the submap's frame m.
+  std::size_t checked = 0;
+  for (const map::ExperienceInfo& info : s.listExperiences()) {
+    const map::Submap teach = s.loadSubmap(info.submap);
+    const map::SubmapExperience e = s.loadExperience(info.submap, info.pass);
+    ASSERT_GE(e.landmarkCount(), 100u);
+    for (std::size_t j = 0; j < e.landmarkCount(); j += 25, ++checked) {
+      const Eigen::Vector3f p = e.landmarks_m.col(static_cast<Eigen::Index>(j));
+      const float nearest = (teach.landmarks_m.colwise() - p).colwise().norm().minCoeff();
+      EXPECT_LT(nearest, 0.01f) << "submap " << info.submap.value << " landmark " << j;
+    }
+  }
+  EXPECT_GT(checked, 100u);
+  RepeatPipeline second(openRepeatStore(store(), false), kRig, control::Direction::kForward);
+  const std::vector<RepeatFrame> records = driveRoute(second, *route_, true);
+  std::size_t with_experience = 0, driving = 0;
+  for (const RepeatFrame& r : records) {
+    if (r.starting) continue;
+    ++driving;
+    EXPECT_TRUE(r.localized);
+    // Under the new appearance the experience's descriptors match better than the teach's.
+    with_experience += r.experiences_selected == 1 && r.experience_inliers > r.inliers / 2;
+  }
+  EXPECT_GT(with_experience, driving * 9 / 10);
+  EXPECT_FALSE(second.experienceReport().recording);  // opened read-only
+}
+
+}  // namespace
+}  // namespace vtr::navigation

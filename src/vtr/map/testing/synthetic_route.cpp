@@ -83,6 +83,7 @@ void SyntheticRoute::descriptor(std::uint64_t i, std::uint8_t* out) const {
 SyntheticFrame SyntheticRoute::observedFrame(std::size_t k, const camera::StereoRig& rig) const {
   SyntheticFrame f = frame(k);
   vision::StereoFrame out = f.frame;
+  // frame() gives one track id per feature.
   out.features.clear();
   std::vector<int> keep;
   for (std::size_t j = 0; j < f.frame.features.size(); ++j) {
@@ -98,6 +99,10 @@ SyntheticFrame SyntheticRoute::observedFrame(std::size_t k, const camera::Stereo
   for (std::size_t j = 0; j < keep.size(); ++j)
     f.frame.descriptors.row(keep[j]).copyTo(out.descriptors.row(static_cast<int>(j)));
   f.frame = std::move(out);
+  std::vector<odometry::TrackId> ids;  // one per kept feature, as the front end gives
+  ids.reserve(keep.size());
+  for (int j : keep) ids.push_back(f.estimate.track_ids.at(static_cast<std::size_t>(j)));
+  f.estimate.track_ids = std::move(ids);
   return f;
 }
 
