@@ -149,7 +149,7 @@ localization:
   narrow_search_radius_px: 10.0
   # re-match around the estimate with all landmarks (px); 0 = off; >= 0
   final_search_radius_px: 5.0
-  # landmarks matched in the first search, evenly spread; 0 = all; >= 0
+  # landmarks matched in the first search per landmark set (teach, each experience), evenly spread; 0 = all; >= 0
   search_max_candidates: 800
   # search radius after a dropout (px); > 0
   relocalize_search_radius_px: 100.0

@@ -186,7 +186,8 @@ void fields(V& v, localization::LocalizationConfig& c) {
   v.field("final_search_radius_px", c.final_search_radius_px, atLeast(0.0),
           "re-match around the estimate with all landmarks (px); 0 = off");
   v.field("search_max_candidates", c.search_max_candidates, atLeast(0),
-          "landmarks matched in the first search, evenly spread; 0 = all");
+          "landmarks matched in the first search per landmark set (teach, each experience), evenly "
+          "spread; 0 = all");
   v.field("relocalize_search_radius_px", c.relocalize_search_radius_px, positive(),
           "search radius after a dropout (px)");
   v.section("ransac", "robust pose from landmark matches", [&] { fields(v, c.ransac); });

@@ -18,7 +18,8 @@ struct LocalizationConfig {
   /// Re-match around the estimate in this window (0 = off), with all landmarks.
   double final_search_radius_px = 5.0;
   /// Landmarks matched in the first (narrow, normal or relocalizing) search,
-  /// evenly spread (0 = all); the re-match uses all of them.
+  /// evenly spread (0 = all), per landmark set (the teach's, each experience's: see
+  /// map::Submap::landmark_sets); the re-match uses all of them.
   int search_max_candidates = 800;
   double relocalize_search_radius_px = 100.0;
   LandmarkRansacConfig ransac;

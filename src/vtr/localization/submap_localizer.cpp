@@ -200,7 +200,7 @@ SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& fra
                                                   double radius_px, int max_candidates) const {
   LandmarkMatchConfig match = config_.match;
   match.search_radius_px = radius_px;
-  match.max_candidates = max_candidates;
+  match.max_candidates = max_candidates * std::max(1, submap_->landmark_sets);
   LandmarkMatches lm = matchLandmarks(rig_, *submap_, frame, T_c_m_prior, match);
   Fit fit;
   fit.candidates = lm.candidates;

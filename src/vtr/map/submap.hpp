@@ -44,6 +44,10 @@ struct Submap {
   cv::Mat descriptors;                      ///< N x D, CV_8U (ORB: D = 32)
   std::vector<std::uint16_t> observations;  ///< frames each landmark was seen in (saturates)
   std::vector<SubmapEdge> edges;            ///< links touching this submap
+  /// Landmark sets concatenated in landmarks_m: 1 for a stored submap, 1 + K when K
+  /// experiences are appended for localization (navigation::combineLandmarks); the
+  /// localizer's per-search candidate cap scales with it.
+  int landmark_sets = 1;
 
   std::size_t landmarkCount() const { return static_cast<std::size_t>(landmarks_m.cols()); }
   /// Reference pose k as a vehicle pose in m: T_m_v = T_m_p T_p_v.

@@ -25,6 +25,7 @@ std::shared_ptr<const map::Submap> combineLandmarks(
   out->reference = teach.reference;
   out->path_length_m = teach.path_length_m;
   out->edges = teach.edges;
+  out->landmark_sets = 1 + static_cast<int>(experiences.size());
   Eigen::Index total = teach.landmarks_m.cols();
   for (const map::SubmapExperience* e : experiences) total += e->landmarks_m.cols();
   out->landmarks_m.resize(3, total);
