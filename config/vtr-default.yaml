@@ -250,6 +250,8 @@ route_manager:
 repeat:
   # refuse a start farther than this from the path (m); > 0
   max_start_distance_m: 1.0
+  # after a dropout, the wide relocalizing search only once this far on VO alone (m); >= 0
+  relocalize_after_m: 1.0
   # the start search while the vehicle stands still
   start:
     # frames standing still before a refusal; >= 1

@@ -302,6 +302,8 @@ template <class V>
 void fields(V& v, navigation::RepeatConfig& c) {
   v.field("max_start_distance_m", c.max_start_distance_m, positive(),
           "refuse a start farther than this from the path (m)");
+  v.field("relocalize_after_m", c.relocalize_after_m, atLeast(0.0),
+          "after a dropout, the wide relocalizing search only once this far on VO alone (m)");
   v.section("start", "the start search while the vehicle stands still",
             [&] { fields(v, c.start); });
   v.section("experiences", "experiences: what a pass stores and what it localizes against",

@@ -375,7 +375,9 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
   Localized out;
   if (std::shared_ptr<const map::Submap> landmarks = selector_.select(tracked.frame))
     localizer_->setSubmap(std::move(landmarks));
-  out.result = localizer_->localize(tracked.frame, prior, !last_localized_);
+  const bool relocalizing =
+      !last_localized_ && route_.status().unlocalized_distance > config_.relocalize_after_m;
+  out.result = localizer_->localize(tracked.frame, prior, relocalizing);
   selector_.observe(out.result);
   T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized
   // Distance the vehicle origin moved: |r| of T_v_prev_v = T_v_c T_prev_c T_c_v.

@@ -27,6 +27,10 @@ struct RepeatConfig {
   RouteManagerConfig route;
   localization::LocalizationConfig localization;
   double max_start_distance_m = 1.0;  ///< refuse a start farther than this from the path
+  /// After a dropout, frames are still localized as while tracking (narrow search, normal
+  /// inliers and gates: VO drifts ~1 %, so the prior stays good to a centimetre or two) until
+  /// the vehicle has driven this far on VO alone; then the wide relocalizing search and gates.
+  double relocalize_after_m = 1.0;
   /// How the start searches while the vehicle stands still (zero command) before it is
   /// refused.
   StartSearchConfig start;
