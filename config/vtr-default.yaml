@@ -251,7 +251,7 @@ repeat:
   # refuse a start farther than this from the path (m); > 0
   max_start_distance_m: 1.0
   # after a dropout, the wide relocalizing search only once this far on VO alone (m); >= 0
-  relocalize_after_m: 1.0
+  relocalize_after_m: 5.0
   # the start search while the vehicle stands still
   start:
     # frames standing still before a refusal; >= 1
@@ -283,7 +283,7 @@ repeat:
     # repeat experiences kept per submap; the least useful is dropped beyond it; >= 1
     max_per_submap: 8
     # frames on VO alone are stored up to this far past a localized one (m) ...; >= 0
-    dead_reckon_limit_m: 3.0
+    dead_reckon_limit_m: 8.0
     # ... if the next localization corrects VO by at most this (m); > 0
     max_reacquire_correction_m: 0.1
     # share of a submap's frames with a good pose needed to store its experience; in [0, 1]

@@ -15,7 +15,7 @@ struct ExperienceConfig {
   /// Stored repeat experiences kept per submap; the least useful is dropped beyond it.
   int max_per_submap = 8;
   /// Frames run on VO alone are kept up to this far past the last localized frame ...
-  double dead_reckon_limit_m = 3.0;
+  double dead_reckon_limit_m = 8.0;
   /// ... and only when the next localization corrects the VO pose by at most this.
   double max_reacquire_correction_m = 0.10;
   /// A submap's experience is stored only when at least this share of its frames had a

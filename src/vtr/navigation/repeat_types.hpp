@@ -30,7 +30,7 @@ struct RepeatConfig {
   /// After a dropout, frames are still localized as while tracking (narrow search, normal
   /// inliers and gates: VO drifts ~1 %, so the prior stays good to a centimetre or two) until
   /// the vehicle has driven this far on VO alone; then the wide relocalizing search and gates.
-  double relocalize_after_m = 1.0;
+  double relocalize_after_m = 5.0;
   /// How the start searches while the vehicle stands still (zero command) before it is
   /// refused.
   StartSearchConfig start;
