@@ -43,7 +43,7 @@ constexpr int kRepeats = 3;
 
 struct Tally {
   std::size_t frames = 0, localized = 0;
-  std::vector<double> ms, inliers, from_experiences, stored;
+  std::vector<double> ms, select_ms, inliers, from_experiences, stored;
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -119,23 +119,31 @@ int main(int argc, char** argv) try {
     const sim::StepResult r = simulator.render();
     const vision::StereoFrame frame = extractor.extract(r.left, r.right, r.t);
     const geometry::Transform prior = teach->T_m_v(0) * T_v_c;
-    for (std::size_t k = 0; k < selects.size(); ++k) {
+    // Two rounds, the first unmeasured: the renderer's threads may still be busy after
+    // render() returns, which made whichever K ran first look slow.
+    for (std::size_t n = 0; n < 2 * selects.size(); ++n) {
+      const std::size_t k = n % selects.size();
+      const bool measured = n >= selects.size();
       navigation::ExperienceConfig ec;
       ec.select = selects[k];
       navigation::ExperienceSelector selector(ec);
       localization::SubmapLocalizer localizer = base;
       localization::LocalizationResult loc;
-      double ms = 1e9;  // the fastest of kRepeats: the machine's other load is not the cost
+      // The fastest of kRepeats: the machine's other load is not the cost.
+      double ms = 1e9, select_ms = 1e9;
       for (int rep = 0; rep < kRepeats; ++rep) {
         const auto start = std::chrono::steady_clock::now();
         selector.setSubmap(teach, stored);
         localizer.setSubmap(selector.select(frame));
+        const auto selected = std::chrono::steady_clock::now();
         loc = localizer.localize(frame, prior, false);
         selector.observe(loc);
-        ms = std::min(
-            ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count());
+        const auto end = std::chrono::steady_clock::now();
+        ms = std::min(ms, std::chrono::duration<double, std::milli>(end - start).count());
+        select_ms = std::min(select_ms,
+                             std::chrono::duration<double, std::milli>(selected - start).count());
       }
+      if (!measured) continue;
       if (!loc.localized)
         std::fprintf(stderr, "\nsubmap %lld, select %d: not localized (%s)\n",
                      static_cast<long long>(teach->id.value), selects[k], loc.reason.c_str());
@@ -143,6 +151,7 @@ int main(int argc, char** argv) try {
       ++t.frames;
       t.localized += loc.localized;
       t.ms.push_back(ms);
+      t.select_ms.push_back(select_ms);
       t.inliers.push_back(loc.inliers);
       int from = 0;
       for (const auto& [pass, n] : selector.lastInliers())
@@ -157,9 +166,10 @@ int main(int argc, char** argv) try {
               "from exp. p50", "ms p50", "ms p95");
   for (std::size_t k = 0; k < selects.size(); ++k) {
     const Tally& t = tallies[k];
-    std::printf("%-8d %7zu %11.1f %13.0f %16.0f %10.2f %9.2f\n", selects[k], t.frames,
+    std::printf("%-8d %7zu %11.1f %13.0f %16.0f %10.2f %9.2f %15.2f\n", selects[k], t.frames,
                 100.0 * t.localized / std::max<std::size_t>(1, t.frames), quantile(t.inliers, 0.5),
-                quantile(t.from_experiences, 0.5), quantile(t.ms, 0.5), quantile(t.ms, 0.95));
+                quantile(t.from_experiences, 0.5), quantile(t.ms, 0.5), quantile(t.ms, 0.95),
+                quantile(t.select_ms, 0.5));
   }
   std::printf(
       "map %s: %zu submaps, median %.0f stored experiences per submap; world %s, drift "

@@ -106,6 +106,10 @@ std::vector<std::size_t> ExperienceSelector::choose(const vision::StereoFrame& f
   std::iota(all.begin(), all.end(), std::size_t{0});  // newest first
   const std::size_t k = static_cast<std::size_t>(config_.select);
   std::vector<double> score(stored_.size(), 0.0);
+  if (k == 0) {
+    scores_ = score;
+    return {};
+  }
   if (stored_.size() > k) {
     for (std::size_t i = 0; i < stored_.size(); ++i) {
       const auto it = success_.find(stored_[i]->pass);
