@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,12 @@ void appendTransform(std::vector<std::uint8_t>& out, const Transform& T) {
   append(out, v, sizeof(v));
 }
 
+std::string kilometres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f km", metres / 1e3);
+  return text;
+}
+
 [[noreturn]] void bad(const char* column, const std::string& problem) {
   throw std::invalid_argument(std::string(column) + " " + problem);
 }
@@ -38,7 +45,8 @@ void expectBytes(std::span<const std::uint8_t> blob, std::size_t expected, const
                     std::to_string(expected) + " (" + why + ")");
 }
 
-Transform readTransform(const std::uint8_t* p, const char* column) {
+Transform readTransform(const std::uint8_t* p, const char* column,
+                        double max_translation_m = kMaxLocalRangeM) {
   double v[12];
   std::memcpy(v, p, sizeof(v));
   Transform T = Transform::Identity();
@@ -48,6 +56,8 @@ Transform readTransform(const std::uint8_t* p, const char* column) {
   if (!T.matrix().allFinite()) bad(column, "holds a non-finite number");
   const double error = (T.linear().transpose() * T.linear() - geometry::Mat3::Identity()).norm();
   if (error > 1e-6) bad(column, "has a rotation that is not orthonormal");
+  if (!(T.translation().cwiseAbs().maxCoeff() <= max_translation_m))
+    bad(column, "has a translation beyond " + kilometres(max_translation_m));
   return T;
 }
 
@@ -110,6 +120,9 @@ DecodedLandmarks decodeLandmarks(const LandmarkRecord& r) {
   d.landmarks_m.resize(3, static_cast<Eigen::Index>(N));
   if (N > 0) std::memcpy(d.landmarks_m.data(), r.positions.data(), N * 12);
   if (!d.landmarks_m.allFinite()) bad("landmark_positions", "holds a non-finite number");
+  if (N > 0 && !(d.landmarks_m.cwiseAbs().maxCoeff() <= static_cast<float>(kMaxLocalRangeM)))
+    bad("landmark_positions",
+        "holds a coordinate beyond " + kilometres(kMaxLocalRangeM) + " of the submap");
   d.descriptors.create(static_cast<int>(N), static_cast<int>(D), CV_8U);
   if (N > 0) std::memcpy(d.descriptors.data, r.descriptors.data(), N * D);
   d.observations.resize(N);
@@ -123,9 +136,10 @@ std::vector<std::uint8_t> encodeTransform(const Transform& T) {
   return out;
 }
 
-Transform decodeTransform(std::span<const std::uint8_t> blob, const char* column) {
+Transform decodeTransform(std::span<const std::uint8_t> blob, const char* column,
+                          double max_translation_m) {
   expectBytes(blob, kTransformBytes, column, "12 float64");
-  return readTransform(blob.data(), column);
+  return readTransform(blob.data(), column, max_translation_m);
 }
 
 EncodedSubmap encodeSubmap(const Submap& s) {
@@ -176,7 +190,7 @@ Submap decodeSubmap(const SubmapRecord& r) {
   s.plane.weighted_landmarks = static_cast<int>(r.plane_weighted);
   s.plane.weight_sum = r.plane_weight_sum;
   s.T_m_p = decodeTransform(r.T_m_p, "T_m_p");
-  s.T_o_m = decodeTransform(r.T_o_m, "T_o_m");
+  s.T_o_m = decodeTransform(r.T_o_m, "T_o_m", kMaxRouteRangeM);
   decodePoses(r, s);
   DecodedLandmarks d = decodeLandmarks(
       {r.landmark_count, r.descriptor_bytes, r.positions, r.descriptors, r.observations});

@@ -16,6 +16,11 @@ namespace vtr::map {
 inline constexpr std::size_t kPoseRecordBytes = 14 * 8;
 /// Bytes of a transform BLOB (T_m_p, T_o_m, T_from_to): 12 float64.
 inline constexpr std::size_t kTransformBytes = 12 * 8;
+/// Range checks that catch garbage (a stray write) in finite numbers: a landmark, a reference
+/// pose, T_m_p and an edge lie within 100 km of their submap; T_o_m (the submap in the
+/// teach's odometry frame) within 100,000 km.
+inline constexpr double kMaxLocalRangeM = 1e5;
+inline constexpr double kMaxRouteRangeM = 1e8;
 
 struct SubmapRecord {
   std::int64_t id = 0;
@@ -63,8 +68,8 @@ struct DecodedLandmarks {
   std::vector<std::uint16_t> observations;
 };
 
-/// Checks every BLOB size against the counts and the positions for finiteness; throws
-/// std::invalid_argument naming the column.
+/// Checks every BLOB size against the counts and the positions for finiteness and range
+/// (kMaxLocalRangeM); throws std::invalid_argument naming the column.
 DecodedLandmarks decodeLandmarks(const LandmarkRecord& record);
 
 /// Decodes and validates a record (edges are not part of it).
@@ -72,7 +77,8 @@ Submap decodeSubmap(const SubmapRecord& record);
 
 std::vector<std::uint8_t> encodeTransform(const geometry::Transform& T);
 /// Throws std::invalid_argument (naming `column`) for a wrong size, non-finite
-/// numbers or a rotation that is not orthonormal.
-geometry::Transform decodeTransform(std::span<const std::uint8_t> blob, const char* column);
+/// numbers, a rotation that is not orthonormal or a translation beyond max_translation_m.
+geometry::Transform decodeTransform(std::span<const std::uint8_t> blob, const char* column,
+                                    double max_translation_m = kMaxLocalRangeM);
 
 }  // namespace vtr::map

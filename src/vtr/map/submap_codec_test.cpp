@@ -158,6 +158,14 @@ TEST(SubmapCodec, BadNumbersNameTheColumn) {
   const float inf = std::numeric_limits<float>::infinity();
   std::memcpy(r.encoded.positions.data() + 4 * 7, &inf, 4);
   EXPECT_EQ(r.decodeError(), "landmark_positions holds a non-finite number");
+  // Finite garbage, as a stray write leaves it: far beyond any landmark or pose.
+  r = EditableRecord(s);
+  const float far = 3e7f;
+  std::memcpy(r.encoded.positions.data() + 4 * 7, &far, 4);
+  EXPECT_EQ(r.decodeError(), "landmark_positions holds a coordinate beyond 100 km of the submap");
+  r = EditableRecord(s);
+  putDouble(r.encoded.poses, 112 + 9 * 8, -2e9);
+  EXPECT_EQ(r.decodeError(), "poses has a translation beyond 100 km");
 }
 
 TEST(SubmapCodec, BadCountsAndScalarsNameTheColumn) {

@@ -268,8 +268,10 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
   Loaded next;
   try {
     next = next_.get();
-  } catch (const std::exception& e) {
-    route_.stop(std::string("loading the next submap failed: ") + e.what());
+  } catch (const std::exception& e) {  // from the preload thread: the route cannot go on
+    route_.stop("cannot load submap " + std::to_string(next_id_->value) + " of the route (" +
+                    e.what() + "); the pass stops before it",
+                StopReason::kMapUnusable);
     return std::nullopt;
   }
   const std::optional<geometry::Transform> T_mnew_mold = edgeTransform(*current_, *next.submap);
@@ -390,13 +392,18 @@ void RepeatPipeline::setHold(bool hold) {
 
 RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double distance_step) {
   Driven out;
-  const RouteStatus& status = route_.update({poseInP(), localized, distance_step});
-  if (status.state == RouteState::kHandoffDue) {
+  const RouteStatus* status = &route_.update({poseInP(), localized, distance_step});
+  // A frame may pass the middle of the submap it was just handed to (a long step, short
+  // submaps): hand over again, each time to the next submap of the chain, until none is due.
+  while (status->state == RouteState::kHandoffDue) {
     const std::optional<bool> waited = tryHandoff();
-    out.handoff = waited.has_value();
-    out.handoff_waited = waited.value_or(false);
-    if (out.handoff) route_.update({poseInP(), localized, 0.0});
-    if (out.handoff_waited) ++handoff_waits_;
+    if (!waited) break;
+    out.handoff = true;
+    if (*waited) {
+      out.handoff_waited = true;
+      ++handoff_waits_;
+    }
+    status = &route_.update({poseInP(), localized, 0.0});
   }
   if (!hold_ && !route_.finished()) {
     const control::TrackerOutput step =

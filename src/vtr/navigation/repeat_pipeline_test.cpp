@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "vtr/map/testing/store_damage.hpp"
 #include "vtr/map/testing/synthetic_route.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 
@@ -63,6 +64,64 @@ TEST_F(RepeatPipelineTest, FollowsTheTaughtFramesOpenLoopWithHandoffs) {
   EXPECT_EQ(localized, frames);
   EXPECT_EQ(handoffs, repeat.handoffs());
   EXPECT_GE(handoffs, repeat.route().size() - 2);
+}
+
+/// Open loop over frames `ks` of the route (exact odometry between them); returns the records.
+std::vector<RepeatFrame> driveFrames(RepeatPipeline& repeat,
+                                     const map::testing::SyntheticRoute& route,
+                                     const std::vector<std::size_t>& ks) {
+  std::vector<RepeatFrame> out;
+  geometry::Transform T_o_prev = geometry::Transform::Identity();
+  for (std::size_t k : ks) {
+    if (repeat.finished()) break;
+    map::testing::SyntheticFrame f = route.observedFrame(k, kRig);
+    f.estimate.T_prev_c = T_o_prev.inverse() * f.estimate.T_o_c;
+    T_o_prev = f.estimate.T_o_c;
+    out.push_back(repeat.process({f.frame, f.estimate}, 0.1));
+  }
+  return out;
+}
+
+TEST_F(RepeatPipelineTest, HandsOverAsOftenAsALongStepNeeds) {
+  // 3 m between frames, submaps every 2.5 m: some frames pass the middle of the submap they
+  // were just handed to, and must be handed on again in the same frame.
+  std::vector<std::size_t> ks;
+  for (std::size_t k = 0; k < route_->frameCount(); k += 10) ks.push_back(k);
+  ks.push_back(route_->frameCount() - 1);
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
+  const std::vector<RepeatFrame> records = driveFrames(repeat, *route_, ks);
+  ASSERT_FALSE(records.empty());
+  EXPECT_EQ(records.back().state, RouteState::kComplete) << records.back().message;
+  EXPECT_EQ(records.back().submap, repeat.route().back());
+  EXPECT_EQ(repeat.handoffs(), repeat.route().size() - 1);
+  for (const RepeatFrame& r : records) EXPECT_TRUE(r.localized) << "frame " << r.index;
+}
+
+TEST_F(RepeatPipelineTest, StopsAtASubmapThatCannotBeLoadedAndNamesIt) {
+  std::vector<map::SubmapId> chain;
+  {
+    const map::MapStore s = map::MapStore::open(store());
+    chain = routeChain(s);
+  }
+  ASSERT_GE(chain.size(), 6u);
+  const map::SubmapId bad = chain[4];
+  map::testing::putNanInLandmarks(store(), bad);
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
+  std::vector<std::size_t> ks(route_->frameCount());
+  for (std::size_t k = 0; k < ks.size(); ++k) ks[k] = k;
+  const std::vector<RepeatFrame> records = driveFrames(repeat, *route_, ks);
+  ASSERT_FALSE(records.empty());
+  const RepeatFrame& last = records.back();
+  EXPECT_EQ(last.state, RouteState::kStopped);
+  EXPECT_EQ(last.stop_reason, StopReason::kMapUnusable);
+  EXPECT_NE(last.message.find("cannot load submap " + std::to_string(bad.value)), std::string::npos)
+      << last.message;
+  EXPECT_NE(last.message.find("landmark_positions holds a non-finite number"), std::string::npos)
+      << last.message;
+  EXPECT_EQ(last.submap, chain[3]);  // stopped before it, never drove on without it
+  EXPECT_EQ(last.command.v, 0.0);
+  EXPECT_EQ(last.command.omega, 0.0);
+  EXPECT_LT(records.size(), route_->frameCount() / 2);
 }
 
 TEST_F(RepeatPipelineTest, HandoffCarriesThePoseThroughTheEdge) {

@@ -173,9 +173,9 @@ void RouteManager::completeHandoff(RouteSubmapId id, const std::vector<control::
   setPath(*nextIndex(), path_p);
 }
 
-void RouteManager::stop(std::string why) {
+void RouteManager::stop(std::string why, StopReason reason) {
   if (finished()) return;
-  makeStop(StopReason::kRequested, std::move(why));
+  makeStop(reason, std::move(why));
 }
 
 void RouteManager::makeStop(StopReason reason, std::string message) {

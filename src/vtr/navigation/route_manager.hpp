@@ -59,8 +59,9 @@ class RouteManager {
   /// std::invalid_argument naming the submap if the path is unusable. Ignored once stopped.
   void completeHandoff(RouteSubmapId id, const std::vector<control::Pose2D>& path_p);
 
-  /// Safety stop on request (kRequested), e.g. a failed load.
-  void stop(std::string why);
+  /// Safety stop on request (kRequested by default; kMapUnusable for a submap that failed
+  /// to load).
+  void stop(std::string why, StopReason reason = StopReason::kRequested);
 
   /// The command to send: the given one while driving, zero before start() and once
   /// stopped or complete.

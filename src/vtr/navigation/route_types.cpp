@@ -53,6 +53,8 @@ std::string_view toString(StopReason reason) {
       return "invalid pose";
     case StopReason::kRequested:
       return "requested";
+    case StopReason::kMapUnusable:
+      return "map unusable";
   }
   return "unknown";
 }

@@ -34,6 +34,7 @@ enum class StopReason {
   kHandoffNotDone,    // reached the end of a path while the next submap was still missing
   kInvalidPose,       // a non-finite pose or a negative distance step was fed in
   kRequested,         // RouteManager::stop() (operator or pipeline)
+  kMapUnusable,       // a submap of the route could not be loaded (corrupt, unreadable)
 };
 
 std::string_view toString(RouteState state);

@@ -1,0 +1,78 @@
+// Passes over a real recording (KITTI raw 0001) through the runtime, as `vtr teach --dataset`
+// and `vtr repeat --dataset` run them, with damaged maps and bad options.
+#include "vtr/drivers/dataset_driver.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "vtr/map/map_store.hpp"
+#include "vtr/map/testing/store_damage.hpp"
+
+namespace vtr::drivers {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kKitti = VTR_SHARED_DATA_DIR "/kitti-raw-2011_09_26_drive_0001";
+
+class DatasetDriverTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kKitti)) GTEST_SKIP() << kKitti << " not found";
+    dir_ = fs::temp_directory_path() / ("vtr_dataset_driver_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Teaches the first `frames` frames of the recording into dir_/name.
+  fs::path teach(const std::string& name, std::size_t frames) {
+    DatasetTeachOptions o;
+    o.max_frames = frames;
+    o.progress = false;
+    const fs::path map = dir_ / name;
+    teachDataset(kKitti, map, o);
+    return map;
+  }
+  LocalizeOptions localize(const fs::path& map) const {
+    LocalizeOptions o;
+    o.map = map;
+    o.dataset = kKitti;
+    o.first = 1;
+    o.every = 2;
+    o.progress = false;
+    o.log = dir_ / "log.csv";
+    return o;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(DatasetDriverTest, RepeatStopsAtAnUnloadableSubmapNamingIt) {
+  const fs::path map = teach("route.vtrmap", 60);
+  ASSERT_GT(map::MapStore::open(map).submapCount(), 12u);
+  map::testing::putNanInLandmarks(map, map::SubmapId{10});
+  try {
+    localizeDataset(localize(map));
+    FAIL() << "the repeat went past a submap it could not load";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot load submap 10 of the route"), std::string::npos) << what;
+    EXPECT_NE(what.find("landmark_positions holds a non-finite number"), std::string::npos) << what;
+  }
+}
+
+TEST_F(DatasetDriverTest, RepeatEveryOtherFrameOfAFullTeachCompletes) {
+  // Two frames per localization (~2.6 m) on submaps every ~2.5 m: handoffs chain.
+  const fs::path map = teach("route.vtrmap", 60);
+  const LocalizeResult r = localizeDataset(localize(map));
+  EXPECT_GE(r.summary.frames, 29u);  // to the end of the 60 taught frames
+  EXPECT_LE(r.summary.frames, 32u);
+  EXPECT_GT(r.summary.localized_percent, 95.0);
+  EXPECT_LT(r.summary.error_median_m, 0.1);
+}
+
+}  // namespace
+}  // namespace vtr::drivers
