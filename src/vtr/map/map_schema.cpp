@@ -72,18 +72,28 @@ void checkFileHeader(const std::filesystem::path& file) {
   in.read(reinterpret_cast<char*>(header), sizeof(header));
   if (!in || std::memcmp(header, "SQLite format 3", 16) != 0)
     fail(file, "is not a vtr map store (not an SQLite database)");
+}
+
+std::optional<std::string> truncation(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  unsigned char header[100] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(header), sizeof(header));
+  if (ec || !in) return std::nullopt;
   std::uint32_t page_size = (std::uint32_t{header[16]} << 8) | header[17];
   if (page_size == 1) page_size = 65536;
   const std::uint32_t pages = bigEndian32(header + 28);
   // The in-header page count is valid when "version-valid-for" equals the change counter.
   const bool count_valid = bigEndian32(header + 92) == bigEndian32(header + 24) && pages > 0;
   const std::uint64_t expected = std::uint64_t{pages} * page_size;
-  // A write killed mid-checkpoint (WAL) or mid-commit (rollback journal) can leave a header
-  // ahead of the file's end; SQLite completes or rolls back the write from the WAL or the
-  // journal on open, and quick_check catches what is really broken.
-  if (count_valid && size < expected && !hasSidecar(file, "-wal") && !hasSidecar(file, "-journal"))
-    fail(file, "is truncated (" + std::to_string(size) + " bytes, its header says " +
-                   std::to_string(expected) + ")");
+  // A write killed mid-checkpoint (WAL) or mid-commit (rollback journal), or a checkpoint
+  // that hit a full disk, leaves a header ahead of the file's end with the rest in the WAL or
+  // the journal: not truncated.
+  if (!count_valid || size >= expected || hasSidecar(file, "-wal") || hasSidecar(file, "-journal"))
+    return std::nullopt;
+  return "is truncated (" + std::to_string(size) + " bytes, its header says " +
+         std::to_string(expected) + ")";
 }
 
 int checkIdentity(SqliteDb& db) {

@@ -5,6 +5,8 @@
 // (experience_table.hpp); map_migration.hpp upgrades a version-1 store.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "vtr/map/map_metadata.hpp"
 #include "vtr/map/sqlite_db.hpp"
@@ -18,10 +20,13 @@ void createTables(SqliteDb& db);
 /// The oldest format version this build opens (read-only, or upgraded for writing).
 inline constexpr int kOldestReadableVersion = 1;
 
-/// Throws MapStoreError when `file` is missing, empty, not an SQLite database or
-/// shorter than its header says (truncated) while no WAL or rollback journal beside it
-/// holds the rest of an interrupted write.
+/// Throws MapStoreError when `file` is missing, empty or not an SQLite database. Whether it
+/// is whole is SQLite's to judge (checkIdentity), WAL included.
 void checkFileHeader(const std::filesystem::path& file);
+
+/// Why SQLite may refuse `file`: "is truncated (N bytes, its header says M)" when it is
+/// shorter than its header says and no WAL or rollback journal beside it holds the rest.
+std::optional<std::string> truncation(const std::filesystem::path& file);
 
 /// Throws MapStoreError when the database is not ours, of a version this build does not
 /// read, missing a table of its version, or fails SQLite's quick_check. Returns the

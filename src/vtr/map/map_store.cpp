@@ -59,6 +59,17 @@ void rollBackInterruptedWrite(const fs::path& file) {
   }
 }
 
+/// SQLite refused `file` (its view, WAL included): the refusal, said to be a truncation when
+/// the file is shorter than its header says with nothing beside it holding the rest.
+MapStoreError refusal(const fs::path& file, const MapStoreError& e) {
+  const std::optional<std::string> cut = schema::truncation(file);
+  if (!cut) return e;
+  const std::string name = "map store " + file.string() + ": ";
+  std::string problem = e.what();
+  if (problem.starts_with(name)) problem.erase(0, name.size());
+  return MapStoreError(name + *cut + " (SQLite: " + problem + ")");
+}
+
 }  // namespace
 
 MapStore::MapStore(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -121,11 +132,15 @@ MapStore MapStore::open(const fs::path& file) {
   };
   try {
     return read();
-  } catch (const MapStoreError&) {
-    if (!hasRollbackJournal(file)) throw;
+  } catch (const MapStoreError& e) {
+    if (!hasRollbackJournal(file)) throw refusal(file, e);
   }
   rollBackInterruptedWrite(file);
-  return read();
+  try {
+    return read();
+  } catch (const MapStoreError& e) {
+    throw refusal(file, e);
+  }
 }
 
 MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStoreConfig& config) {
@@ -138,8 +153,12 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
   SqliteDb& db = *state->db;
   if (sqlite3_db_readonly(db.handle(), "main") == 1)
     db.fail("cannot open for writing (the file or its folder is read-only)");
-  state->opened_version = schema::checkIdentity(db);
-  state->metadata = schema::readMetadata(db);
+  try {
+    state->opened_version = schema::checkIdentity(db);
+    state->metadata = schema::readMetadata(db);
+  } catch (const MapStoreError& e) {
+    throw refusal(file, e);
+  }
   if (state->opened_version < 2) migration::upgradeToVersion2(db, state->metadata);
   state->format_version = kMapFormatVersion;
   db.exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");

@@ -23,7 +23,9 @@
 // move or destroy a MapStore while another thread is inside one of its calls.
 //
 // Opening checks that the file is ours (application_id), of our format version
-// (user_version), not truncated and not corrupt (quick_check); loadSubmap()
+// (user_version) and whole and not corrupt as SQLite sees it, WAL included (quick_check:
+// a store whose last checkpoint hit a full disk is shorter than its header says but
+// whole with its WAL; without one it is refused as truncated); loadSubmap()
 // checks every row it reads. Every problem throws MapStoreError naming the
 // file and the problem.
 #include <cstdint>

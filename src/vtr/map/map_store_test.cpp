@@ -231,6 +231,43 @@ TEST_F(MapStoreTest, RejectsATruncatedFile) {
   EXPECT_NE(error.find(file.string() + ": is truncated"), std::string::npos) << error;
 }
 
+/// Page count in the header of an SQLite file, set as a checkpoint does when it writes page 1.
+void setHeaderPageCount(const fs::path& file, std::uint32_t pages) {
+  std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+  unsigned char be[4] = {static_cast<unsigned char>(pages >> 24),
+                         static_cast<unsigned char>(pages >> 16),
+                         static_cast<unsigned char>(pages >> 8), static_cast<unsigned char>(pages)};
+  f.seekp(28);
+  f.write(reinterpret_cast<const char*>(be), 4);
+}
+
+TEST_F(MapStoreTest, ATeachStoppedByAFullDiskOpensWithEveryFinishedSubmap) {
+  // A teach on a full disk: its submaps are in the WAL, and the checkpoint on close wrote
+  // page 1 (saying the store's full size) but could not grow the file. SQLite reads the
+  // store through the WAL: it is whole.
+  const fs::path live = dir_ / "live.vtrmap", left = dir_ / "full.vtrmap";
+  {
+    MapStore store = MapStore::create(live, metadata());
+    for (int i = 0; i < 7; ++i) store.writeSubmap(syntheticSubmap(SubmapId{i}, 500));
+    fs::copy_file(live, left);
+    fs::copy_file(live.string() + "-wal", left.string() + "-wal");
+  }
+  const auto wal_pages = fs::file_size(left.string() + "-wal") / 4096;
+  setHeaderPageCount(left, static_cast<std::uint32_t>(fs::file_size(left) / 4096 + wal_pages));
+  {
+    const MapStore store = MapStore::open(left);
+    EXPECT_EQ(store.submapCount(), 7u);
+    EXPECT_EQ(store.metadata().state, "teaching");
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(store.loadSubmap(SubmapId{i}).landmarkCount(), 500u);
+  }
+  // Without its WAL the same file is truncated, and said to be.
+  fs::remove(left.string() + "-wal");
+  fs::remove(left.string() + "-shm");
+  setHeaderPageCount(left, static_cast<std::uint32_t>(fs::file_size(left) / 4096 + 20));
+  const std::string error = errorOf([&] { MapStore::open(left); });
+  EXPECT_NE(error.find(left.string() + ": is truncated ("), std::string::npos) << error;
+}
+
 TEST_F(MapStoreTest, RejectsCorruptRowsNamingTheSubmapAndColumn) {
   const fs::path file = writeStore("bad.vtrmap", 3);
   sql(file, "UPDATE submaps SET landmark_positions = zeroblob(100) WHERE id = 1");
