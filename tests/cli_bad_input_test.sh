@@ -195,5 +195,29 @@ expect "config: misspelt key stops a teach" "$WORK/misspelt.yaml" "odometry.max_
   teach --dataset "$KITTI_ROOT" --map "$WORK/never.vtrmap" --config "$WORK/misspelt.yaml"
 [ ! -e "$WORK/never.vtrmap" ] || { failed=$((failed + 1)); echo "FAIL config: a map was created"; }
 
+# --replace builds the new route aside: a teach that fails leaves the old route as it was.
+# kitti_frames DIR N: the first N KITTI frames in vtr layout (rectified rig of KITTI 0001).
+kitti_frames() {
+  local dir="$1" n="$2" i
+  make_dataset "$dir" 721.5377 0.5372
+  for ((i = 3; i < n; i++)); do
+    cp "$KITTI/image_00/data/$(printf %010d $i).png" "$dir/left/$(printf %06d $i).png"
+    cp "$KITTI/image_01/data/$(printf %010d $i).png" "$dir/right/$(printf %06d $i).png"
+    echo "0.$i" >> "$dir/times.txt"
+  done
+}
+kitti_frames "$WORK/cut" 8
+head -c 3000 "$KITTI/image_00/data/0000000005.png" > "$WORK/cut/left/000005.png"
+cp "$WORK/plain.vtrmap" "$WORK/replace.vtrmap"
+expect "teach --replace: a failed teach" "000005.png" "replace.vtrmap was not replaced" -- \
+  teach --dataset "$WORK/cut" --map "$WORK/replace.vtrmap" --replace
+if [ "$("$VTR" map info "$WORK/replace.vtrmap" | sed -n '/^rig/,$p')" = "$plain" ] &&
+   "$VTR" map info "$WORK/replace.vtrmap" | grep -q "^state      complete" &&
+   [ ! -e "$WORK/replace.vtrmap.replacing" ]; then
+  passed=$((passed + 1)); echo "ok   teach --replace: the old route is kept whole"
+else
+  failed=$((failed + 1)); echo "FAIL teach --replace: the old route was changed"
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -2,6 +2,7 @@
 // pilot, through the runtime (vtr/drivers); the route's submaps go to its map store.
 //   vtr teach --dataset DIR --map ROUTE [--replace] [--first K] [--every N] [--config FILE]
 //   vtr teach --sim WORLD   --map ROUTE [--replace] [--speed V] [--rate HZ] [--config FILE]
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -66,10 +67,18 @@ void addTeachCommand(CLI::App& app) {
   cmd->callback([opt] {
     if (opt->dataset.empty() == opt->sim.empty())
       throw std::invalid_argument("teach: give exactly one of --dataset DIR or --sim WORLD");
-    if (!opt->dataset.empty())
-      teachDataset(*opt);
-    else
-      teachSim(*opt);
+    const bool replacing = opt->replace && std::filesystem::exists(opt->map);
+    try {
+      if (!opt->dataset.empty())
+        teachDataset(*opt);
+      else
+        teachSim(*opt);
+    } catch (const std::exception& e) {
+      if (!replacing) throw;
+      // The new route was built beside the old one (map_store.hpp): nothing was swapped in.
+      throw std::runtime_error(std::string(e.what()) + "\n" + opt->map +
+                               " was not replaced: the route it holds is kept as it was");
+    }
   });
 }
 

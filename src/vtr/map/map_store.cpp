@@ -23,21 +23,6 @@ constexpr const char* kSelectEdges =
     "SELECT from_id, to_id, T_from_to FROM edges WHERE from_id = ?1 OR to_id = ?1 "
     "ORDER BY from_id, to_id";
 
-void removeStoreFiles(const fs::path& file) {
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(file.string() + suffix);
-}
-
-/// A file we may replace: a vtr map store (whatever its state or version).
-bool isReplaceableStore(const fs::path& file) {
-  try {
-    schema::checkFileHeader(file);
-    SqliteDb db(file, SqliteDb::Mode::kReadOnly);
-    return db.queryInt("PRAGMA application_id") == kMapApplicationId;
-  } catch (const MapStoreError&) {
-    return false;
-  }
-}
-
 bool hasRollbackJournal(const fs::path& file) {
   std::error_code ec;
   const auto size = fs::file_size(file.string() + "-journal", ec);
@@ -83,42 +68,6 @@ int MapStore::formatVersion() const { return state_->format_version; }
 
 bool MapStore::writable() const { return state_->writable; }
 
-MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool replace) {
-  const std::string name = "map store " + file.string();
-  if (fs::exists(file)) {
-    if (!replace)
-      throw MapStoreError(name +
-                          ": already exists (a route is taught once; pass --replace to "
-                          "overwrite it)");
-    if (!isReplaceableStore(file))
-      throw MapStoreError(name + ": exists and is not a vtr map store; refusing to replace it");
-  }
-  if (metadata.created_utc.empty()) metadata.created_utc = utcNow();
-  metadata.state = "teaching";
-  metadata.completed_utc.clear();
-  // Build the empty store beside the target and rename it into place, so the
-  // route file only ever appears with its schema and metadata committed.
-  const fs::path staging = file.string() + ".creating";
-  removeStoreFiles(staging);
-  {
-    SqliteDb db(staging, SqliteDb::Mode::kCreate);
-    db.exec("BEGIN IMMEDIATE");
-    schema::createTables(db);
-    schema::writeMetadata(db, metadata);
-    experience_table::insertPass(db, migration::teachPass(metadata, 0.0));
-    db.exec("COMMIT");
-  }
-  removeStoreFiles(file);
-  fs::rename(staging, file);
-  auto state = std::make_unique<State>();
-  state->file = file;
-  state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadWrite);
-  state->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");
-  state->metadata = std::move(metadata);
-  state->writable = true;
-  return MapStore(std::move(state));
-}
-
 MapStore MapStore::open(const fs::path& file) {
   schema::checkFileHeader(file);
   const auto read = [&] {
@@ -149,6 +98,10 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
   schema::checkFileHeader(file);
   auto state = std::make_unique<State>();
   state->file = file;
+  state->lock = FileLock::tryLock(file, FileLock::Kind::kShared);
+  if (!state->lock.locked())
+    throw MapStoreError("map store " + file.string() +
+                        ": is being written by a teach in another vtr process");
   state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadWrite);
   SqliteDb& db = *state->db;
   if (sqlite3_db_readonly(db.handle(), "main") == 1)
@@ -206,20 +159,6 @@ void MapStore::writeSubmap(const Submap& submap) {
     sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
-}
-
-void MapStore::finish() {
-  const std::lock_guard lock(state_->mutex);
-  SqliteDb& db = *state_->db;
-  state_->requireWritable("finish");
-  state_->metadata.state = "complete";
-  state_->metadata.completed_utc = utcNow();
-  inTransaction(db, [&] {
-    schema::writeMetadata(db, state_->metadata);
-    experience_table::updatePass(
-        db, migration::teachPass(state_->metadata, migration::teachLengthM(db)));
-  });
-  db.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE");
 }
 
 Submap MapStore::loadSubmap(SubmapId id) const {

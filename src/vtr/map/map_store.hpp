@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -68,7 +69,10 @@ struct StoreUpgrade {
 class MapStore {
  public:
   /// Creates a new store for a teach pass. Refuses (MapStoreError) when `file`
-  /// exists, unless `replace`; never replaces a file that is not a vtr map.
+  /// exists, unless `replace`; never replaces a file that is not a vtr map, nor one
+  /// another process is writing (a teach, a repeat storing experiences: file_lock.hpp).
+  /// Replacing, the new store is built beside the route (file() is FILE.replacing) and
+  /// finish() swaps it in; a replacement that is never finished leaves the route as it was.
   static MapStore create(const std::filesystem::path& file, MapMetadata metadata,
                          bool replace = false);
   /// Opens an existing store read-only, after checking it. Never changes the file; a
@@ -86,6 +90,7 @@ class MapStore {
   MapStore(MapStore&&) noexcept;
   MapStore& operator=(MapStore&&) noexcept;
 
+  /// The store's file (while a replacement is built: FILE.replacing beside the route).
   const std::filesystem::path& file() const;
   const MapMetadata& metadata() const;
   /// The format version of the file as opened (1 for an old store opened read-only).
@@ -97,8 +102,13 @@ class MapStore {
   /// transaction. Throws for a duplicate id, a bad submap or a read-only store.
   void writeSubmap(const Submap& submap);
   /// Marks the teach pass complete (and pass 1 finished, with its length along the
-  /// reference path) and leaves a single file (journal_mode DELETE).
+  /// reference path) and leaves a single file (journal_mode DELETE). A replacement is then
+  /// checked (quick_check) and renamed over the route it replaces (file() becomes the route);
+  /// if either fails, the route stays as it was and MapStoreError says so.
   void finish();
+  /// The route this store replaces when finish() succeeds (create with replace of an
+  /// existing route), else nothing.
+  const std::optional<std::filesystem::path>& replaces() const;
 
   /// Reads one submap with the edges touching it; throws for an unknown id or a corrupt row.
   Submap loadSubmap(SubmapId id) const;
@@ -149,6 +159,7 @@ class MapStore {
  private:
   struct State;
   explicit MapStore(std::unique_ptr<State> state);
+  void swapIn();
   std::unique_ptr<State> state_;
 };
 

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
+#include "vtr/map/file_lock.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/sqlite_db.hpp"
 
@@ -16,7 +18,12 @@ struct MapStore::State {
   /// the connection in multi-thread mode (SQLITE_OPEN_NOMUTEX), which allows one thread
   /// at a time, and loadSubmap() shares two prepared statements between calls.
   std::mutex mutex;
-  std::filesystem::path file;
+  std::filesystem::path file;  ///< the file written (FILE.replacing while replacing FILE)
+  std::optional<std::filesystem::path> replaces;  ///< the route finish() swaps this store into
+  /// Declared before db, so released after it closes (file_lock.hpp): held on `file` while a
+  /// teach writes it or a repeat stores experiences, and on the replaced route until the swap.
+  FileLock lock;
+  FileLock replaced_lock;
   std::unique_ptr<SqliteDb> db;
   MapMetadata metadata;
   int format_version = kMapFormatVersion;

@@ -179,10 +179,12 @@ TEST_F(MapStoreTest, RefusesASecondTeachUnlessReplaceIsAsked) {
   EXPECT_NE(error.find("already exists"), std::string::npos) << error;
   EXPECT_EQ(MapStore::open(file).submapCount(), 2u);  // untouched
   {
-    MapStore replaced = MapStore::create(file, metadata(), /*replace=*/true);
-    EXPECT_EQ(replaced.submapCount(), 0u);
+    MapStore replacement = MapStore::create(file, metadata(), /*replace=*/true);
+    EXPECT_EQ(replacement.submapCount(), 0u);
+    replacement.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+    replacement.finish();
   }
-  EXPECT_EQ(MapStore::open(file).submapCount(), 0u);
+  EXPECT_EQ(MapStore::open(file).submapCount(), 1u);
   // Never replaces a file that is not a map store.
   const fs::path precious = dir_ / "thesis.txt";
   std::ofstream(precious) << "do not delete";
@@ -190,6 +192,58 @@ TEST_F(MapStoreTest, RefusesASecondTeachUnlessReplaceIsAsked) {
       errorOf([&] { MapStore::create(precious, metadata(), true); }).find("not a vtr map store"),
       std::string::npos);
   EXPECT_TRUE(fs::exists(precious));
+}
+
+TEST_F(MapStoreTest, AReplacementIsBuiltAsideAndSwappedInOnlyWhenFinished) {
+  const fs::path file = writeStore("route.vtrmap", 3);
+  const fs::path aside = file.string() + ".replacing";
+  {
+    MapStore replacement = MapStore::create(file, metadata(), /*replace=*/true);
+    EXPECT_EQ(replacement.file(), aside);
+    ASSERT_TRUE(replacement.replaces());
+    EXPECT_EQ(*replacement.replaces(), file);
+    replacement.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+    const MapStore route = MapStore::open(file);  // meanwhile: the old route, whole
+    EXPECT_EQ(route.submapCount(), 3u);
+    EXPECT_EQ(route.metadata().state, "complete");
+  }
+  // Never finished (a failed or killed teach): the route stays as it was.
+  EXPECT_EQ(MapStore::open(file).submapCount(), 3u);
+  {
+    MapStore replacement = MapStore::create(file, metadata(), /*replace=*/true);
+    replacement.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+    replacement.writeSubmap(syntheticSubmap(SubmapId{1}, 50));
+    replacement.finish();
+    EXPECT_EQ(replacement.file(), file);
+    EXPECT_FALSE(replacement.replaces());
+    EXPECT_EQ(replacement.submapCount(), 2u);
+  }
+  const MapStore swapped = MapStore::open(file);
+  EXPECT_EQ(swapped.submapCount(), 2u);
+  EXPECT_EQ(swapped.metadata().state, "complete");
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"route.vtrmap"});  // nothing left beside it
+}
+
+TEST_F(MapStoreTest, RefusesToReplaceARouteThatIsBeingWritten) {
+  const fs::path file = dir_ / "route.vtrmap";
+  MapStore teaching = MapStore::create(file, metadata());
+  teaching.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+  const std::string error = errorOf([&] { MapStore::create(file, metadata(), true); });
+  EXPECT_NE(error.find(file.string() + ": is in use by another vtr process"), std::string::npos)
+      << error;
+  // The first teach goes on undisturbed.
+  teaching.writeSubmap(syntheticSubmap(SubmapId{1}, 50));
+  teaching.finish();
+  EXPECT_EQ(MapStore::open(file).submapCount(), 2u);
+  {  // A repeat storing experiences holds it too.
+    const MapStore repeating = MapStore::openForExperiences(file);
+    EXPECT_NE(errorOf([&] { MapStore::create(file, metadata(), true); }).find("is in use"),
+              std::string::npos);
+  }
+  MapStore replacement = MapStore::create(file, metadata(), true);  // free again
+  EXPECT_EQ(replacement.submapCount(), 0u);
 }
 
 TEST_F(MapStoreTest, RejectsFilesThatAreNotOurs) {

@@ -74,10 +74,12 @@ std::optional<map::SubmapId> TeachPipeline::process(const TrackedFrame& tracked)
 void TeachPipeline::abandon(bool discard) {
   if (finished_) throw std::logic_error("TeachPipeline::abandon after finish()");
   finished_ = true;
-  if (!discard) return;
+  // An unfinished replacement is never kept: the route it was to replace stays as it was.
+  if (!discard && !replacing()) return;
+  const std::filesystem::path written = store_.file();
   { const map::MapStore closed = std::move(store_); }
   for (const char* suffix : {"", "-wal", "-shm"})
-    std::filesystem::remove(summary_.store.string() + suffix);
+    std::filesystem::remove(written.string() + suffix);
 }
 
 TeachSummary TeachPipeline::finish() {

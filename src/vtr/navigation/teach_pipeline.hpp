@@ -10,7 +10,8 @@
 //
 // abandon() ends a teach without completing it: discarded, the store file is removed; kept,
 // it stays as a killed teach leaves it (state "teaching", every finished submap, no partial
-// one).
+// one). With `replace` of an existing route the new one is built beside it and swapped in
+// by finish() only: a teach that fails, is cancelled or killed leaves the old route intact.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -73,8 +74,12 @@ class TeachPipeline {
   /// Flushes the last submap, marks the store complete and returns the summary.
   TeachSummary finish();
   /// Ends the teach without completing the route: discard removes the store file, otherwise
-  /// it keeps the finished submaps in state "teaching". No process() or finish() after it.
+  /// it keeps the finished submaps in state "teaching". A replacement (`replace` of an
+  /// existing route, built beside it) is removed either way and the route stays as it was.
+  /// No process() or finish() after it.
   void abandon(bool discard);
+  /// Replacing an existing route (map::MapStore::create): finish() swaps the new one in.
+  bool replacing() const { return store_.replaces().has_value(); }
 
   std::size_t submapsWritten() const { return summary_.submaps; }
   std::size_t frames() const { return summary_.frames; }

@@ -94,6 +94,43 @@ TEST_F(TeachPipelineTest, RefusesToTeachIntoAnExistingRoute) {
   EXPECT_EQ(again.finish().submaps, 0u);
 }
 
+TEST_F(TeachPipelineTest, AReplacementThatFailsLeavesTheRouteAsItWas) {
+  map::testing::SyntheticRouteConfig c;
+  c.length_m = 12.0;
+  const map::testing::SyntheticRoute route(c);
+  const fs::path file = dir_ / "route.vtrmap";
+  const auto teachFrames = [&](TeachPipeline& teach, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const map::testing::SyntheticFrame f = route.frame(k);
+      teach.process(f.frame, f.estimate);
+    }
+  };
+  {
+    TeachPipeline teach(file, metadataFor(c));
+    teachFrames(teach, route.frameCount());
+    teach.finish();
+  }
+  const std::size_t taught = map::MapStore::open(file).submapCount();
+  ASSERT_GE(taught, 4u);
+  for (bool discard : {false, true}) {  // stopped by an error; cancelled
+    TeachPipeline replacement(file, metadataFor(c), {}, /*replace=*/true);
+    EXPECT_TRUE(replacement.replacing());
+    teachFrames(replacement, route.frameCount() / 2);
+    ASSERT_GE(replacement.submapsWritten(), 1u);
+    replacement.abandon(discard);
+    const map::MapStore kept = map::MapStore::open(file);
+    EXPECT_EQ(kept.submapCount(), taught);
+    EXPECT_EQ(kept.metadata().state, "complete");
+    EXPECT_FALSE(fs::exists(file.string() + ".replacing"));
+  }
+  TeachPipeline replacement(file, metadataFor(c), {}, /*replace=*/true);
+  teachFrames(replacement, route.frameCount() / 2);
+  const TeachSummary summary = replacement.finish();
+  EXPECT_EQ(summary.store, file);
+  EXPECT_EQ(map::MapStore::open(file).submapCount(), summary.submaps);
+  EXPECT_LT(summary.submaps, taught);
+}
+
 TEST(StageStats, QuantilesWithinABinOfTheTruth) {
   StageStats s;
   for (int i = 1; i <= 1000; ++i) s.add(0.01 * i);  // 0.01 .. 10 ms

@@ -46,7 +46,9 @@ class TeachPass final : public Pass {
   }
   std::string abandon(bool discard) override {
     const std::size_t kept = teach_.submapsWritten();
+    const bool replacing = teach_.replacing();
     teach_.abandon(discard);
+    if (replacing) return "teach cancelled, the route was not replaced (kept as it was)";
     return discard ? "teach cancelled, route discarded"
                    : "teach cancelled, " + std::to_string(kept) +
                          " finished submaps kept (route marked unfinished)";
