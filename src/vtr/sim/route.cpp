@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace vtr::sim {
 namespace {
@@ -35,6 +36,18 @@ Route::Route(const std::vector<Vec2>& waypoints, double spacing) {
   }
   if (waypoints_.size() < 2)
     throw std::invalid_argument("route needs at least 2 distinct waypoints");
+  double polyline = 0.0;  // the curve is at least this long
+  for (std::size_t i = 0; i < waypoints_.size(); ++i) {
+    if (!waypoints_[i].allFinite())
+      throw std::invalid_argument("waypoint " + std::to_string(i) + " is not finite");
+    if (i > 0) polyline += (waypoints_[i] - waypoints_[i - 1]).norm();
+  }
+  if (!(polyline <= kMaxRouteLengthM))
+    throw std::invalid_argument("the route is " + std::to_string(std::llround(polyline / 1e3)) +
+                                " km long; the limit is " +
+                                std::to_string(std::llround(kMaxRouteLengthM / 1e3)) + " km");
+  if (!(spacing > 0.0 && std::isfinite(spacing)))
+    throw std::invalid_argument("route spacing must be > 0");
   std::vector<Vec2> dense;
   const auto n = waypoints_.size();
   for (std::size_t i = 0; i + 1 < n; ++i) {

@@ -24,10 +24,14 @@ struct RouteProjection {
   double heading = 0.0;
 };
 
+/// Longest route a world may have (a YAML one or a generated one): its samples take ~1 GB.
+inline constexpr double kMaxRouteLengthM = 1e6;
+
 class Route {
  public:
   Route() = default;
-  /// Throws std::invalid_argument if fewer than 2 distinct waypoints.
+  /// Throws std::invalid_argument if fewer than 2 distinct waypoints, a waypoint is not
+  /// finite or the route is longer than kMaxRouteLengthM.
   explicit Route(const std::vector<Eigen::Vector2d>& waypoints, double spacing = 0.1);
 
   double length() const { return points_.empty() ? 0.0 : points_.back().s; }

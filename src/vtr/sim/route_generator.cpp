@@ -194,7 +194,7 @@ GeneratedWorldConfig parseGeneratedName(const std::string& name) {
   } catch (const std::exception&) {
     throw std::invalid_argument("world '" + name + "': expected generated:<metres>[:<seed>]");
   }
-  if (!(c.length >= 10.0) || c.length > 1e6)
+  if (!(c.length >= 10.0) || c.length > kMaxRouteLengthM)
     throw std::invalid_argument("world '" + name + "': length must be 10 m to 1000 km");
   return c;
 }

@@ -90,6 +90,73 @@ TEST(WorldFile, BadFilesNameTheFileAndTheKey) {
   EXPECT_THROW(loadWorld("generated:abc"), std::invalid_argument);
 }
 
+/// The message of loading a world file with `text`, or "" when it loads.
+std::string loadError(const std::string& name, const std::string& text) {
+  try {
+    loadWorldFile(writeTemp(name, text));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(WorldFile, RefusesARouteLongerThanTheLimit) {
+  const std::string error =
+      loadError("vtr_world_far.yaml", "vtr_world: 1\nroute: {waypoints: [[0,0],[1e7,0]]}\n");
+  EXPECT_NE(error.find("vtr_world_far.yaml: route.waypoints: the route is 10000 km long; the "
+                       "limit is 1000 km"),
+            std::string::npos)
+      << error;
+  // A WorldSpec made in code is held to the same limit.
+  WorldSpec spec;
+  spec.route_waypoints = {{0, 0}, {2e6, 0}};
+  EXPECT_THROW(World{spec}, std::invalid_argument);
+  EXPECT_THROW(loadWorld("generated:2000000"), std::invalid_argument);
+}
+
+TEST(WorldFile, RefusesNonFiniteAndOutOfRangeNumbers) {
+  const std::string route = "route: {waypoints: [[0,0],[5,0]]}\n";
+  std::string error = loadError("vtr_world_nan1.yaml", "vtr_world: 1\n" + route +
+                                                           "terrain: {hills: [{centre: [3, 0], "
+                                                           "height: .nan}]}\n");
+  EXPECT_NE(error.find("terrain.hills[0].height: must be a finite number, got .nan"),
+            std::string::npos)
+      << error;
+  error = loadError("vtr_world_nan2.yaml", "vtr_world: 1\nroute: {waypoints: [[0,0],[.nan,0]]}\n");
+  EXPECT_NE(error.find("route.waypoints[1][0]: must be a finite number"), std::string::npos)
+      << error;
+  error = loadError("vtr_world_inf.yaml", "vtr_world: 1\n" + route +
+                                              "objects: [{type: box, centre: [1, 1], size: [1, "
+                                              "-2, 1]}]\n");
+  EXPECT_NE(error.find("objects[0].size[1]: must be in [0, 10000], got -2"), std::string::npos)
+      << error;
+  error = loadError("vtr_world_sigma.yaml",
+                    "vtr_world: 1\n" + route + "terrain: {hills: [{centre: [3, 0], sigma: 0}]}\n");
+  EXPECT_NE(error.find("terrain.hills[0].sigma: must be > 0, got 0"), std::string::npos) << error;
+  error = loadError("vtr_world_sun.yaml",
+                    "vtr_world: 1\n" + route + "lighting: {sun_elevation_deg: 120}\n");
+  EXPECT_NE(error.find("lighting.sun_elevation_deg: must be in [-90, 90], got 120"),
+            std::string::npos)
+      << error;
+}
+
+TEST(WorldFile, RefusesAMisspeltKeyNamingTheKnownOnes) {
+  std::string error =
+      loadError("vtr_world_typo1.yaml",
+                "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\nterrain: {hils: []}\n");
+  EXPECT_NE(error.find("vtr_world_typo1.yaml: terrain.hils: unknown key (known here: "
+                       "base_height, roughness,"),
+            std::string::npos)
+      << error;
+  error = loadError("vtr_world_typo2.yaml",
+                    "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\nlightning: {sun: 1}\n");
+  EXPECT_NE(error.find("lightning: unknown key"), std::string::npos) << error;
+  error = loadError("vtr_world_typo3.yaml",
+                    "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\n"
+                    "objects: [{type: rock, centre: [2, 2], raduis: 0.5}]\n");
+  EXPECT_NE(error.find("objects[0].raduis: unknown key"), std::string::npos) << error;
+}
+
 TEST(RouteGenerator, LengthAndSeedAreHonoured) {
   const World a(loadWorld("generated:500:3"));
   const World b(loadWorld("generated:500:3"));
