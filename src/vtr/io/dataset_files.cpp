@@ -1,6 +1,7 @@
 #include "vtr/io/dataset_files.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -65,7 +66,7 @@ bool parseNumbers(const std::string& text, std::vector<double>* out) {
         const char* first = token.data() + start;
         const char* last = token.data() + end;
         auto [ptr, ec] = std::from_chars(first, last, value);
-        if (ec != std::errc() || ptr != last) return false;
+        if (ec != std::errc() || ptr != last || !std::isfinite(value)) return false;
         out->push_back(value);
       }
       start = end + 1;
@@ -92,22 +93,32 @@ std::vector<std::string> readLines(const fs::path& file) {
   return lines;
 }
 
-std::map<std::string, std::vector<double>> readCalibText(const fs::path& file) {
+CalibText readCalibText(const fs::path& file) {
   requireFile(file, "calibration");
-  std::map<std::string, std::vector<double>> calib;
+  CalibText calib;
   for (const std::string& line : readLines(file)) {
     const std::size_t colon = line.find(':');
     if (colon == std::string::npos) continue;
+    const std::string key = line.substr(0, colon);
     std::vector<double> values;
-    if (parseNumbers(line.substr(colon + 1), &values)) calib[line.substr(0, colon)] = values;
+    if (parseNumbers(line.substr(colon + 1), &values))
+      calib.numbers[key] = values;
+    else
+      calib.text[key] = line.substr(colon + 1);
   }
   return calib;
 }
 
-std::vector<double> calibValue(const std::map<std::string, std::vector<double>>& calib,
-                               const std::string& key, std::size_t count, const fs::path& file) {
-  const auto it = calib.find(key);
-  if (it == calib.end()) {
+std::vector<double> calibValue(const CalibText& calib, const std::string& key, std::size_t count,
+                               const fs::path& file) {
+  if (const auto bad = calib.text.find(key); bad != calib.text.end()) {
+    std::string text = bad->second.substr(0, 80);
+    while (!text.empty() && text.front() == ' ') text.erase(0, 1);
+    throw DatasetError(file.string() + ": calibration key '" + key +
+                       "' does not hold finite numbers ('" + text + "')");
+  }
+  const auto it = calib.numbers.find(key);
+  if (it == calib.numbers.end()) {
     throw DatasetError(file.string() + ": missing calibration key '" + key + "'");
   }
   if (it->second.size() != count) {

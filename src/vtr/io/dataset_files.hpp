@@ -24,16 +24,21 @@ cv::Mat readGrayImage(const std::filesystem::path& file, cv::Size expected);
 /// validateOrThrow() of the rig, as a DatasetError naming `source`.
 void checkRig(const camera::StereoRig& rig, const std::string& source);
 
-/// All whitespace- or comma-separated numbers of `text`, or nothing when a
-/// token is not a number.
+/// All whitespace- or comma-separated numbers of `text`; false when a token is not a
+/// finite number (nan, inf and overflowing ones are refused).
 bool parseNumbers(const std::string& text, std::vector<double>* out);
 
-/// KITTI-style calibration text ("key: n1 n2 ..."), numeric values only;
-/// non-numeric entries (calib_time) are skipped.
-std::map<std::string, std::vector<double>> readCalibText(const std::filesystem::path& file);
-/// The `count` numbers of `key`; throws naming the file and the key.
-std::vector<double> calibValue(const std::map<std::string, std::vector<double>>& calib,
-                               const std::string& key, std::size_t count,
+/// KITTI-style calibration text ("key: n1 n2 ..."): the numeric values, and the text of
+/// the others (calib_time, or a damaged entry), so a key that is asked for but does not
+/// hold numbers is named as such.
+struct CalibText {
+  std::map<std::string, std::vector<double>> numbers;
+  std::map<std::string, std::string> text;
+  bool has(const std::string& key) const { return numbers.contains(key) || text.contains(key); }
+};
+CalibText readCalibText(const std::filesystem::path& file);
+/// The `count` finite numbers of `key`; throws naming the file, the key and the problem.
+std::vector<double> calibValue(const CalibText& calib, const std::string& key, std::size_t count,
                                const std::filesystem::path& file);
 
 /// Transform from a row-major 3x4 or 4x4 matrix (12 or 16 numbers).

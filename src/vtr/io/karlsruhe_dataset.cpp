@@ -32,7 +32,7 @@ camera::StereoRig readRig(const fs::path& file, const fs::path& first_image) {
   const auto p1 = calibValue(calib, "P1_roi", 12, file);
   const auto p2 = calibValue(calib, "P2_roi", 12, file);
   camera::StereoRig rig{p1[0], p1[5], p1[2], p1[6], -p2[3] / p2[0], 0, 0};
-  if (calib.count("roi")) {
+  if (calib.has("roi")) {
     const auto roi = calibValue(calib, "roi", 4, file);
     rig.width = static_cast<int>(roi[1] - roi[0] + 1);
     rig.height = static_cast<int>(roi[3] - roi[2] + 1);

@@ -27,16 +27,23 @@ KittiPaths locate(const fs::path& dir) {
   return p;
 }
 
+/// The row-major 3x3 of `key`; throws naming the file and the key unless it is a rotation.
+geometry::Mat3 rotationFromCalib(const CalibText& calib, const std::string& key,
+                                 const fs::path& file) {
+  const auto v = calibValue(calib, key, 9, file);
+  geometry::Mat3 R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = v[static_cast<std::size_t>(r * 3 + c)];
+  if ((R.transpose() * R - geometry::Mat3::Identity()).norm() > 1e-3 || R.determinant() < 0.0)
+    throw DatasetError(file.string() + ": calibration key '" + key + "' is not a rotation");
+  return R;
+}
+
 Transform rigidFromCalib(const fs::path& file) {
   const auto calib = readCalibText(file);
-  const auto R = calibValue(calib, "R", 9, file);
+  const geometry::Mat3 R = rotationFromCalib(calib, "R", file);
   const auto t = calibValue(calib, "T", 3, file);
-  Transform T = Transform::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.matrix()(r, c) = R[static_cast<std::size_t>(r * 3 + c)];
-    T.matrix()(r, 3) = t[static_cast<std::size_t>(r)];
-  }
-  return T;
+  return geometry::makeTransform(R, {t[0], t[1], t[2]});
 }
 
 camera::StereoRig readRig(const fs::path& file, Transform* T_rect0_cam0) {
@@ -44,7 +51,7 @@ camera::StereoRig readRig(const fs::path& file, Transform* T_rect0_cam0) {
   const auto p0 = calibValue(calib, "P_rect_00", 12, file);
   const auto p1 = calibValue(calib, "P_rect_01", 12, file);
   const auto size = calibValue(calib, "S_rect_00", 2, file);
-  const auto r0 = calibValue(calib, "R_rect_00", 9, file);
+  const geometry::Mat3 R_rect0_cam0 = rotationFromCalib(calib, "R_rect_00", file);
   camera::StereoRig rig{p0[0],
                         p0[5],
                         p0[2],
@@ -53,11 +60,7 @@ camera::StereoRig readRig(const fs::path& file, Transform* T_rect0_cam0) {
                         static_cast<int>(size[0]),
                         static_cast<int>(size[1])};
   checkRig(rig, file.string());
-  *T_rect0_cam0 = Transform::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c)
-      T_rect0_cam0->matrix()(r, c) = r0[static_cast<std::size_t>(r * 3 + c)];
-  }
+  *T_rect0_cam0 = geometry::makeTransform(R_rect0_cam0, geometry::Vec3::Zero());
   return rig;
 }
 

@@ -154,6 +154,50 @@ TEST(KittiRawDataset, BadCopiesAreNamed) {
       << error;
 }
 
+/// Replaces the value of `key` in the copy's calib_cam_to_cam.txt.
+void setCalib(const std::filesystem::path& dir, const std::string& key, const std::string& value) {
+  const std::filesystem::path file = dir / "calib_cam_to_cam.txt";
+  std::string text;
+  for (const std::string& line : readLines(file))
+    text += (line.rfind(key + ":", 0) == 0 ? key + ": " + value : line) + "\n";
+  testing::writeText(file, text);
+}
+
+TEST(KittiRawDataset, DamagedCalibrationNamesTheKeyAndTheProblem) {
+  testing::TestFolder dir("kitti");
+  makeTinyKitti(dir.path());
+  setCalib(dir.path(), "R_rect_00", "nan 0 0 0 1 0 0 0 1");
+  std::string error = openError(dir.path());
+  EXPECT_NE(error.find("calib_cam_to_cam.txt: calibration key 'R_rect_00' does not hold finite "
+                       "numbers ('nan 0 0 0 1 0 0 0 1')"),
+            std::string::npos)
+      << error;
+  setCalib(dir.path(), "R_rect_00", "2 0 0 0 1 0 0 0 1");
+  error = openError(dir.path());
+  EXPECT_NE(error.find("calibration key 'R_rect_00' is not a rotation"), std::string::npos)
+      << error;
+  setCalib(dir.path(), "R_rect_00", "1 0 0 0 1 0 0 0 1");
+  setCalib(dir.path(), "P_rect_00",
+           "7.215377e+02 0.000000e+00 six0.9593e+02 0 0 7.215377e+02 1.72854e+02 0 0 0 1 0");
+  error = openError(dir.path());
+  EXPECT_NE(error.find("calibration key 'P_rect_00' does not hold finite numbers"),
+            std::string::npos)
+      << error;
+  setCalib(dir.path(), "P_rect_00", "7.215377e+02 0 6.095593e+02 0 0 7.215377e+02 inf 0 0 0 1 0");
+  EXPECT_NE(openError(dir.path()).find("'P_rect_00' does not hold finite numbers"),
+            std::string::npos);
+}
+
+TEST(DatasetFiles, NumbersMustBeFinite) {
+  std::vector<double> v;
+  EXPECT_TRUE(parseNumbers("1, 2.5 -3e2", &v));
+  EXPECT_EQ(v, (std::vector<double>{1.0, 2.5, -300.0}));
+  EXPECT_FALSE(parseNumbers("1 nan 2", &v));
+  EXPECT_FALSE(parseNumbers("inf", &v));
+  EXPECT_FALSE(parseNumbers("-INF", &v));
+  EXPECT_FALSE(parseNumbers("1e999", &v));
+}
+
 TEST(KittiRawDataset, MissingCalibrationNamesTheFile) {
   testing::TestFolder dir("kitti");
   std::filesystem::create_directories(dir.path() / "image_00" / "data");
