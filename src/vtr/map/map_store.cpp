@@ -23,21 +23,6 @@ constexpr const char* kSelectEdges =
     "SELECT from_id, to_id, T_from_to FROM edges WHERE from_id = ?1 OR to_id = ?1 "
     "ORDER BY from_id, to_id";
 
-void removeStoreFiles(const fs::path& file) {
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(file.string() + suffix);
-}
-
-/// A file we may replace: a vtr map store (whatever its state or version).
-bool isReplaceableStore(const fs::path& file) {
-  try {
-    schema::checkFileHeader(file);
-    SqliteDb db(file, SqliteDb::Mode::kReadOnly);
-    return db.queryInt("PRAGMA application_id") == kMapApplicationId;
-  } catch (const MapStoreError&) {
-    return false;
-  }
-}
-
 bool hasRollbackJournal(const fs::path& file) {
   std::error_code ec;
   const auto size = fs::file_size(file.string() + "-journal", ec);
@@ -59,6 +44,17 @@ void rollBackInterruptedWrite(const fs::path& file) {
   }
 }
 
+/// SQLite refused `file` (its view, WAL included): the refusal, said to be a truncation when
+/// the file is shorter than its header says with nothing beside it holding the rest.
+MapStoreError refusal(const fs::path& file, const MapStoreError& e) {
+  const std::optional<std::string> cut = schema::truncation(file);
+  if (!cut) return e;
+  const std::string name = "map store " + file.string() + ": ";
+  std::string problem = e.what();
+  if (problem.starts_with(name)) problem.erase(0, name.size());
+  return MapStoreError(name + *cut + " (SQLite: " + problem + ")");
+}
+
 }  // namespace
 
 MapStore::MapStore(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -71,42 +67,6 @@ const MapMetadata& MapStore::metadata() const { return state_->metadata; }
 int MapStore::formatVersion() const { return state_->format_version; }
 
 bool MapStore::writable() const { return state_->writable; }
-
-MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool replace) {
-  const std::string name = "map store " + file.string();
-  if (fs::exists(file)) {
-    if (!replace)
-      throw MapStoreError(name +
-                          ": already exists (a route is taught once; pass --replace to "
-                          "overwrite it)");
-    if (!isReplaceableStore(file))
-      throw MapStoreError(name + ": exists and is not a vtr map store; refusing to replace it");
-  }
-  if (metadata.created_utc.empty()) metadata.created_utc = utcNow();
-  metadata.state = "teaching";
-  metadata.completed_utc.clear();
-  // Build the empty store beside the target and rename it into place, so the
-  // route file only ever appears with its schema and metadata committed.
-  const fs::path staging = file.string() + ".creating";
-  removeStoreFiles(staging);
-  {
-    SqliteDb db(staging, SqliteDb::Mode::kCreate);
-    db.exec("BEGIN IMMEDIATE");
-    schema::createTables(db);
-    schema::writeMetadata(db, metadata);
-    experience_table::insertPass(db, migration::teachPass(metadata, 0.0));
-    db.exec("COMMIT");
-  }
-  removeStoreFiles(file);
-  fs::rename(staging, file);
-  auto state = std::make_unique<State>();
-  state->file = file;
-  state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadWrite);
-  state->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");
-  state->metadata = std::move(metadata);
-  state->writable = true;
-  return MapStore(std::move(state));
-}
 
 MapStore MapStore::open(const fs::path& file) {
   schema::checkFileHeader(file);
@@ -121,11 +81,15 @@ MapStore MapStore::open(const fs::path& file) {
   };
   try {
     return read();
-  } catch (const MapStoreError&) {
-    if (!hasRollbackJournal(file)) throw;
+  } catch (const MapStoreError& e) {
+    if (!hasRollbackJournal(file)) throw refusal(file, e);
   }
   rollBackInterruptedWrite(file);
-  return read();
+  try {
+    return read();
+  } catch (const MapStoreError& e) {
+    throw refusal(file, e);
+  }
 }
 
 MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStoreConfig& config) {
@@ -134,12 +98,20 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
   schema::checkFileHeader(file);
   auto state = std::make_unique<State>();
   state->file = file;
+  state->lock = FileLock::tryLock(file, FileLock::Kind::kShared);
+  if (!state->lock.locked())
+    throw MapStoreError("map store " + file.string() +
+                        ": is being written by a teach in another vtr process");
   state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadWrite);
   SqliteDb& db = *state->db;
   if (sqlite3_db_readonly(db.handle(), "main") == 1)
     db.fail("cannot open for writing (the file or its folder is read-only)");
-  state->opened_version = schema::checkIdentity(db);
-  state->metadata = schema::readMetadata(db);
+  try {
+    state->opened_version = schema::checkIdentity(db);
+    state->metadata = schema::readMetadata(db);
+  } catch (const MapStoreError& e) {
+    throw refusal(file, e);
+  }
   if (state->opened_version < 2) migration::upgradeToVersion2(db, state->metadata);
   state->format_version = kMapFormatVersion;
   db.exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");
@@ -187,20 +159,6 @@ void MapStore::writeSubmap(const Submap& submap) {
     sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
-}
-
-void MapStore::finish() {
-  const std::lock_guard lock(state_->mutex);
-  SqliteDb& db = *state_->db;
-  state_->requireWritable("finish");
-  state_->metadata.state = "complete";
-  state_->metadata.completed_utc = utcNow();
-  inTransaction(db, [&] {
-    schema::writeMetadata(db, state_->metadata);
-    experience_table::updatePass(
-        db, migration::teachPass(state_->metadata, migration::teachLengthM(db)));
-  });
-  db.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE");
 }
 
 Submap MapStore::loadSubmap(SubmapId id) const {

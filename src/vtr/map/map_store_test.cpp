@@ -179,10 +179,12 @@ TEST_F(MapStoreTest, RefusesASecondTeachUnlessReplaceIsAsked) {
   EXPECT_NE(error.find("already exists"), std::string::npos) << error;
   EXPECT_EQ(MapStore::open(file).submapCount(), 2u);  // untouched
   {
-    MapStore replaced = MapStore::create(file, metadata(), /*replace=*/true);
-    EXPECT_EQ(replaced.submapCount(), 0u);
+    MapStore replacement = MapStore::create(file, metadata(), /*replace=*/true);
+    EXPECT_EQ(replacement.submapCount(), 0u);
+    replacement.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+    replacement.finish();
   }
-  EXPECT_EQ(MapStore::open(file).submapCount(), 0u);
+  EXPECT_EQ(MapStore::open(file).submapCount(), 1u);
   // Never replaces a file that is not a map store.
   const fs::path precious = dir_ / "thesis.txt";
   std::ofstream(precious) << "do not delete";
@@ -190,6 +192,58 @@ TEST_F(MapStoreTest, RefusesASecondTeachUnlessReplaceIsAsked) {
       errorOf([&] { MapStore::create(precious, metadata(), true); }).find("not a vtr map store"),
       std::string::npos);
   EXPECT_TRUE(fs::exists(precious));
+}
+
+TEST_F(MapStoreTest, AReplacementIsBuiltAsideAndSwappedInOnlyWhenFinished) {
+  const fs::path file = writeStore("route.vtrmap", 3);
+  const fs::path aside = file.string() + ".replacing";
+  {
+    MapStore replacement = MapStore::create(file, metadata(), /*replace=*/true);
+    EXPECT_EQ(replacement.file(), aside);
+    ASSERT_TRUE(replacement.replaces());
+    EXPECT_EQ(*replacement.replaces(), file);
+    replacement.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+    const MapStore route = MapStore::open(file);  // meanwhile: the old route, whole
+    EXPECT_EQ(route.submapCount(), 3u);
+    EXPECT_EQ(route.metadata().state, "complete");
+  }
+  // Never finished (a failed or killed teach): the route stays as it was.
+  EXPECT_EQ(MapStore::open(file).submapCount(), 3u);
+  {
+    MapStore replacement = MapStore::create(file, metadata(), /*replace=*/true);
+    replacement.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+    replacement.writeSubmap(syntheticSubmap(SubmapId{1}, 50));
+    replacement.finish();
+    EXPECT_EQ(replacement.file(), file);
+    EXPECT_FALSE(replacement.replaces());
+    EXPECT_EQ(replacement.submapCount(), 2u);
+  }
+  const MapStore swapped = MapStore::open(file);
+  EXPECT_EQ(swapped.submapCount(), 2u);
+  EXPECT_EQ(swapped.metadata().state, "complete");
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"route.vtrmap"});  // nothing left beside it
+}
+
+TEST_F(MapStoreTest, RefusesToReplaceARouteThatIsBeingWritten) {
+  const fs::path file = dir_ / "route.vtrmap";
+  MapStore teaching = MapStore::create(file, metadata());
+  teaching.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
+  const std::string error = errorOf([&] { MapStore::create(file, metadata(), true); });
+  EXPECT_NE(error.find(file.string() + ": is in use by another vtr process"), std::string::npos)
+      << error;
+  // The first teach goes on undisturbed.
+  teaching.writeSubmap(syntheticSubmap(SubmapId{1}, 50));
+  teaching.finish();
+  EXPECT_EQ(MapStore::open(file).submapCount(), 2u);
+  {  // A repeat storing experiences holds it too.
+    const MapStore repeating = MapStore::openForExperiences(file);
+    EXPECT_NE(errorOf([&] { MapStore::create(file, metadata(), true); }).find("is in use"),
+              std::string::npos);
+  }
+  MapStore replacement = MapStore::create(file, metadata(), true);  // free again
+  EXPECT_EQ(replacement.submapCount(), 0u);
 }
 
 TEST_F(MapStoreTest, RejectsFilesThatAreNotOurs) {
@@ -229,6 +283,43 @@ TEST_F(MapStoreTest, RejectsATruncatedFile) {
   fs::resize_file(file, size / 2);
   const std::string error = errorOf([&] { MapStore::open(file); });
   EXPECT_NE(error.find(file.string() + ": is truncated"), std::string::npos) << error;
+}
+
+/// Page count in the header of an SQLite file, set as a checkpoint does when it writes page 1.
+void setHeaderPageCount(const fs::path& file, std::uint32_t pages) {
+  std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+  unsigned char be[4] = {static_cast<unsigned char>(pages >> 24),
+                         static_cast<unsigned char>(pages >> 16),
+                         static_cast<unsigned char>(pages >> 8), static_cast<unsigned char>(pages)};
+  f.seekp(28);
+  f.write(reinterpret_cast<const char*>(be), 4);
+}
+
+TEST_F(MapStoreTest, ATeachStoppedByAFullDiskOpensWithEveryFinishedSubmap) {
+  // A teach on a full disk: its submaps are in the WAL, and the checkpoint on close wrote
+  // page 1 (saying the store's full size) but could not grow the file. SQLite reads the
+  // store through the WAL: it is whole.
+  const fs::path live = dir_ / "live.vtrmap", left = dir_ / "full.vtrmap";
+  {
+    MapStore store = MapStore::create(live, metadata());
+    for (int i = 0; i < 7; ++i) store.writeSubmap(syntheticSubmap(SubmapId{i}, 500));
+    fs::copy_file(live, left);
+    fs::copy_file(live.string() + "-wal", left.string() + "-wal");
+  }
+  const auto wal_pages = fs::file_size(left.string() + "-wal") / 4096;
+  setHeaderPageCount(left, static_cast<std::uint32_t>(fs::file_size(left) / 4096 + wal_pages));
+  {
+    const MapStore store = MapStore::open(left);
+    EXPECT_EQ(store.submapCount(), 7u);
+    EXPECT_EQ(store.metadata().state, "teaching");
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(store.loadSubmap(SubmapId{i}).landmarkCount(), 500u);
+  }
+  // Without its WAL the same file is truncated, and said to be.
+  fs::remove(left.string() + "-wal");
+  fs::remove(left.string() + "-shm");
+  setHeaderPageCount(left, static_cast<std::uint32_t>(fs::file_size(left) / 4096 + 20));
+  const std::string error = errorOf([&] { MapStore::open(left); });
+  EXPECT_NE(error.find(left.string() + ": is truncated ("), std::string::npos) << error;
 }
 
 TEST_F(MapStoreTest, RejectsCorruptRowsNamingTheSubmapAndColumn) {
