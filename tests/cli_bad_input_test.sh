@@ -25,8 +25,10 @@ check() {
   if [ $ok -eq 1 ]; then passed=$((passed + 1)); echo "ok   $name: $out" | head -1;
   else failed=$((failed + 1)); fi
 }
-# expect: a refusal (exit 1) with a message; expect_ok: success (exit 0) with output.
+# expect: a refusal (exit 1) with a message; expect_usage: bad flags (exit 2) with a message;
+# expect_ok: success (exit 0) with output.
 expect() { check 1 "$@"; }
+expect_usage() { check 2 "$@"; }
 expect_ok() { check 0 "$@"; }
 
 # A small dataset in vtr layout from three real KITTI frames.
@@ -83,11 +85,11 @@ expect "repeat: missing map" "$WORK/none.vtrmap" "does not exist" -- \
 head -c 20000 /dev/urandom > "$WORK/corrupt.vtrmap"
 expect "repeat: corrupt map" "$WORK/corrupt.vtrmap" -- \
   repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good"
-expect "repeat: zero stride" "--every" -- \
+expect_usage "repeat: zero stride" "--every" -- \
   repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good" --every 0
-expect "repeat: zero gain" "--gain" -- \
+expect_usage "repeat: zero gain" "--gain" -- \
   repeat --map "$WORK/corrupt.vtrmap" --dataset "$WORK/good" --gain 0
-expect "teach: zero stride" "--every" -- \
+expect_usage "teach: zero stride" "--every" -- \
   teach --dataset "$WORK/good" --map "$WORK/t.vtrmap" --every 0
 
 # Config files: the printed defaults check ok; a misspelt key is refused, naming it.
@@ -203,7 +205,7 @@ kitti_frames() {
   for ((i = 3; i < n; i++)); do
     cp "$KITTI/image_00/data/$(printf %010d $i).png" "$dir/left/$(printf %06d $i).png"
     cp "$KITTI/image_01/data/$(printf %010d $i).png" "$dir/right/$(printf %06d $i).png"
-    echo "0.$i" >> "$dir/times.txt"
+    echo "$i.0" >> "$dir/times.txt"
   done
 }
 kitti_frames "$WORK/cut" 8
@@ -218,6 +220,38 @@ if [ "$("$VTR" map info "$WORK/replace.vtrmap" | sed -n '/^rig/,$p')" = "$plain"
 else
   failed=$((failed + 1)); echo "FAIL teach --replace: the old route was changed"
 fi
+
+# Options and numbers out of range are refused before any work, naming them.
+expect_usage "teach: negative stride" "--every: must be a whole number >= 1, got '-1'" -- teach --dataset "$KITTI_ROOT" --map "$WORK/n.vtrmap" --every -1
+expect_usage "teach: negative frame count" "--max-frames: must be a whole number >= 0" -- \
+  teach --dataset "$KITTI_ROOT" --map "$WORK/n.vtrmap" --max-frames -5
+expect "teach: first frame past the end" "--first 1000 is past the end" "(108 frames)" -- \
+  teach --dataset "$KITTI_ROOT" --map "$WORK/n.vtrmap" --first 1000
+expect "teach: one frame makes no route" "made no submap from its 1 frame" "nothing was saved" -- \
+  teach --dataset "$KITTI_ROOT" --map "$WORK/n.vtrmap" --max-frames 1
+[ ! -e "$WORK/n.vtrmap" ] || { failed=$((failed + 1)); echo "FAIL teach: a map was left"; }
+expect "repeat: first frame past the end" "--first 1000 is past the end" -- \
+  repeat --map "$WORK/plain.vtrmap" --dataset "$KITTI_ROOT" --first 1000
+expect_usage "repeat: negative stride" "--every: must be a whole number >= 1" -- \
+  repeat --map "$WORK/plain.vtrmap" --dataset "$KITTI_ROOT" --every -1
+expect_usage "odometry: negative frame count" "--max-frames: must be a whole number >= 0" -- \
+  odometry --dataset "$WORK/good" --out "$WORK/o.txt" --max-frames -5
+expect_usage "eval: negative segment length" "--lengths: must be a finite number > 0, got '-10'" -- \
+  eval --estimate "$WORK/k1.tum" --dataset "$KITTI_ROOT" --lengths -10
+expect_usage "eval: zero segment length" "--lengths: must be a finite number > 0, got '0'" -- \
+  eval --estimate "$WORK/k1.tum" --dataset "$KITTI_ROOT" --lengths 0
+expect_usage "repeat: NaN start offset" "--lateral: must be a number in [-5, 5], got 'nan'" -- \
+  repeat --map "$WORK/plain.vtrmap" --sim paper-route --lateral nan
+make_dataset "$WORK/tiny-b" 721.5377 1e-9
+expect "rig: baseline of 1e-9 m" "rig.yaml" "baseline must be >= 1 mm" -- \
+  odometry --dataset "$WORK/tiny-b" --out "$WORK/o.txt"
+# A route whose teach was interrupted is repeated, and the repeat says it is unfinished.
+kitti_frames "$WORK/whole" 16
+kitti_frames "$WORK/broken" 16
+head -c 3000 "$KITTI/image_00/data/0000000013.png" > "$WORK/broken/left/000013.png"
+"$VTR" teach --dataset "$WORK/broken" --map "$WORK/unfinished.vtrmap" >/dev/null 2>&1
+expect_ok "repeat: unfinished route" "is unfinished (its teach was interrupted" "finished submaps" -- \
+  repeat --map "$WORK/unfinished.vtrmap" --dataset "$WORK/whole" --no-experience
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "vtr/calibration/calibrate_folder.hpp"
 #include "vtr/calibration/calibration_page.hpp"
 #include "vtr/calibration/calibration_summary.hpp"
@@ -81,7 +82,7 @@ void addCalibrateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--alpha", opt->alpha,
                   "Rectification: 0 keeps only valid pixels, 1 keeps every raw pixel")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(numberIn(0.0, 1.0))
       ->capture_default_str();
   cmd->callback([opt] { calibrate(*opt); });
 }

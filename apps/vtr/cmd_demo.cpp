@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "demo_experiences.hpp"
+#include "option_checks.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
@@ -196,9 +197,11 @@ void addDemoCommand(CLI::App& app) {
   cmd->add_flag("--quick", opt->quick, "Teach and one repeat only");
   cmd->add_option("--world", opt->world, "Simulator world (default paper-route)");
   cmd->add_option("--max-length", opt->max_length,
-                  "Teach only the first metres of the route (0: all)");
+                  "Teach only the first metres of the route (0: all)")
+      ->check(numberIn(0.0, 1e6));
   cmd->add_option("--max-vo-distance", opt->max_vo_distance,
-                  "Safety stop after driving this far (m) on visual odometry alone");
+                  "Safety stop after driving this far (m) on visual odometry alone")
+      ->check(positiveNumber());
   cmd->add_flag("--reuse-teach", opt->reuse_teach,
                 "Reuse teach.vtrmap and teach_gt.tum already in --out");
   cmd->add_option("--passes", opt->passes,
@@ -206,16 +209,17 @@ void addDemoCommand(CLI::App& app) {
                   "(changes joined by '+'); default: the six of the demo");
   cmd->add_option("--start-lateral", opt->start_lateral,
                   "Start offset to the left of the route (m)")
-      ->check(CLI::Range(-2.0, 2.0));
+      ->check(numberIn(-2.0, 2.0));
   cmd->add_option("--start-heading", opt->start_heading, "Start heading offset (degrees)")
-      ->check(CLI::Range(-45.0, 45.0));
+      ->check(numberIn(-45.0, 45.0));
   cmd->add_option("--experiences", opt->experiences,
                   "Instead: N repeats whose appearance drifts (sun into dusk, gravel re-laid, "
                   "objects moved), once storing and using experiences and once with the teach "
                   "alone, compared in experiences.md")
       ->check(CLI::Range(1, 50))
       ->excludes("--passes");
-  cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drifting series");
+  cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drifting series")
+      ->check(wholeNumber(0));
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] { runDemo(*opt); });
 }

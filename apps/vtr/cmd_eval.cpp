@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "vtr/eval/drift.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_association.hpp"
@@ -68,11 +69,12 @@ void addEvalCommand(CLI::App& app) {
   cmd->add_option("--dataset", opt->dataset, "Dataset folder with ground truth")->required();
   cmd->add_option("--format", opt->format, "kitti or tum (default: detected from the file)")
       ->check(CLI::IsMember({"kitti", "tum"}));
-  cmd->add_option("--lengths", opt->lengths, "Segment lengths in metres")
+  cmd->add_option("--lengths", opt->lengths, "Segment lengths in metres (each > 0)")
       ->delimiter(',')
+      ->check(positiveNumber())
       ->capture_default_str();
   cmd->add_option("--step", opt->step, "Segment start every N frames (KITTI uses 10)")
-      ->check(CLI::PositiveNumber)
+      ->check(wholeNumber(1))
       ->capture_default_str();
   cmd->callback([opt] { runEval(*opt); });
 }

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "option_checks.hpp"
 #include "vtr/drivers/odometry_run.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_io.hpp"
@@ -22,7 +23,8 @@ void addOdometryCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output trajectory file")->required();
   cmd->add_option("--format", opt->format, "kitti (12 numbers per line) or tum")
       ->check(CLI::IsMember({"kitti", "tum"}));
-  cmd->add_option("--max-frames", opt->max_frames, "Process at most this many frames (0: all)");
+  cmd->add_option("--max-frames", opt->max_frames, "Process at most this many frames (0: all)")
+      ->check(wholeNumber(0));
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
     const auto format = io::parseTrajectoryFormat(opt->format);

@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "option_checks.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
@@ -72,7 +73,23 @@ std::string experienceLine(const std::filesystem::path& file, const runtime::Con
          std::to_string(all) + "\n";
 }
 
+/// What to say of a map whose teach was interrupted (empty for a complete one, or one that
+/// does not open: the repeat refuses it with the reason).
+std::string unfinishedNote(const std::string& file) {
+  try {
+    const map::MapStore store = map::MapStore::open(file);
+    if (store.metadata().state == "complete") return {};
+    return "map " + file + " is unfinished (its teach was interrupted, state '" +
+           store.metadata().state + "'): the route ends after its " +
+           std::to_string(store.submapCount()) + " finished submaps";
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
 void repeatSim(const RepeatOptions& opt) {
+  const std::string unfinished = unfinishedNote(opt.map);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   const sim::WorldSpec world = sim::loadWorld(opt.sim);
   std::vector<io::StampedPose> teach_gt;
   if (!opt.teach_gt.empty()) {
@@ -101,9 +118,12 @@ void repeatSim(const RepeatOptions& opt) {
   if (opt.no_experience) o.config.repeat.experiences.record = false;
   o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
   o.log_csv = opt.log.empty() ? defaultLog(opt.map, ".repeat.csv") : opt.log;
-  const drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
+  drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
+  if (!unfinished.empty() && r.summary.completed)
+    r.summary.outcome = "completed the finished part of an unfinished route";
   std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
             << "log: " << o.log_csv.string() << "\n";
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty())
     std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
   if (!r.summary.completed)
@@ -152,8 +172,11 @@ void repeatDataset(const RepeatOptions& opt) {
   o.log = opt.log.empty() ? defaultLog(opt.map, ".open-loop.csv") : opt.log;
   o.config = loadRunConfig(opt.config);
   if (opt.no_experience) o.config.repeat.experiences.record = false;
+  const std::string unfinished = unfinishedNote(opt.map);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   const drivers::LocalizeResult r = drivers::localizeDataset(o);
   printLocalization(o, r);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
   std::cout << "log: " << o.log.string() << "\n";
 }
@@ -178,23 +201,34 @@ void addRepeatCommand(CLI::App& app) {
                       "sun sinking to dusk, gravel re-laid, objects moved (instead of --changes)")
           ->needs(sim);
   drift->excludes("--changes");
+  drift->check(wholeNumber(0));
   cmd->add_option("--drift-passes", opt->drift_passes, "Passes N of the drift series")
+      ->check(wholeNumber(1))
       ->capture_default_str()
       ->needs(drift);
   cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drift series")
+      ->check(wholeNumber(0))
       ->capture_default_str()
       ->needs(drift);
-  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass");
-  cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m");
-  cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees");
+  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass")->check(wholeNumber(0));
+  cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m")
+      ->check(numberIn(-5.0, 5.0));
+  cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees")
+      ->check(numberIn(-180.0, 180.0));
   cmd->add_option("--log", opt->log, "Per-frame CSV log (default: next to the map)");
   cmd->add_option("--teach-gt", opt->teach_gt, "Ground-truth track of the teach pass (TUM)");
   cmd->add_option("--max-vo-distance", opt->max_vo_distance,
-                  "Safety stop after driving this far (m) on visual odometry alone");
+                  "Safety stop after driving this far (m) on visual odometry alone")
+      ->check(positiveNumber());
   cmd->add_option("--summary", opt->summary, "Write the summary as JSON here");
-  cmd->add_option("--first", opt->first, "Dataset: first frame to localize")->needs(dataset);
-  cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")->needs(dataset);
+  cmd->add_option("--first", opt->first, "Dataset: first frame to localize")
+      ->check(wholeNumber(0))
+      ->needs(dataset);
+  cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")
+      ->check(wholeNumber(1))
+      ->needs(dataset);
   cmd->add_option("--gain", opt->gain, "Dataset: scale the images' brightness (0.6 = cut by 40%)")
+      ->check(numberIn(0.01, 4.0))
       ->needs(dataset);
   cmd->add_option("--teach-dataset", opt->teach_dataset,
                   "Dataset: the recording the map was taught from, for its ground truth "

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "vtr/drivers/pilot_drive.hpp"
 #include "vtr/drivers/progress_line.hpp"
 #include "vtr/geometry/rotations.hpp"
@@ -144,6 +145,7 @@ void addCommonOptions(CLI::App* cmd, SimOptions* opt) {
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Output folder")->required();
   cmd->add_option("--seed", opt->seed, "Seed for noise, slip, weaving and changes")
+      ->check(wholeNumber(0))
       ->capture_default_str();
   cmd->add_option("--changes", opt->changes,
                   "Appearance changes: comma list of "
@@ -161,22 +163,30 @@ void addSimCommand(CLI::App& app) {
                                   "Drive the world's route with the teach pilot and "
                                   "write a vtr-layout stereo dataset with ground truth");
   addCommonOptions(rec, opt.get());
-  auto* frames = rec->add_option("--frames", opt->frames, "Stop after this many frames");
+  auto* frames = rec->add_option("--frames", opt->frames, "Stop after this many frames")
+                     ->check(wholeNumber(0));
   rec->add_option("--distance", opt->distance, "Stop after driving this many metres")
+      ->check(numberIn(0.0, 1e6))
       ->excludes(frames);
   rec->add_option("--rate", opt->rate, "Frames per second of simulated time")
+      ->check(numberIn(0.1, 1000.0))
       ->capture_default_str();
-  rec->add_option("--speed", opt->speed, "Pilot cruise speed, m/s")->capture_default_str();
-  rec->add_option("--start-lateral", opt->start_lateral,
-                  "Start offset to the left of the route, m");
-  rec->add_option("--start-heading", opt->start_heading_deg, "Start heading offset, degrees");
+  rec->add_option("--speed", opt->speed, "Pilot cruise speed, m/s")
+      ->check(numberIn(0.01, 10.0))
+      ->capture_default_str();
+  rec->add_option("--start-lateral", opt->start_lateral, "Start offset to the left of the route, m")
+      ->check(numberIn(-5.0, 5.0));
+  rec->add_option("--start-heading", opt->start_heading_deg, "Start heading offset, degrees")
+      ->check(numberIn(-180.0, 180.0));
   rec->add_option("--raw-rig", opt->raw_rig,
                   "Rig file with a raw section: render its rectified rig, write raw images of "
                   "its cameras (config/rig-sim-raw.yaml)");
   rec->callback([opt] { record(*opt); });
   auto* pre = sim->add_subcommand("preview", "Write a top-down map and sample stereo frames (PNG)");
   addCommonOptions(pre, opt.get());
-  pre->add_option("--samples", opt->samples, "Number of sample frames")->capture_default_str();
+  pre->add_option("--samples", opt->samples, "Number of sample frames")
+      ->check(wholeNumber(1))
+      ->capture_default_str();
   pre->callback([opt] { preview(*opt); });
 }
 

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "option_checks.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -58,11 +59,18 @@ void addTeachCommand(CLI::App& app) {
   dataset->excludes(sim);
   cmd->add_option("--map", opt->map, "Map store file to create for the route")->required();
   cmd->add_flag("--replace", opt->replace, "Overwrite an existing map store of this route");
-  cmd->add_option("--max-frames", opt->max_frames, "Teach at most this many frames (0: all)");
-  cmd->add_option("--first", opt->first, "Dataset: first frame to teach")->needs(dataset);
-  cmd->add_option("--every", opt->every, "Dataset: teach every N-th frame")->needs(dataset);
-  cmd->add_option("--speed", opt->speed, "Simulator: teach speed in m/s");
-  cmd->add_option("--rate", opt->rate, "Simulator: frames per second");
+  cmd->add_option("--max-frames", opt->max_frames, "Teach at most this many frames (0: all)")
+      ->check(wholeNumber(0));
+  cmd->add_option("--first", opt->first, "Dataset: first frame to teach")
+      ->check(wholeNumber(0))
+      ->needs(dataset);
+  cmd->add_option("--every", opt->every, "Dataset: teach every N-th frame")
+      ->check(wholeNumber(1))
+      ->needs(dataset);
+  cmd->add_option("--speed", opt->speed, "Simulator: teach speed in m/s")
+      ->check(numberIn(0.01, 10.0));
+  cmd->add_option("--rate", opt->rate, "Simulator: frames per second")
+      ->check(numberIn(0.1, 1000.0));
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
     if (opt->dataset.empty() == opt->sim.empty())

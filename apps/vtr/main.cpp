@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints help, the version or what is wrong with the flags
+    return code == 0 ? 0 : 2;      // a usage error: exit 2, a failed run: exit 1
   } catch (const std::exception& e) {
     std::cerr << "vtr: error: " << e.what() << "\n";
     return 1;

@@ -20,11 +20,16 @@ std::optional<std::string> validationError(const StereoRig& rig) {
   auto finite = [](double x) { return std::isfinite(x); };
   if (!finite(rig.fx) || rig.fx <= 0.0) return describe("fx (focal length)", rig.fx, "> 0");
   if (!finite(rig.fy) || rig.fy <= 0.0) return describe("fy (focal length)", rig.fy, "> 0");
+  if (rig.fx > kMaxFocalPx) return describe("fx (focal length)", rig.fx, "<= 100000 pixels");
+  if (rig.fy > kMaxFocalPx) return describe("fy (focal length)", rig.fy, "<= 100000 pixels");
   if (!finite(rig.baseline) || rig.baseline <= 0.0)
     return describe("baseline", rig.baseline, "> 0 metres");
+  if (rig.baseline < kMinBaselineM) return describe("baseline", rig.baseline, ">= 1 mm");
   if (rig.baseline > 10.0) return describe("baseline", rig.baseline, "<= 10 metres");
-  if (rig.width <= 0) return describe("width", rig.width, "> 0 pixels");
-  if (rig.height <= 0) return describe("height", rig.height, "> 0 pixels");
+  if (rig.width <= 0 || rig.width > kMaxImageSidePx)
+    return describe("width", rig.width, "1 to 100000 pixels");
+  if (rig.height <= 0 || rig.height > kMaxImageSidePx)
+    return describe("height", rig.height, "1 to 100000 pixels");
   if (!finite(rig.cx) || rig.cx < 0.0 || rig.cx > rig.width)
     return describe("cx (principal point)", rig.cx, "inside the image width");
   if (!finite(rig.cy) || rig.cy < 0.0 || rig.cy > rig.height)

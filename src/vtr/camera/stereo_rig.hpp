@@ -22,8 +22,15 @@ struct StereoRig {
   double fb() const { return fx * baseline; }
 };
 
+/// Limits of a usable rig: a baseline under 1 mm gives no depth, a focal length over
+/// 100000 px or a side over 100000 px is a typo.
+inline constexpr double kMinBaselineM = 1e-3;
+inline constexpr double kMaxFocalPx = 1e5;
+inline constexpr int kMaxImageSidePx = 100000;
+
 /// Describes what is wrong with a rig ("baseline must be > 0, got 0"), or
-/// nothing when it is usable.
+/// nothing when it is usable: every number finite and within the limits above, the
+/// principal point inside the image.
 std::optional<std::string> validationError(const StereoRig& rig);
 
 /// Throws std::invalid_argument naming `source` when the rig is unusable.

@@ -41,6 +41,21 @@ TEST(StereoRig, ValidationNamesTheProblem) {
   }
 }
 
+TEST(StereoRig, ValidationRefusesNumbersOutOfRange) {
+  StereoRig rig = kittiLike();
+  rig.baseline = 1e-9;
+  ASSERT_TRUE(validationError(rig).has_value());
+  EXPECT_EQ(*validationError(rig), "baseline must be >= 1 mm, got 1e-09");
+  rig.baseline = kMinBaselineM;
+  EXPECT_FALSE(validationError(rig).has_value());
+  rig = kittiLike();
+  rig.fx = 7e9;
+  EXPECT_EQ(*validationError(rig), "fx (focal length) must be <= 100000 pixels, got 7e+09");
+  rig = kittiLike();
+  rig.width = 1 << 30;
+  EXPECT_NE(validationError(rig)->find("width must be 1 to 100000 pixels"), std::string::npos);
+}
+
 TEST(StereoRig, SameRigTolerance) {
   StereoRig a = kittiLike(), b = kittiLike();
   b.fx *= 1.0001;

@@ -27,9 +27,17 @@ runtime::Config offline(runtime::Config config) {
   return config;
 }
 
-std::size_t framesAfter(std::size_t size, std::size_t first, std::size_t every) {
-  if (every == 0) throw std::invalid_argument("--every must be >= 1");
-  return first < size ? (size - first + every - 1) / every : 0;
+/// Frames first, first + every, ... of a recording of `size` frames; throws
+/// std::invalid_argument naming the option when there are none.
+std::size_t framesAfter(const io::StereoDataset& data, std::size_t first, std::size_t every,
+                        const char* pass) {
+  if (every == 0) throw std::invalid_argument(std::string(pass) + ": --every must be >= 1");
+  const std::size_t size = data.size();
+  if (first >= size)
+    throw std::invalid_argument(std::string(pass) + ": --first " + std::to_string(first) +
+                                " is past the end of " + data.name() + " (" + std::to_string(size) +
+                                " frames)");
+  return (size - first + every - 1) / every;
 }
 
 runtime::StereoInput inputOf(io::StereoImages images) {
@@ -72,7 +80,7 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
                   " gives no camera mount T_v_c; using the camera looking "
                   "straight ahead from the vehicle origin";
   }
-  const std::size_t available = framesAfter(dataset->size(), o.first, o.every);
+  const std::size_t available = framesAfter(*dataset, o.first, o.every, "teach");
   if (o.first > 0 || o.every > 1)
     request.source +=
         ", frames " + std::to_string(o.first) + " + " + std::to_string(o.every) + " k";
@@ -119,7 +127,7 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   route.max_unlocalized_distance = route.max_lateral_error = route.max_heading_error = 1e9;
   setup.config.repeat.max_start_distance_m = 1e9;  // open loop: never stop, just localize
   runtime::Runtime rt(std::move(setup));
-  const std::size_t n = framesAfter(data->size(), o.first, o.every);
+  const std::size_t n = framesAfter(*data, o.first, o.every, "repeat");
   auto observer = std::make_shared<LocalizationObserver>(metadata.T_v_c.inverse(),
                                                          result.have_truth ? &teach_truth : nullptr,
                                                          o.log, o.first, o.every);

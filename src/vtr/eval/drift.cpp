@@ -126,6 +126,10 @@ DriftReport evaluateDrift(const std::vector<std::optional<Transform>>& T_w_c_gt,
                                 " estimated poses for " + std::to_string(T_w_c_gt.size()) +
                                 " ground-truth frames");
   }
+  for (double length : config.segment_lengths)
+    if (!(length > 0.0 && std::isfinite(length)))
+      throw std::invalid_argument("evaluateDrift: segment lengths must be > 0 m, got " +
+                                  std::to_string(length));
   Paired p = pairFrames(T_w_c_gt, T_o_c_est);
   if (p.gt.size() < kMinDriftFrames) {
     throw std::invalid_argument("evaluateDrift: fewer than " + std::to_string(kMinDriftFrames) +

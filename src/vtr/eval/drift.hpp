@@ -29,7 +29,7 @@
 namespace vtr::eval {
 
 struct DriftConfig {
-  std::vector<double> segment_lengths{10.0, 20.0, 50.0};  ///< metres
+  std::vector<double> segment_lengths{10.0, 20.0, 50.0};  ///< metres, each > 0 and finite
   std::size_t start_step = 1;  ///< KITTI uses 10; short sequences use every frame
 };
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "vtr/geometry/rotations.hpp"
@@ -145,6 +146,21 @@ TEST(Drift, RejectsMismatchedLengthsAndTooFewFrames) {
   sparse[2] = Transform::Identity();
   EXPECT_THROW(evaluateDrift(sparse, std::vector<Transform>(5, Transform::Identity()), false),
                std::invalid_argument);
+}
+
+TEST(Drift, RejectsSegmentLengthsThatAreNotPositive) {
+  const GroundTruth gt = straightLine(101);
+  const std::vector<Transform> est(gt.size(), Transform::Identity());
+  for (double bad : {-10.0, 0.0, std::numeric_limits<double>::quiet_NaN()}) {
+    DriftConfig config;
+    config.segment_lengths = {10.0, bad};
+    try {
+      evaluateDrift(gt, est, false, config);
+      FAIL() << "segment length " << bad << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("segment lengths must be > 0 m"), std::string::npos);
+    }
+  }
 }
 
 }  // namespace

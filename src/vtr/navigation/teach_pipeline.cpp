@@ -72,8 +72,9 @@ std::optional<map::SubmapId> TeachPipeline::process(const TrackedFrame& tracked)
 }
 
 void TeachPipeline::abandon(bool discard) {
+  if (abandoned_) return;
   if (finished_) throw std::logic_error("TeachPipeline::abandon after finish()");
-  finished_ = true;
+  finished_ = abandoned_ = true;
   // An unfinished replacement is never kept: the route it was to replace stays as it was.
   if (!discard && !replacing()) return;
   const std::filesystem::path written = store_.file();
@@ -85,6 +86,14 @@ void TeachPipeline::abandon(bool discard) {
 TeachSummary TeachPipeline::finish() {
   if (finished_) return summary_;
   if (std::optional<map::Submap> last = builder_.flush()) write(*last);
+  if (summary_.submaps == 0) {  // nothing to repeat: no empty route is left behind
+    char what[160];
+    std::snprintf(what, sizeof what, "%zu frame%s, %.1f m", summary_.frames,
+                  summary_.frames == 1 ? "" : "s", summary_.length_m);
+    abandon(true);
+    throw std::runtime_error("the teach made no submap from its " + std::string(what) +
+                             ": too short a route to repeat; nothing was saved");
+  }
   store_.finish();
   finished_ = true;
   summary_.bytes = store_.fileBytes();

@@ -71,12 +71,14 @@ class TeachPipeline {
   /// Adds a stage timed by the caller (e.g. "extract", "odometry") to the summary.
   void recordStage(const std::string& name, double ms);
 
-  /// Flushes the last submap, marks the store complete and returns the summary.
+  /// Flushes the last submap, marks the store complete and returns the summary. A teach
+  /// that made no submap (too short) is abandoned, its store removed, and throws
+  /// std::runtime_error saying so.
   TeachSummary finish();
   /// Ends the teach without completing the route: discard removes the store file, otherwise
   /// it keeps the finished submaps in state "teaching". A replacement (`replace` of an
   /// existing route, built beside it) is removed either way and the route stays as it was.
-  /// No process() or finish() after it.
+  /// No process() or finish() after it; a second abandon() does nothing.
   void abandon(bool discard);
   /// Replacing an existing route (map::MapStore::create): finish() swaps the new one in.
   bool replacing() const { return store_.replaces().has_value(); }
@@ -97,6 +99,7 @@ class TeachPipeline {
   std::vector<std::string> caller_stage_order_;
   std::map<std::string, StageStats> stages_;
   bool finished_ = false;
+  bool abandoned_ = false;
 };
 
 }  // namespace vtr::navigation

@@ -90,8 +90,26 @@ TEST_F(TeachPipelineTest, RefusesToTeachIntoAnExistingRoute) {
   }
   EXPECT_THROW(TeachPipeline(file, metadataFor(c)), map::MapStoreError);
   EXPECT_EQ(map::MapStore::open(file).submapCount(), 3u);
-  TeachPipeline again(file, metadataFor(c), {}, /*replace=*/true);
-  EXPECT_EQ(again.finish().submaps, 0u);
+}
+
+TEST_F(TeachPipelineTest, ATeachTooShortForASubmapSavesNothing) {
+  map::testing::SyntheticRouteConfig c;
+  c.length_m = 8.0;
+  const map::testing::SyntheticRoute route(c);
+  const fs::path file = dir_ / "short.vtrmap";
+  TeachPipeline teach(file, metadataFor(c));
+  const map::testing::SyntheticFrame f = route.frame(0);
+  teach.process(f.frame, f.estimate);
+  try {
+    teach.finish();
+    FAIL() << "a teach of one frame made a route";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the teach made no submap from its 1 frame, 0.0 m"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(file));
+  teach.abandon(false);  // as the runtime does after a failed finish: nothing more happens
 }
 
 TEST_F(TeachPipelineTest, AReplacementThatFailsLeavesTheRouteAsItWas) {
