@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -79,6 +80,25 @@ std::string folderName(const fs::path& dir) {
   fs::path p = fs::absolute(dir).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
   return p.filename().string();
+}
+
+void checkTimestampOrder(double t, const std::optional<double>& previous, const fs::path& file,
+                         std::size_t line) {
+  const std::string where = file.string() + ":" + std::to_string(line);
+  if (!std::isfinite(t)) throw DatasetError(where + ": timestamp is not a finite number");
+  if (previous && !(t > *previous)) {
+    char text[96];
+    std::snprintf(text, sizeof text, ": timestamp %.9f is not after the one before (%.9f)", t,
+                  *previous);
+    throw DatasetError(where + text);
+  }
+}
+
+void checkTimestampCount(std::size_t timestamps, const fs::path& next_frame, const fs::path& file) {
+  if (!fs::exists(next_frame)) return;
+  throw DatasetError(file.string() + ": has " + std::to_string(timestamps) +
+                     " timestamps, but there are more frames (" + next_frame.string() +
+                     " has none): one line per frame, in order");
 }
 
 std::vector<std::string> readLines(const fs::path& file) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,16 @@ geometry::Transform transformFromRowMajor(const std::vector<double>& m);
 
 /// Last component of a folder path ("a/b/" -> "b").
 std::string folderName(const std::filesystem::path& dir);
+
+/// A timestamp read from `file` at `line` (1-based): throws DatasetError naming both unless
+/// it is after `previous` (the timestamp before it, if any).
+void checkTimestampOrder(double t, const std::optional<double>& previous,
+                         const std::filesystem::path& file, std::size_t line);
+/// Throws DatasetError when `file` gave fewer timestamps than there are frames, i.e. when
+/// `next_frame` (the frame after the last one with a timestamp) exists: a short file would
+/// drop frames, a line missing in the middle shift every later timestamp.
+void checkTimestampCount(std::size_t timestamps, const std::filesystem::path& next_frame,
+                         const std::filesystem::path& file);
 
 /// Lines of a text file (throws if it cannot be opened).
 std::vector<std::string> readLines(const std::filesystem::path& file);

@@ -45,7 +45,8 @@ camera::StereoRig readRig(const fs::path& file, const fs::path& first_image) {
   return rig;
 }
 
-/// insdata.txt rows (t_ns lat lon alt x y z ...), first `count` of them.
+/// insdata.txt rows (t_ns lat lon alt x y z ...), one per frame with increasing times, or
+/// none when there is no insdata.txt. Throws naming the file and the line otherwise.
 std::vector<std::vector<double>> readInsRows(const fs::path& file, std::size_t count) {
   std::vector<std::vector<double>> rows;
   if (!fs::exists(file)) return rows;
@@ -57,19 +58,22 @@ std::vector<std::vector<double>> readInsRows(const fs::path& file, std::size_t c
       throw DatasetError(file.string() + ":" + std::to_string(i + 1) +
                          ": expected 't_ns lat lon alt x y z ...'");
     }
+    checkTimestampOrder(v[0] * 1e-9,
+                        rows.empty() ? std::nullopt : std::optional(rows.back()[0] * 1e-9), file,
+                        i + 1);
     rows.push_back(v);
   }
+  if (rows.size() < count)
+    throw DatasetError(file.string() + ": has " + std::to_string(rows.size()) + " rows for " +
+                       std::to_string(count) + " frames (one row per frame, in order)");
   return rows;
 }
 
 std::vector<double> timestampsFrom(const std::vector<std::vector<double>>& rows,
                                    std::size_t count) {
-  bool usable = rows.size() == count;
-  for (std::size_t i = 1; usable && i < rows.size(); ++i) usable = rows[i][0] > rows[i - 1][0];
   std::vector<double> times(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    times[i] = usable ? rows[i][0] * 1e-9 : static_cast<double>(i) / kDefaultRateHz;
-  }
+  for (std::size_t i = 0; i < count; ++i)
+    times[i] = rows.empty() ? static_cast<double>(i) / kDefaultRateHz : rows[i][0] * 1e-9;
   return times;
 }
 

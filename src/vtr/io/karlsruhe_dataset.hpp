@@ -6,7 +6,8 @@
 //
 // Rig: P1_roi / P2_roi (the images are cropped to the calibration roi),
 // baseline = -P2_roi[0,3] / fx, size from "roi: x0 x1 y0 y1". Timestamps from
-// insdata.txt when it has one strictly increasing time per frame, else 10 Hz.
+// insdata.txt, which must then have one row per frame with increasing times (else
+// DatasetError naming the line); 10 Hz when there is no insdata.txt.
 // Ground truth is translation only: T_w_c holds the ENU position of the INS
 // with an identity rotation and translation_only = true (its roll/pitch/yaw
 // columns are not usable). No camera mount is known.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "vtr/io/dataset_files.hpp"
 #include "vtr/io/test_folder.hpp"
 
 namespace vtr::io {
@@ -77,6 +78,31 @@ TEST(KarlsruheDataset, NoTimestampsFallsBackToTenHertz) {
   ASSERT_EQ(ds->size(), 2u);
   EXPECT_DOUBLE_EQ(ds->timestamp(1) - ds->timestamp(0), 0.1);
   EXPECT_FALSE(ds->groundTruth().has_value());
+}
+
+TEST(KarlsruheDataset, InsDataMustHaveARowPerFrameInOrder) {
+  testing::TestFolder dir("karlsruhe");
+  fs::copy_file(kKarlsruhe + "/calib.txt", dir.path() / "calib.txt");
+  fs::create_directories(dir.path() / "images");
+  for (const char* name : {"I1_000000.png", "I1_000001.png", "I2_000000.png", "I2_000001.png"}) {
+    fs::copy_file(kKarlsruhe + "/images/" + name, dir.path() / "images" / name);
+  }
+  const auto rows = readLines(kKarlsruhe + "/insdata.txt");
+  const fs::path ins = dir.path() / "insdata.txt";
+  const auto errorOf = [&] {
+    try {
+      openDataset(dir.path());
+    } catch (const DatasetError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  testing::writeText(ins, rows[0] + "\n");  // shorter than the image list
+  EXPECT_NE(errorOf().find("insdata.txt: has 1 rows for 2 frames"), std::string::npos) << errorOf();
+  testing::writeText(ins, rows[1] + "\n" + rows[0] + "\n");
+  EXPECT_NE(errorOf().find("insdata.txt:2: timestamp"), std::string::npos) << errorOf();
+  testing::writeText(ins, rows[0] + "\n" + rows[1] + "\n");
+  EXPECT_EQ(errorOf(), "");
 }
 
 }  // namespace

@@ -64,14 +64,21 @@ camera::StereoRig readRig(const fs::path& file, Transform* T_rect0_cam0) {
   return rig;
 }
 
-std::vector<double> readTimestamps(const fs::path& file) {
+/// The timestamps of one camera, one line per image of its data/ folder, increasing.
+std::vector<double> readTimestamps(const fs::path& camera) {
+  const fs::path file = camera / "timestamps.txt";
   requireFile(file, "timestamps");
   std::vector<double> times;
   const auto lines = readLines(file);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
-    times.push_back(parseKittiTimestamp(lines[i], file.string() + ":" + std::to_string(i + 1)));
+    const double t = parseKittiTimestamp(lines[i], file.string() + ":" + std::to_string(i + 1));
+    checkTimestampOrder(t, times.empty() ? std::nullopt : std::optional(times.back()), file, i + 1);
+    times.push_back(t);
   }
+  char next[32];
+  std::snprintf(next, sizeof next, "%010zu.png", times.size());
+  checkTimestampCount(times.size(), camera / "data" / next, file);
   return times;
 }
 
@@ -183,8 +190,8 @@ std::unique_ptr<StereoDataset> openKittiRaw(const fs::path& dir) {
   c.name = folderName(dir);
   Transform T_rect0_cam0;
   c.rig = readRig(paths.calib / "calib_cam_to_cam.txt", &T_rect0_cam0);
-  c.timestamps = readTimestamps(paths.sync / "image_00" / "timestamps.txt");
-  const auto right_times = readTimestamps(paths.sync / "image_01" / "timestamps.txt");
+  c.timestamps = readTimestamps(paths.sync / "image_00");
+  const auto right_times = readTimestamps(paths.sync / "image_01");
   if (right_times.size() != c.timestamps.size()) {
     throw DatasetError(paths.sync.string() + ": left/right count mismatch: image_00 has " +
                        std::to_string(c.timestamps.size()) + " timestamps, image_01 has " +

@@ -147,7 +147,11 @@ TEST(KittiRawDataset, BadCopiesAreNamed) {
       << error;
   testing::writeText(sync / "image_01/timestamps.txt", "2011-09-26 13:02:25.967790592\n");
   error = openError(dir.path());
-  EXPECT_NE(error.find("left/right count mismatch"), std::string::npos) << error;
+  EXPECT_NE(error.find("image_01/timestamps.txt: has 1 timestamps, but there are more frames "
+                       "(" +
+                       (sync / "image_01/data/0000000001.png").string() + " has none)"),
+            std::string::npos)
+      << error;
   testing::writeText(sync / "image_01/timestamps.txt", "2011-09-26 13:02:25.9\nlater\n");
   error = openError(dir.path());
   EXPECT_NE(error.find("image_01/timestamps.txt:2: malformed timestamp"), std::string::npos)
@@ -196,6 +200,23 @@ TEST(DatasetFiles, NumbersMustBeFinite) {
   EXPECT_FALSE(parseNumbers("inf", &v));
   EXPECT_FALSE(parseNumbers("-INF", &v));
   EXPECT_FALSE(parseNumbers("1e999", &v));
+}
+
+TEST(KittiRawDataset, TimestampsMustCoverEveryImageInOrder) {
+  namespace fs = std::filesystem;
+  testing::TestFolder dir("kitti");
+  makeTinyKitti(dir.path());
+  const fs::path sync = dir.path() / "2011_09_26_drive_0001_sync";
+  const auto lines = readLines(sync / "image_00/timestamps.txt");
+  testing::writeText(sync / "image_00/timestamps.txt", lines[0] + "\n");  // a line missing
+  std::string error = openError(dir.path());
+  EXPECT_NE(error.find("image_00/timestamps.txt: has 1 timestamps, but there are more frames"),
+            std::string::npos)
+      << error;
+  testing::writeText(sync / "image_00/timestamps.txt", lines[1] + "\n" + lines[0] + "\n");
+  error = openError(dir.path());
+  EXPECT_NE(error.find("image_00/timestamps.txt:2: timestamp"), std::string::npos) << error;
+  EXPECT_NE(error.find("is not after the one before"), std::string::npos) << error;
 }
 
 TEST(KittiRawDataset, MissingCalibrationNamesTheFile) {

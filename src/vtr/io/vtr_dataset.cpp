@@ -13,17 +13,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path frameFile(const fs::path& folder, std::size_t i) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06zu.png", i);
-  return folder / name;
-}
-
 std::size_t countPngs(const fs::path& folder) {
   requireDirectory(folder, "image");
   std::size_t n = 0;
   for (const auto& entry : fs::directory_iterator(folder)) n += entry.path().extension() == ".png";
   return n;
+}
+
+fs::path frameFile(const fs::path& folder, std::size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06zu.png", i);
+  return folder / name;
 }
 
 std::vector<double> readTimes(const fs::path& file) {
@@ -37,6 +37,8 @@ std::vector<double> readTimes(const fs::path& file) {
       throw DatasetError(file.string() + ":" + std::to_string(i + 1) +
                          ": expected one timestamp in seconds");
     }
+    checkTimestampOrder(v[0], times.empty() ? std::nullopt : std::optional(times.back()), file,
+                        i + 1);
     times.push_back(v[0]);
   }
   return times;
@@ -78,6 +80,8 @@ namespace {
 void listFrames(const fs::path& dir, FrameLayout layout, DatasetContents* c) {
   if (layout == FrameLayout::kSideBySide) {
     countPngs(dir / "stereo");
+    checkTimestampCount(c->timestamps.size(), frameFile(dir / "stereo", c->timestamps.size()),
+                        dir / "times.txt");
     for (std::size_t i = 0; i < c->timestamps.size(); ++i) {
       c->left_files.push_back(frameFile(dir / "stereo", i));
       c->right_files.push_back(c->left_files.back());
@@ -91,6 +95,9 @@ void listFrames(const fs::path& dir, FrameLayout layout, DatasetContents* c) {
     throw DatasetError(dir.string() + ": left/right count mismatch: " + std::to_string(n_left) +
                        " left/*.png, " + std::to_string(n_right) + " right/*.png");
   }
+  for (const char* side : {"left", "right"})
+    checkTimestampCount(c->timestamps.size(), frameFile(dir / side, c->timestamps.size()),
+                        dir / "times.txt");
   for (std::size_t i = 0; i < c->timestamps.size(); ++i) {
     c->left_files.push_back(frameFile(dir / "left", i));
     c->right_files.push_back(frameFile(dir / "right", i));

@@ -158,6 +158,21 @@ TEST(VtrDataset, BadRigFileIsNamed) {
   EXPECT_CONTAINS(errorOf([&] { openDataset(dir.path()); }), "'intrinsics'");
 }
 
+TEST(VtrDataset, TimestampsMustCoverEveryFrameInOrder) {
+  testing::TestFolder dir("vtr");
+  writeSmallDataset(dir.path(), std::nullopt);
+  // A line missing (at the end, or in the middle: every later stamp would shift).
+  testing::writeText(dir.path() / "times.txt", "0\n0.2\n");
+  std::string error = errorOf([&] { openDataset(dir.path()); });
+  EXPECT_CONTAINS(error, "times.txt: has 2 timestamps, but there are more frames");
+  EXPECT_CONTAINS(error, "left/000002.png has none");
+  testing::writeText(dir.path() / "times.txt", "0\n0.2\n0.1\n");
+  error = errorOf([&] { openDataset(dir.path()); });
+  EXPECT_CONTAINS(error, "times.txt:3: timestamp 0.100000000 is not after the one before");
+  testing::writeText(dir.path() / "times.txt", "0\n0.1\nnan\n");
+  EXPECT_CONTAINS(errorOf([&] { openDataset(dir.path()); }), "times.txt:3");
+}
+
 TEST(VtrDataset, BadTimesAndGroundTruthAreNamed) {
   testing::TestFolder dir("vtr");
   writeSmallDataset(dir.path(), std::nullopt);
