@@ -40,6 +40,7 @@ make_dataset() {
     cp "$KITTI/image_01/data/000000000$i.png" "$dir/right/00000$i.png"
     echo "0.$i" >> "$dir/times.txt"
   done
+  chmod -R u+w "$dir"  # the shared data may be read-only; the tests damage their copies
   cat > "$dir/rig.yaml" <<YAML
 vtr_stereo_rig: 1
 image: {width: $width, height: 375}
@@ -207,6 +208,7 @@ kitti_frames() {
     cp "$KITTI/image_01/data/$(printf %010d $i).png" "$dir/right/$(printf %06d $i).png"
     echo "$i.0" >> "$dir/times.txt"
   done
+  chmod -R u+w "$dir"
 }
 kitti_frames "$WORK/cut" 8
 head -c 3000 "$KITTI/image_00/data/0000000005.png" > "$WORK/cut/left/000005.png"
@@ -245,6 +247,25 @@ expect_usage "repeat: NaN start offset" "--lateral: must be a number in [-5, 5],
 make_dataset "$WORK/tiny-b" 721.5377 1e-9
 expect "rig: baseline of 1e-9 m" "rig.yaml" "baseline must be >= 1 mm" -- \
   odometry --dataset "$WORK/tiny-b" --out "$WORK/o.txt"
+# Messages: an unknown command is named (with the nearest one); output paths are checked
+# before any work; a read-only map folder puts the repeat's log in the current folder.
+expect_usage "unknown command" "vtr: unknown command 'tech' (did you mean 'teach'?)" -- tech --map x
+expect_usage "unknown subcommand" "vtr sim: unknown command 'prevew' (did you mean 'preview'?)" -- \
+  sim prevew --out "$WORK/p"
+expect "odometry: --out in a missing folder" "--out $WORK/no-such/o.txt: cannot be written" \
+  "folder $WORK/no-such does not exist" -- odometry --dataset "$KITTI_ROOT" --out "$WORK/no-such/o.txt"
+expect "odometry: --out is a folder" "--out $WORK: cannot be written (it is a folder)" -- \
+  odometry --dataset "$KITTI_ROOT" --out "$WORK"
+expect "repeat: --summary in a missing folder" "--summary $WORK/no-such/s.json: cannot be written" -- \
+  repeat --map "$WORK/plain.vtrmap" --dataset "$KITTI_ROOT" --summary "$WORK/no-such/s.json"
+if [ "$(id -u)" -ne 0 ]; then  # root writes into read-only folders anyway
+  mkdir -p "$WORK/ro" && cp "$WORK/plain.vtrmap" "$WORK/ro/" && chmod a-w "$WORK/ro"
+  pushd "$WORK" >/dev/null
+  expect_ok "repeat: read-only map folder" "is read-only: the log goes to plain.open-loop.csv" -- \
+    repeat --map "$WORK/ro/plain.vtrmap" --dataset "$KITTI_ROOT" --every 4
+  popd >/dev/null
+  chmod u+w "$WORK/ro"
+fi
 # A route whose teach was interrupted is repeated, and the repeat says it is unfinished.
 kitti_frames "$WORK/whole" 16
 kitti_frames "$WORK/broken" 16

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "vtr/drivers/odometry_run.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_io.hpp"
@@ -27,6 +28,7 @@ void addOdometryCommand(CLI::App& app) {
       ->check(wholeNumber(0));
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
+    requireWritable(opt->out, "--out");
     const auto format = io::parseTrajectoryFormat(opt->format);
     const runtime::Config config = loadRunConfig(opt->config);
     const auto dataset = io::openDataset(opt->dataset);

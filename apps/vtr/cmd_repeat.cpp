@@ -7,7 +7,9 @@
 //   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
 //       localizes a recorded sequence against the map open loop (no control) and, with
 //       ground truth, measures the localization error (drivers/dataset_driver.hpp).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -16,6 +18,7 @@
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
@@ -53,8 +56,20 @@ std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
   return track;
 }
 
-std::string defaultLog(const std::string& map, const char* extension) {
-  return std::filesystem::path(map).replace_extension(extension).string();
+/// The per-frame log: --log, else next to the map, else (a read-only map folder) in the
+/// current folder, said in a note. Checked before the pass starts.
+std::string logFile(const RepeatOptions& opt, const char* extension) {
+  if (!opt.log.empty()) {
+    requireWritable(opt.log, "--log");
+    return opt.log;
+  }
+  const std::filesystem::path beside = std::filesystem::path(opt.map).replace_extension(extension);
+  if (writableFolder(beside.parent_path())) return beside.string();
+  const std::filesystem::path here = beside.filename();
+  requireWritable(here, "log (the map's folder is read-only, so here)");
+  std::cout << "note: the map's folder " << beside.parent_path().string()
+            << " is read-only: the log goes to " << here.string() << " (or give --log FILE)\n";
+  return here.string();
 }
 
 /// What the pass left in the map: its experiences, or why none.
@@ -117,15 +132,19 @@ void repeatSim(const RepeatOptions& opt) {
   o.config = loadRunConfig(opt.config);
   if (opt.no_experience) o.config.repeat.experiences.record = false;
   o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
-  o.log_csv = opt.log.empty() ? defaultLog(opt.map, ".repeat.csv") : opt.log;
+  o.log_csv = logFile(opt, ".repeat.csv");
   drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
   if (!unfinished.empty() && r.summary.completed)
     r.summary.outcome = "completed the finished part of an unfinished route";
   std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
             << "log: " << o.log_csv.string() << "\n";
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
-  if (!opt.summary.empty())
-    std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
+  if (!opt.summary.empty()) {
+    std::ofstream out(opt.summary);
+    out << eval::summaryJson({r.summary}, r.summary.wall_s);
+    if (!out)
+      throw std::runtime_error("cannot write summary " + opt.summary + ": " + std::strerror(errno));
+  }
   if (!r.summary.completed)
     throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
 }
@@ -150,6 +169,7 @@ void printLocalization(const drivers::LocalizeOptions& o, const drivers::Localiz
 
 void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {
   std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write summary " + file + ": " + std::strerror(errno));
   out << "{\"frames\": " << s.frames << ", \"localized_pct\": " << s.localized_percent
       << ", \"longest_dropout_frames\": " << s.longest_dropout_frames
       << ", \"median_ms\": " << s.median_ms;
@@ -169,7 +189,7 @@ void repeatDataset(const RepeatOptions& opt) {
   o.every = opt.every;
   o.gain = opt.gain;
   o.reverse = opt.reverse;
-  o.log = opt.log.empty() ? defaultLog(opt.map, ".open-loop.csv") : opt.log;
+  o.log = logFile(opt, ".open-loop.csv");
   o.config = loadRunConfig(opt.config);
   if (opt.no_experience) o.config.repeat.experiences.record = false;
   const std::string unfinished = unfinishedNote(opt.map);
@@ -241,6 +261,7 @@ void addRepeatCommand(CLI::App& app) {
   cmd->callback([opt] {
     if (opt->sim.empty() == opt->dataset.empty())
       throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");
+    if (!opt->summary.empty()) requireWritable(opt->summary, "--summary");
     if (!opt->sim.empty())
       repeatSim(*opt);
     else

@@ -2,8 +2,46 @@
 // turns any error into a message and a non-zero exit.
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "vtr/config/suggest.hpp"
+
+namespace {
+
+/// The first word of argv that names no subcommand where one is required ("vtr frob",
+/// "vtr sim frob"), said with the commands there are; CLI11 itself would only say that a
+/// subcommand is required.
+std::optional<std::string> unknownCommand(CLI::App& app, int argc, char** argv) {
+  CLI::App* at = &app;
+  std::string path = "vtr";
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return std::nullopt;  // options: CLI11 judges
+    std::vector<std::string> names;
+    CLI::App* next = nullptr;
+    for (CLI::App* sub : at->get_subcommands([](CLI::App*) { return true; })) {
+      names.push_back(sub->get_name());
+      if (sub->get_name() == word) next = sub;
+    }
+    if (!next) {
+      if (names.empty() || at->get_require_subcommand_min() == 0) return std::nullopt;
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      std::string text = path + ": unknown command '" + word + "'";
+      if (const auto close = vtr::config::closestName(word, names))
+        text += " (did you mean '" + *close + "'?)";
+      return text + "; the commands are " + list + " (`" + path + " --help`)";
+    }
+    at = next;
+    path += " " + word;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vtr: stereo visual teach & repeat"};
@@ -19,6 +57,10 @@ int main(int argc, char** argv) {
   vtr::cli::addConfigCommand(app);
   vtr::cli::addCalibrateCommand(app);
   vtr::cli::addCheckRigCommand(app);
+  if (const auto unknown = unknownCommand(app, argc, argv)) {
+    std::cerr << *unknown << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,8 @@
 #include "vtr/io/trajectory_io.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -55,7 +57,8 @@ StampedPose tumPose(const std::vector<double>& v, const std::string& where) {
 void writeTrajectory(const fs::path& file, const std::vector<StampedPose>& poses,
                      TrajectoryFormat format) {
   std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot open for writing");
+  if (!out)
+    throw std::runtime_error(file.string() + ": cannot open for writing: " + std::strerror(errno));
   out.precision(17);
   for (const StampedPose& p : poses) {
     const Eigen::Matrix4d& m = p.T.matrix();
@@ -71,7 +74,8 @@ void writeTrajectory(const fs::path& file, const std::vector<StampedPose>& poses
     }
     out << "\n";
   }
-  if (!out) throw std::runtime_error(file.string() + ": write failed");
+  out.close();
+  if (!out) throw std::runtime_error(file.string() + ": write failed (disk full?)");
 }
 
 std::vector<StampedPose> readTrajectory(const fs::path& file, TrajectoryFormat format) {
