@@ -163,8 +163,9 @@ void printLocalization(const drivers::LocalizeOptions& o, const drivers::Localiz
         s.error_median_m, s.error_p95_m, s.error_max_m, s.errors);
   else
     std::printf("localization error: not measured (%s)\n",
-                r.have_truth ? "no teach ground truth at the submaps' timestamps"
-                             : "no 6-DoF ground truth in both recordings");
+                r.have_truth            ? "no teach ground truth at the submaps' timestamps"
+                : !r.truth_note.empty() ? r.truth_note.c_str()
+                                        : "no 6-DoF ground truth in both recordings");
 }
 
 void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {

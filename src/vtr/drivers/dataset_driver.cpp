@@ -6,6 +6,7 @@
 
 #include "vtr/drivers/localization_observer.hpp"
 #include "vtr/drivers/progress_observer.hpp"
+#include "vtr/io/ground_truth_frame.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/runtime/runtime.hpp"
@@ -46,6 +47,20 @@ runtime::StereoInput inputOf(io::StereoImages images) {
   in.right = std::move(images.right);
   in.stamp = images.timestamp;
   return in;
+}
+
+/// The repeat recording's truth in the teach recording's world frame (teach: null for the
+/// same recording); empty, with the reason in *note, when the two cannot be related.
+StampedTruth truthInTeachFrame(const io::StereoDataset& repeat, const io::StereoDataset* teach,
+                               std::string* note) {
+  const std::optional<io::GroundTruth> truth = repeat.groundTruth();
+  if (!teach || !truth) return StampedTruth(repeat, truth);
+  const std::optional<io::GroundTruth> reference = teach->groundTruth();
+  if (!reference) return StampedTruth(repeat, std::nullopt);
+  std::string why;
+  std::optional<io::GroundTruth> in_teach = io::inFrameOf(*truth, *reference, &why);
+  if (!in_teach) *note = why;
+  return StampedTruth(repeat, in_teach);
 }
 
 void pushOrThrow(runtime::Runtime& rt, runtime::StereoInput input, std::size_t index) {
@@ -114,9 +129,9 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   const auto teach_data = o.teach_dataset.empty() || o.teach_dataset == o.dataset
                               ? nullptr
                               : io::openDataset(o.teach_dataset.string());
-  const StampedTruth repeat_truth(*data);
-  const StampedTruth teach_truth(teach_data ? *teach_data : *data);
   LocalizeResult result;
+  const StampedTruth teach_truth(teach_data ? *teach_data : *data);
+  const StampedTruth repeat_truth = truthInTeachFrame(*data, teach_data.get(), &result.truth_note);
   result.have_truth = !repeat_truth.empty() && !teach_truth.empty();
   const map::MapMetadata metadata = navigation::openRepeatStore(o.map).metadata();
   runtime::RuntimeSetup setup;

@@ -9,7 +9,10 @@
 //
 // where m is the teach camera at the first reference pose of the submap in memory (found
 // in the teach recording's ground truth by its timestamp) and c the repeat camera: the error
-// of the localization itself, in the frame the tracker would steer in.
+// of the localization itself, in the frame the tracker would steer in. With a separate teach
+// recording (--teach-dataset) the repeat's truth is first put in the teach's world frame w
+// (io/ground_truth_frame.hpp: one Mercator origin for two KITTI drives); truths that cannot
+// be related give no error, with the reason.
 #include <filesystem>
 #include <string>
 
@@ -51,6 +54,7 @@ struct LocalizeOptions {
 struct LocalizeResult {
   eval::LocalizationSummary summary;
   bool have_truth = false;
+  std::string truth_note;  ///< why there is no error measured (when !have_truth), if known
   std::size_t handoffs = 0;
 };
 

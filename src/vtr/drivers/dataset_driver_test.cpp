@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "vtr/io/test_folder.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/testing/store_damage.hpp"
 
@@ -72,6 +73,32 @@ TEST_F(DatasetDriverTest, RepeatEveryOtherFrameOfAFullTeachCompletes) {
   EXPECT_LE(r.summary.frames, 32u);
   EXPECT_GT(r.summary.localized_percent, 95.0);
   EXPECT_LT(r.summary.error_median_m, 0.1);
+}
+
+TEST_F(DatasetDriverTest, TwoRecordingsOfARouteAreComparedInOneFrame) {
+  // Even and odd frames of drive 0001 as two separate recordings (each renumbered from 0,
+  // their own timestamps and oxts): teach one, localize the other. Their ground truths must
+  // be put in one frame (one Mercator origin), as within the one recording.
+  io::testing::TestFolder even("kitti_even"), odd("kitti_odd");
+  std::vector<std::size_t> evens, odds;
+  for (std::size_t i = 0; i < 60; ++i) (i % 2 ? odds : evens).push_back(i);
+  io::testing::writeKittiSubset(even.path(), evens);
+  io::testing::writeKittiSubset(odd.path(), odds);
+  DatasetTeachOptions t;
+  t.progress = false;
+  const fs::path map = dir_ / "even.vtrmap";
+  teachDataset(even.path(), map, t);
+  LocalizeOptions o = localize(map);
+  o.dataset = odd.path();
+  o.teach_dataset = even.path();
+  o.first = 0;
+  o.every = 1;
+  const LocalizeResult r = localizeDataset(o);
+  ASSERT_TRUE(r.have_truth) << r.truth_note;
+  EXPECT_GT(r.summary.localized_percent, 90.0);
+  EXPECT_GT(r.summary.errors, 20u);
+  EXPECT_LT(r.summary.error_median_m, 0.1);
+  EXPECT_LT(r.summary.error_p95_m, 0.2);
 }
 
 }  // namespace

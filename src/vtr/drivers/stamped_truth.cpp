@@ -4,8 +4,11 @@
 
 namespace vtr::drivers {
 
-StampedTruth::StampedTruth(const io::StereoDataset& data) {
-  const std::optional<io::GroundTruth> gt = data.groundTruth();
+StampedTruth::StampedTruth(const io::StereoDataset& data)
+    : StampedTruth(data, data.groundTruth()) {}
+
+StampedTruth::StampedTruth(const io::StereoDataset& data,
+                           const std::optional<io::GroundTruth>& gt) {
   if (!gt || gt->translation_only) return;
   for (std::size_t i = 0; i < data.size() && i < gt->T_w_c.size(); ++i)
     if (gt->T_w_c[i]) poses_.push_back({data.timestamp(i), *gt->T_w_c[i]});

@@ -13,6 +13,9 @@ class StampedTruth {
  public:
   /// Empty when the recording has no 6-DoF ground truth.
   explicit StampedTruth(const io::StereoDataset& data);
+  /// `truth` (one entry per frame of `data`, e.g. put in another recording's frame) by
+  /// `data`'s timestamps; empty for nothing or translation-only truth.
+  StampedTruth(const io::StereoDataset& data, const std::optional<io::GroundTruth>& truth);
   bool empty() const { return poses_.empty(); }
   std::optional<geometry::Transform> at(double t) const;
 

@@ -100,22 +100,25 @@ OxtsPacket readOxts(const fs::path& file) {
   if (lines.empty() || !parseNumbers(lines[0], &v) || v.size() < 6) {
     throw DatasetError(file.string() + ": malformed oxts record (need lat lon alt roll pitch yaw)");
   }
+  if (std::abs(v[0]) > 89.0 || std::abs(v[1]) > 180.0 || std::abs(v[2]) > 1e5)
+    throw DatasetError(file.string() + ": oxts latitude, longitude or altitude out of range");
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
-std::vector<Transform> readImuPoses(const fs::path& sync, const fs::path& calib_dir,
-                                    std::size_t count, std::string* source) {
+/// The oxts fixes of every frame, or none without an oxts/data folder.
+std::vector<OxtsPacket> readOxtsFixes(const fs::path& sync, std::size_t count) {
   const fs::path oxts = sync / "oxts" / "data";
-  if (fs::is_directory(oxts)) {
-    std::vector<OxtsPacket> packets;
-    char name[32];
-    for (std::size_t i = 0; i < count; ++i) {
-      std::snprintf(name, sizeof(name), "%010zu.txt", i);
-      packets.push_back(readOxts(oxts / name));
-    }
-    *source = "oxts RTK GPS/IMU via calibration chain";
-    return oxtsToPoses(packets);
+  std::vector<OxtsPacket> packets;
+  if (!fs::is_directory(oxts)) return packets;
+  char name[32];
+  for (std::size_t i = 0; i < count; ++i) {
+    std::snprintf(name, sizeof(name), "%010zu.txt", i);
+    packets.push_back(readOxts(oxts / name));
   }
+  return packets;
+}
+
+std::vector<Transform> readImuPoses(const fs::path& calib_dir, std::string* source) {
   const fs::path file = calib_dir / "gt_poses_imu_from_oxts_kitti_format.txt";
   if (!fs::exists(file)) return {};
   std::vector<Transform> poses;
@@ -159,26 +162,32 @@ double parseKittiTimestamp(const std::string& text, const std::string& where) {
   return day_seconds + h * 3600.0 + mi * 60.0 + s;
 }
 
-std::vector<Transform> oxtsToPoses(const std::vector<OxtsPacket>& packets) {
-  std::vector<Transform> poses;
-  if (packets.empty()) return poses;
+namespace {
+
+/// The devkit's pose of a packet in the Mercator frame of scale cos(lat0).
+Transform mercatorPose(const OxtsPacket& p, double scale) {
   constexpr double kEarthRadius = 6378137.0;
   constexpr double kDeg = std::numbers::pi / 180.0;
-  const double scale = std::cos(packets.front().lat * kDeg);
-  Transform T_0_inv = Transform::Identity();
-  for (std::size_t i = 0; i < packets.size(); ++i) {
-    const OxtsPacket& p = packets[i];
-    const Eigen::Vector3d t(scale * p.lon * kDeg * kEarthRadius,
-                            scale * kEarthRadius * std::log(std::tan((90.0 + p.lat) * kDeg / 2.0)),
-                            p.alt);
-    const Eigen::Matrix3d R = (Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(p.pitch, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(p.roll, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
-    const Transform T = geometry::makeTransform(R, t);
-    if (i == 0) T_0_inv = T.inverse();
-    poses.push_back(T_0_inv * T);
-  }
+  const Eigen::Vector3d t(scale * p.lon * kDeg * kEarthRadius,
+                          scale * kEarthRadius * std::log(std::tan((90.0 + p.lat) * kDeg / 2.0)),
+                          p.alt);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(p.pitch, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(p.roll, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  return geometry::makeTransform(R, t);
+}
+
+}  // namespace
+
+Transform oxtsPose(const OxtsPacket& packet, const OxtsPacket& origin) {
+  const double scale = std::cos(origin.lat * std::numbers::pi / 180.0);
+  return mercatorPose(origin, scale).inverse() * mercatorPose(packet, scale);
+}
+
+std::vector<Transform> oxtsToPoses(const std::vector<OxtsPacket>& packets) {
+  std::vector<Transform> poses;
+  for (const OxtsPacket& p : packets) poses.push_back(oxtsPose(p, packets.front()));
   return poses;
 }
 
@@ -206,7 +215,17 @@ std::unique_ptr<StereoDataset> openKittiRaw(const fs::path& dir) {
     const Transform T_imu_c = (T_rect0_cam0 * T_cam0_velo * rigidFromCalib(imu_velo)).inverse();
     c.T_v_c = T_imu_c;
     GroundTruth gt;
-    const auto T_w_imu = readImuPoses(paths.sync, paths.calib, c.timestamps.size(), &gt.source);
+    const std::vector<OxtsPacket> fixes = readOxtsFixes(paths.sync, c.timestamps.size());
+    std::vector<Transform> T_w_imu;
+    if (!fixes.empty()) {
+      gt.source = "oxts RTK GPS/IMU via calibration chain";
+      gt.frame = TruthFrame::kGeodetic;
+      gt.geodetic = GeodeticTruth{{fixes.begin(), fixes.end()}, fixes.front(), T_imu_c};
+      T_w_imu = oxtsToPoses(fixes);
+    } else {
+      gt.frame = TruthFrame::kOwnStart;  // the pose file starts at the identity
+      T_w_imu = readImuPoses(paths.calib, &gt.source);
+    }
     for (const Transform& T : T_w_imu) gt.T_w_c.emplace_back(T * T_imu_c);
     if (!gt.T_w_c.empty()) c.ground_truth = gt;
   }

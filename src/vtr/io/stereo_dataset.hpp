@@ -33,12 +33,34 @@ struct StereoImages {
   double timestamp = 0.0;  ///< seconds
 };
 
+/// A GNSS/INS fix: latitude and longitude (degrees), altitude (m), roll, pitch, yaw (rad).
+struct GeodeticPose {
+  double lat = 0, lon = 0, alt = 0, roll = 0, pitch = 0, yaw = 0;
+};
+
+/// Where a recording's world frame w is, so that the ground truths of two recordings can be
+/// put in one frame before they are compared (ground_truth_frame.hpp).
+enum class TruthFrame {
+  kShared,    ///< a fixed frame of the place (a Vicon room, a simulator world, ENU)
+  kGeodetic,  ///< from GNSS fixes: w is this recording's first fix (GeodeticTruth)
+  kOwnStart,  ///< w is this recording's own first pose, nothing more is known
+};
+
+/// GNSS ground truth as fixes, to re-express it in another recording's frame.
+struct GeodeticTruth {
+  std::vector<std::optional<GeodeticPose>> fixes;  ///< per frame
+  GeodeticPose origin;                             ///< the fix that defines w
+  geometry::Transform T_body_c;                    ///< left camera in the GNSS/INS body frame
+};
+
 struct GroundTruth {
   /// Pose of the LEFT (rectified) camera in some world frame w, one entry per
   /// frame, nullopt where the recording has none.
   std::vector<std::optional<geometry::Transform>> T_w_c;
   bool translation_only = false;  ///< rotation part meaningless (Karlsruhe)
   std::string source;             ///< e.g. "oxts RTK via calibration chain"
+  TruthFrame frame = TruthFrame::kShared;
+  std::optional<GeodeticTruth> geodetic;  ///< with TruthFrame::kGeodetic
 };
 
 class StereoDataset {
