@@ -28,7 +28,8 @@ TeachPipeline::TeachPipeline(const std::filesystem::path& store_file, map::MapMe
                              const TeachConfig& config, bool replace)
     : store_(map::MapStore::create(store_file, withConfig(std::move(metadata), config), replace)),
       builder_(store_.metadata().T_v_c.inverse(), config.builder),
-      T_c_v_(store_.metadata().T_v_c.inverse()) {
+      T_c_v_(store_.metadata().T_v_c.inverse()),
+      replacing_(store_.replaces().has_value()) {
   summary_.store = store_file;
 }
 

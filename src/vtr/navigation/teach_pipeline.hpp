@@ -81,7 +81,7 @@ class TeachPipeline {
   /// No process() or finish() after it; a second abandon() does nothing.
   void abandon(bool discard);
   /// Replacing an existing route (map::MapStore::create): finish() swaps the new one in.
-  bool replacing() const { return store_.replaces().has_value(); }
+  bool replacing() const { return replacing_; }
 
   std::size_t submapsWritten() const { return summary_.submaps; }
   std::size_t frames() const { return summary_.frames; }
@@ -98,6 +98,7 @@ class TeachPipeline {
   TeachSummary summary_;
   std::vector<std::string> caller_stage_order_;
   std::map<std::string, StageStats> stages_;
+  bool replacing_ = false;
   bool finished_ = false;
   bool abandoned_ = false;
 };
