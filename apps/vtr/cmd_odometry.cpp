@@ -4,6 +4,8 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "vtr/drivers/odometry_run.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_io.hpp"
@@ -22,9 +24,11 @@ void addOdometryCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output trajectory file")->required();
   cmd->add_option("--format", opt->format, "kitti (12 numbers per line) or tum")
       ->check(CLI::IsMember({"kitti", "tum"}));
-  cmd->add_option("--max-frames", opt->max_frames, "Process at most this many frames (0: all)");
+  cmd->add_option("--max-frames", opt->max_frames, "Process at most this many frames (0: all)")
+      ->check(wholeNumber(0));
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] {
+    requireWritable(opt->out, "--out");
     const auto format = io::parseTrajectoryFormat(opt->format);
     const runtime::Config config = loadRunConfig(opt->config);
     const auto dataset = io::openDataset(opt->dataset);

@@ -7,7 +7,9 @@
 //   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
 //       localizes a recorded sequence against the map open loop (no control) and, with
 //       ground truth, measures the localization error (drivers/dataset_driver.hpp).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -15,6 +17,8 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
@@ -52,8 +56,20 @@ std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
   return track;
 }
 
-std::string defaultLog(const std::string& map, const char* extension) {
-  return std::filesystem::path(map).replace_extension(extension).string();
+/// The per-frame log: --log, else next to the map, else (a read-only map folder) in the
+/// current folder, said in a note. Checked before the pass starts.
+std::string logFile(const RepeatOptions& opt, const char* extension) {
+  if (!opt.log.empty()) {
+    requireWritable(opt.log, "--log");
+    return opt.log;
+  }
+  const std::filesystem::path beside = std::filesystem::path(opt.map).replace_extension(extension);
+  if (writableFolder(beside.parent_path())) return beside.string();
+  const std::filesystem::path here = beside.filename();
+  requireWritable(here, "log (the map's folder is read-only, so here)");
+  std::cout << "note: the map's folder " << beside.parent_path().string()
+            << " is read-only: the log goes to " << here.string() << " (or give --log FILE)\n";
+  return here.string();
 }
 
 /// What the pass left in the map: its experiences, or why none.
@@ -72,7 +88,23 @@ std::string experienceLine(const std::filesystem::path& file, const runtime::Con
          std::to_string(all) + "\n";
 }
 
+/// What to say of a map whose teach was interrupted (empty for a complete one, or one that
+/// does not open: the repeat refuses it with the reason).
+std::string unfinishedNote(const std::string& file) {
+  try {
+    const map::MapStore store = map::MapStore::open(file);
+    if (store.metadata().state == "complete") return {};
+    return "map " + file + " is unfinished (its teach was interrupted, state '" +
+           store.metadata().state + "'): the route ends after its " +
+           std::to_string(store.submapCount()) + " finished submaps";
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
 void repeatSim(const RepeatOptions& opt) {
+  const std::string unfinished = unfinishedNote(opt.map);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   const sim::WorldSpec world = sim::loadWorld(opt.sim);
   std::vector<io::StampedPose> teach_gt;
   if (!opt.teach_gt.empty()) {
@@ -100,12 +132,19 @@ void repeatSim(const RepeatOptions& opt) {
   o.config = loadRunConfig(opt.config);
   if (opt.no_experience) o.config.repeat.experiences.record = false;
   o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
-  o.log_csv = opt.log.empty() ? defaultLog(opt.map, ".repeat.csv") : opt.log;
-  const drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
+  o.log_csv = logFile(opt, ".repeat.csv");
+  drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
+  if (!unfinished.empty() && r.summary.completed)
+    r.summary.outcome = "completed the finished part of an unfinished route";
   std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
             << "log: " << o.log_csv.string() << "\n";
-  if (!opt.summary.empty())
-    std::ofstream(opt.summary) << eval::summaryJson({r.summary}, r.summary.wall_s);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
+  if (!opt.summary.empty()) {
+    std::ofstream out(opt.summary);
+    out << eval::summaryJson({r.summary}, r.summary.wall_s);
+    if (!out)
+      throw std::runtime_error("cannot write summary " + opt.summary + ": " + std::strerror(errno));
+  }
   if (!r.summary.completed)
     throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
 }
@@ -124,12 +163,14 @@ void printLocalization(const drivers::LocalizeOptions& o, const drivers::Localiz
         s.error_median_m, s.error_p95_m, s.error_max_m, s.errors);
   else
     std::printf("localization error: not measured (%s)\n",
-                r.have_truth ? "no teach ground truth at the submaps' timestamps"
-                             : "no 6-DoF ground truth in both recordings");
+                r.have_truth            ? "no teach ground truth at the submaps' timestamps"
+                : !r.truth_note.empty() ? r.truth_note.c_str()
+                                        : "no 6-DoF ground truth in both recordings");
 }
 
 void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {
   std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write summary " + file + ": " + std::strerror(errno));
   out << "{\"frames\": " << s.frames << ", \"localized_pct\": " << s.localized_percent
       << ", \"longest_dropout_frames\": " << s.longest_dropout_frames
       << ", \"median_ms\": " << s.median_ms;
@@ -149,11 +190,14 @@ void repeatDataset(const RepeatOptions& opt) {
   o.every = opt.every;
   o.gain = opt.gain;
   o.reverse = opt.reverse;
-  o.log = opt.log.empty() ? defaultLog(opt.map, ".open-loop.csv") : opt.log;
+  o.log = logFile(opt, ".open-loop.csv");
   o.config = loadRunConfig(opt.config);
   if (opt.no_experience) o.config.repeat.experiences.record = false;
+  const std::string unfinished = unfinishedNote(opt.map);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   const drivers::LocalizeResult r = drivers::localizeDataset(o);
   printLocalization(o, r);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
   std::cout << "log: " << o.log.string() << "\n";
 }
@@ -178,23 +222,34 @@ void addRepeatCommand(CLI::App& app) {
                       "sun sinking to dusk, gravel re-laid, objects moved (instead of --changes)")
           ->needs(sim);
   drift->excludes("--changes");
+  drift->check(wholeNumber(0));
   cmd->add_option("--drift-passes", opt->drift_passes, "Passes N of the drift series")
+      ->check(wholeNumber(1))
       ->capture_default_str()
       ->needs(drift);
   cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drift series")
+      ->check(wholeNumber(0))
       ->capture_default_str()
       ->needs(drift);
-  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass");
-  cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m");
-  cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees");
+  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass")->check(wholeNumber(0));
+  cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m")
+      ->check(numberIn(-5.0, 5.0));
+  cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees")
+      ->check(numberIn(-180.0, 180.0));
   cmd->add_option("--log", opt->log, "Per-frame CSV log (default: next to the map)");
   cmd->add_option("--teach-gt", opt->teach_gt, "Ground-truth track of the teach pass (TUM)");
   cmd->add_option("--max-vo-distance", opt->max_vo_distance,
-                  "Safety stop after driving this far (m) on visual odometry alone");
+                  "Safety stop after driving this far (m) on visual odometry alone")
+      ->check(positiveNumber());
   cmd->add_option("--summary", opt->summary, "Write the summary as JSON here");
-  cmd->add_option("--first", opt->first, "Dataset: first frame to localize")->needs(dataset);
-  cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")->needs(dataset);
+  cmd->add_option("--first", opt->first, "Dataset: first frame to localize")
+      ->check(wholeNumber(0))
+      ->needs(dataset);
+  cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")
+      ->check(wholeNumber(1))
+      ->needs(dataset);
   cmd->add_option("--gain", opt->gain, "Dataset: scale the images' brightness (0.6 = cut by 40%)")
+      ->check(numberIn(0.01, 4.0))
       ->needs(dataset);
   cmd->add_option("--teach-dataset", opt->teach_dataset,
                   "Dataset: the recording the map was taught from, for its ground truth "
@@ -207,6 +262,7 @@ void addRepeatCommand(CLI::App& app) {
   cmd->callback([opt] {
     if (opt->sim.empty() == opt->dataset.empty())
       throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");
+    if (!opt->summary.empty()) requireWritable(opt->summary, "--summary");
     if (!opt->sim.empty())
       repeatSim(*opt);
     else

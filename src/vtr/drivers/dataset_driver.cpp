@@ -6,6 +6,7 @@
 
 #include "vtr/drivers/localization_observer.hpp"
 #include "vtr/drivers/progress_observer.hpp"
+#include "vtr/io/ground_truth_frame.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/runtime/runtime.hpp"
@@ -27,9 +28,17 @@ runtime::Config offline(runtime::Config config) {
   return config;
 }
 
-std::size_t framesAfter(std::size_t size, std::size_t first, std::size_t every) {
-  if (every == 0) throw std::invalid_argument("--every must be >= 1");
-  return first < size ? (size - first + every - 1) / every : 0;
+/// Frames first, first + every, ... of a recording of `size` frames; throws
+/// std::invalid_argument naming the option when there are none.
+std::size_t framesAfter(const io::StereoDataset& data, std::size_t first, std::size_t every,
+                        const char* pass) {
+  if (every == 0) throw std::invalid_argument(std::string(pass) + ": --every must be >= 1");
+  const std::size_t size = data.size();
+  if (first >= size)
+    throw std::invalid_argument(std::string(pass) + ": --first " + std::to_string(first) +
+                                " is past the end of " + data.name() + " (" + std::to_string(size) +
+                                " frames)");
+  return (size - first + every - 1) / every;
 }
 
 runtime::StereoInput inputOf(io::StereoImages images) {
@@ -38,6 +47,20 @@ runtime::StereoInput inputOf(io::StereoImages images) {
   in.right = std::move(images.right);
   in.stamp = images.timestamp;
   return in;
+}
+
+/// The repeat recording's truth in the teach recording's world frame (teach: null for the
+/// same recording); empty, with the reason in *note, when the two cannot be related.
+StampedTruth truthInTeachFrame(const io::StereoDataset& repeat, const io::StereoDataset* teach,
+                               std::string* note) {
+  const std::optional<io::GroundTruth> truth = repeat.groundTruth();
+  if (!teach || !truth) return StampedTruth(repeat, truth);
+  const std::optional<io::GroundTruth> reference = teach->groundTruth();
+  if (!reference) return StampedTruth(repeat, std::nullopt);
+  std::string why;
+  std::optional<io::GroundTruth> in_teach = io::inFrameOf(*truth, *reference, &why);
+  if (!in_teach) *note = why;
+  return StampedTruth(repeat, in_teach);
 }
 
 void pushOrThrow(runtime::Runtime& rt, runtime::StereoInput input, std::size_t index) {
@@ -72,7 +95,7 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
                   " gives no camera mount T_v_c; using the camera looking "
                   "straight ahead from the vehicle origin";
   }
-  const std::size_t available = framesAfter(dataset->size(), o.first, o.every);
+  const std::size_t available = framesAfter(*dataset, o.first, o.every, "teach");
   if (o.first > 0 || o.every > 1)
     request.source +=
         ", frames " + std::to_string(o.first) + " + " + std::to_string(o.every) + " k";
@@ -106,9 +129,9 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   const auto teach_data = o.teach_dataset.empty() || o.teach_dataset == o.dataset
                               ? nullptr
                               : io::openDataset(o.teach_dataset.string());
-  const StampedTruth repeat_truth(*data);
-  const StampedTruth teach_truth(teach_data ? *teach_data : *data);
   LocalizeResult result;
+  const StampedTruth teach_truth(teach_data ? *teach_data : *data);
+  const StampedTruth repeat_truth = truthInTeachFrame(*data, teach_data.get(), &result.truth_note);
   result.have_truth = !repeat_truth.empty() && !teach_truth.empty();
   const map::MapMetadata metadata = navigation::openRepeatStore(o.map).metadata();
   runtime::RuntimeSetup setup;
@@ -119,7 +142,7 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   route.max_unlocalized_distance = route.max_lateral_error = route.max_heading_error = 1e9;
   setup.config.repeat.max_start_distance_m = 1e9;  // open loop: never stop, just localize
   runtime::Runtime rt(std::move(setup));
-  const std::size_t n = framesAfter(data->size(), o.first, o.every);
+  const std::size_t n = framesAfter(*data, o.first, o.every, "repeat");
   auto observer = std::make_shared<LocalizationObserver>(metadata.T_v_c.inverse(),
                                                          result.have_truth ? &teach_truth : nullptr,
                                                          o.log, o.first, o.every);
