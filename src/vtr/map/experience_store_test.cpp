@@ -10,11 +10,13 @@
 
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/testing/synthetic_route.hpp"
+#include "vtr/map/testing/test_dir.hpp"
 
 namespace vtr::map {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::storeErrorOf;
 using testing::syntheticExperience;
 using testing::syntheticSubmap;
 
@@ -23,11 +25,6 @@ constexpr int kSubmaps = 3;
 class ExperienceStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vtr_experience_store_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     file_ = dir_ / "route.vtrmap";
     MapMetadata m;
     m.rig = {500, 500, 320, 240, 0.12, 640, 480};
@@ -36,7 +33,6 @@ class ExperienceStoreTest : public ::testing::Test {
     for (int i = 0; i < kSubmaps; ++i) store.writeSubmap(syntheticSubmap(SubmapId{i}, 200));
     store.finish();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   static PassInfo repeat(const std::string& label) {
     PassInfo p;
@@ -46,17 +42,8 @@ class ExperienceStoreTest : public ::testing::Test {
     return p;
   }
 
-  template <typename F>
-  static std::string errorOf(F&& f) {
-    try {
-      f();
-    } catch (const MapStoreError& e) {
-      return e.what();
-    }
-    return "";
-  }
-
-  fs::path dir_, file_;
+  testing::TestDir dir_{"vtr_experience_store_test"};
+  fs::path file_;
 };
 
 void expectSameExperience(const SubmapExperience& a, const SubmapExperience& b) {
@@ -122,7 +109,7 @@ TEST_F(ExperienceStoreTest, AppendedExperiencesLoadExactlyNewestFirst) {
   expectSameExperience(loaded[1], written[1]);  // pass 2, submap 1
   EXPECT_EQ(loaded[0].created_utc.size(), 20u);
   expectSameExperience(store.loadExperience(SubmapId{2}, first), written[2]);
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(storeErrorOf([&] {
               store.loadExperience(SubmapId{2}, PassId{9});
             }).find(": has no experience of pass 9 in submap 2"),
             std::string::npos);
@@ -155,7 +142,7 @@ TEST_F(ExperienceStoreTest, BadWritesAreRefusedAndChangeNothing) {
   const PassId pass = store.beginPass(repeat("r"));
   store.appendExperience(syntheticExperience(SubmapId{0}, pass, 20));
   const auto refused = [&](SubmapExperience e, const std::string& expected) {
-    const std::string error = errorOf([&] { store.appendExperience(e); });
+    const std::string error = storeErrorOf([&] { store.appendExperience(e); });
     EXPECT_NE(error.find(file_.string()), std::string::npos) << error;
     EXPECT_NE(error.find(expected), std::string::npos) << error;
   };
@@ -176,31 +163,31 @@ TEST_F(ExperienceStoreTest, BadWritesAreRefusedAndChangeNothing) {
   SubmapExperience fraction = syntheticExperience(SubmapId{1}, pass, 20);
   fraction.localized_fraction = 1.5;
   refused(fraction, "localized_fraction is not in [0, 1]");
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(storeErrorOf([&] {
               store.finishPass(pass, {-1.0, 0.5});
             }).find("length_m is invalid"),
             std::string::npos);
   PassInfo teach = repeat("teach again");
   teach.kind = PassKind::kTeach;
-  EXPECT_NE(errorOf([&] { store.beginPass(teach); }).find("cannot begin a teach pass"),
+  EXPECT_NE(storeErrorOf([&] { store.beginPass(teach); }).find("cannot begin a teach pass"),
             std::string::npos);
   store.finishPass(pass, {3.0, 1.0});
   refused(syntheticExperience(SubmapId{1}, pass, 20), "pass 2 is finished");
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(storeErrorOf([&] {
               store.finishPass(pass, {3.0, 1.0});
             }).find("pass 2 is finished"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { store.abortPass(kTeachPass, "no"); }).find("pass 1 is the teach"),
+  EXPECT_NE(storeErrorOf([&] { store.abortPass(kTeachPass, "no"); }).find("pass 1 is the teach"),
             std::string::npos);
   EXPECT_EQ(store.listExperiences().size(), 1u);
   EXPECT_EQ(store.listPasses().size(), 2u);
   // A read-only store refuses every write.
   MapStore read_only = MapStore::open(file_);
-  EXPECT_NE(errorOf([&] { read_only.beginPass(repeat("x")); }).find("opened read-only"),
+  EXPECT_NE(storeErrorOf([&] { read_only.beginPass(repeat("x")); }).find("opened read-only"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { read_only.recordUse(SubmapId{0}, pass, true); }).find("read-only"),
+  EXPECT_NE(storeErrorOf([&] { read_only.recordUse(SubmapId{0}, pass, true); }).find("read-only"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(storeErrorOf([&] {
               MapStore::openForExperiences(file_, {.max_per_submap = 0});
             }).find("max_per_submap must be at least 1"),
             std::string::npos);

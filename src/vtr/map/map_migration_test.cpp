@@ -16,11 +16,13 @@
 
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/submap_codec.hpp"
+#include "vtr/map/testing/test_dir.hpp"
 
 namespace vtr::map {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::storeErrorOf;
 
 const fs::path kV1Map = fs::path(VTR_SOURCE_DIR) / "src/vtr/map/testdata/v1-small.vtrmap";
 
@@ -103,28 +105,13 @@ void expectSameTeach(const TeachSnapshot& a, const TeachSnapshot& b) {
 class MapMigrationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vtr_map_migration_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     file_ = dir_ / "route.vtrmap";
     ASSERT_TRUE(fs::exists(kV1Map)) << kV1Map;
     fs::copy_file(kV1Map, file_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  template <typename F>
-  static std::string errorOf(F&& f) {
-    try {
-      f();
-    } catch (const MapStoreError& e) {
-      return e.what();
-    }
-    return "";
-  }
-
-  fs::path dir_, file_;
+  testing::TestDir dir_{"vtr_map_migration_test"};
+  fs::path file_;
 };
 
 TEST_F(MapMigrationTest, TheTestMapIsVersion1) {
@@ -147,7 +134,7 @@ TEST_F(MapMigrationTest, ReadOnlyOpenOfVersion1LeavesTheFileByteIdentical) {
     ASSERT_EQ(passes.size(), 1u);
     EXPECT_EQ(passes[0].kind, PassKind::kTeach);
     EXPECT_EQ(passes[0].state, PassState::kFinished);
-    const std::string error = errorOf([&] { MapStore(MapStore::open(file_)).beginPass({}); });
+    const std::string error = storeErrorOf([&] { MapStore(MapStore::open(file_)).beginPass({}); });
     EXPECT_NE(error.find("opened read-only (format version 1: `vtr map upgrade"), std::string::npos)
         << error;
   }
@@ -225,7 +212,7 @@ TEST_F(MapMigrationTest, AFailedUpgradeRollsBackAndLeavesTheVersion1File) {
   ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE experiences (x)", nullptr, nullptr, nullptr), SQLITE_OK);
   sqlite3_close(db);
   const std::string before = fileBytes(file_);
-  const std::string error = errorOf([&] { MapStore::openForExperiences(file_); });
+  const std::string error = storeErrorOf([&] { MapStore::openForExperiences(file_); });
   EXPECT_NE(error.find(file_.string()), std::string::npos) << error;
   EXPECT_NE(error.find("table experiences already exists"), std::string::npos) << error;
   EXPECT_NE(error.find("upgrading from format version 1 to 2; rolled back, the file is unchanged"),
@@ -245,11 +232,11 @@ TEST_F(MapMigrationTest, ANewerVersionIsRefusedClearly) {
   const std::string expected =
       ": has map format version 3, newer than this build reads (versions 1 to 2): open it "
       "with a newer vtr";
-  EXPECT_NE(errorOf([&] { MapStore::open(file_); }).find(file_.string() + expected),
+  EXPECT_NE(storeErrorOf([&] { MapStore::open(file_); }).find(file_.string() + expected),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { MapStore::openForExperiences(file_); }).find(expected),
+  EXPECT_NE(storeErrorOf([&] { MapStore::openForExperiences(file_); }).find(expected),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { MapStore::upgrade(file_); }).find(expected), std::string::npos);
+  EXPECT_NE(storeErrorOf([&] { MapStore::upgrade(file_); }).find(expected), std::string::npos);
   EXPECT_EQ(fileBytes(file_), before);
 }
 

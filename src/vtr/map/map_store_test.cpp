@@ -10,6 +10,7 @@
 
 #include "vtr/map/submap_builder.hpp"
 #include "vtr/map/testing/synthetic_route.hpp"
+#include "vtr/map/testing/test_dir.hpp"
 
 namespace vtr::map {
 namespace {
@@ -20,17 +21,11 @@ using testing::SyntheticRouteConfig;
 using testing::syntheticSubmap;
 
 namespace fs = std::filesystem;
+using testing::storeErrorOf;
 
 class MapStoreTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vtr_map_store_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override {}
 
   static MapMetadata metadata() {
     MapMetadata m;
@@ -62,17 +57,7 @@ class MapStoreTest : public ::testing::Test {
   }
 
   /// The message of the MapStoreError that `f` throws, or "" if none.
-  template <typename F>
-  static std::string errorOf(F&& f) {
-    try {
-      f();
-    } catch (const MapStoreError& e) {
-      return e.what();
-    }
-    return "";
-  }
-
-  fs::path dir_;
+  testing::TestDir dir_{"vtr_map_store_test"};
 };
 
 void expectSameSubmap(const Submap& a, const Submap& b) {
@@ -174,7 +159,7 @@ TEST_F(MapStoreTest, LoadReturnsEdgesToBothNeighbours) {
 
 TEST_F(MapStoreTest, RefusesASecondTeachUnlessReplaceIsAsked) {
   const fs::path file = writeStore("route.vtrmap", 2);
-  const std::string error = errorOf([&] { MapStore::create(file, metadata()); });
+  const std::string error = storeErrorOf([&] { MapStore::create(file, metadata()); });
   EXPECT_NE(error.find(file.string()), std::string::npos) << error;
   EXPECT_NE(error.find("already exists"), std::string::npos) << error;
   EXPECT_EQ(MapStore::open(file).submapCount(), 2u);  // untouched
@@ -188,9 +173,10 @@ TEST_F(MapStoreTest, RefusesASecondTeachUnlessReplaceIsAsked) {
   // Never replaces a file that is not a map store.
   const fs::path precious = dir_ / "thesis.txt";
   std::ofstream(precious) << "do not delete";
-  EXPECT_NE(
-      errorOf([&] { MapStore::create(precious, metadata(), true); }).find("not a vtr map store"),
-      std::string::npos);
+  EXPECT_NE(storeErrorOf([&] {
+              MapStore::create(precious, metadata(), true);
+            }).find("not a vtr map store"),
+            std::string::npos);
   EXPECT_TRUE(fs::exists(precious));
 }
 
@@ -222,7 +208,8 @@ TEST_F(MapStoreTest, AReplacementIsBuiltAsideAndSwappedInOnlyWhenFinished) {
   EXPECT_EQ(swapped.submapCount(), 2u);
   EXPECT_EQ(swapped.metadata().state, "complete");
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+  for (const auto& entry : fs::directory_iterator(dir_.path()))
+    names.push_back(entry.path().filename());
   EXPECT_EQ(names, std::vector<std::string>{"route.vtrmap"});  // nothing left beside it
 }
 
@@ -230,7 +217,7 @@ TEST_F(MapStoreTest, RefusesToReplaceARouteThatIsBeingWritten) {
   const fs::path file = dir_ / "route.vtrmap";
   MapStore teaching = MapStore::create(file, metadata());
   teaching.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
-  const std::string error = errorOf([&] { MapStore::create(file, metadata(), true); });
+  const std::string error = storeErrorOf([&] { MapStore::create(file, metadata(), true); });
   EXPECT_NE(error.find(file.string() + ": is in use by another vtr process"), std::string::npos)
       << error;
   // The first teach goes on undisturbed.
@@ -239,7 +226,7 @@ TEST_F(MapStoreTest, RefusesToReplaceARouteThatIsBeingWritten) {
   EXPECT_EQ(MapStore::open(file).submapCount(), 2u);
   {  // A repeat storing experiences holds it too.
     const MapStore repeating = MapStore::openForExperiences(file);
-    EXPECT_NE(errorOf([&] { MapStore::create(file, metadata(), true); }).find("is in use"),
+    EXPECT_NE(storeErrorOf([&] { MapStore::create(file, metadata(), true); }).find("is in use"),
               std::string::npos);
   }
   MapStore replacement = MapStore::create(file, metadata(), true);  // free again
@@ -248,19 +235,21 @@ TEST_F(MapStoreTest, RefusesToReplaceARouteThatIsBeingWritten) {
 
 TEST_F(MapStoreTest, RejectsFilesThatAreNotOurs) {
   const fs::path missing = dir_ / "missing.vtrmap";
-  EXPECT_NE(errorOf([&] { MapStore::open(missing); }).find(missing.string() + ": does not exist"),
-            std::string::npos);
+  EXPECT_NE(
+      storeErrorOf([&] { MapStore::open(missing); }).find(missing.string() + ": does not exist"),
+      std::string::npos);
   const fs::path empty = dir_ / "empty.vtrmap";
   std::ofstream(empty).close();
-  EXPECT_NE(errorOf([&] { MapStore::open(empty); }).find("is empty"), std::string::npos);
+  EXPECT_NE(storeErrorOf([&] { MapStore::open(empty); }).find("is empty"), std::string::npos);
   const fs::path text = dir_ / "text.vtrmap";
   std::ofstream(text) << std::string(4096, 'x');
-  EXPECT_NE(
-      errorOf([&] { MapStore::open(text); }).find("not a vtr map store (not an SQLite database)"),
-      std::string::npos);
+  EXPECT_NE(storeErrorOf([&] {
+              MapStore::open(text);
+            }).find("not a vtr map store (not an SQLite database)"),
+            std::string::npos);
   const fs::path other = dir_ / "other.db";
   sql(other, "CREATE TABLE photos (id INTEGER PRIMARY KEY, data BLOB)");
-  const std::string error = errorOf([&] { MapStore::open(other); });
+  const std::string error = storeErrorOf([&] { MapStore::open(other); });
   EXPECT_NE(error.find(other.string()), std::string::npos) << error;
   EXPECT_NE(error.find("is not a vtr map store (application_id 0x00000000"), std::string::npos)
       << error;
@@ -269,7 +258,7 @@ TEST_F(MapStoreTest, RejectsFilesThatAreNotOurs) {
 TEST_F(MapStoreTest, RejectsAnotherFormatVersion) {
   const fs::path file = writeStore("old.vtrmap", 1);
   sql(file, "PRAGMA user_version = 7");
-  const std::string error = errorOf([&] { MapStore::open(file); });
+  const std::string error = storeErrorOf([&] { MapStore::open(file); });
   EXPECT_NE(error.find(file.string() +
                        ": has map format version 7, newer than this build reads (versions 1 to "
                        "2): open it with a newer vtr"),
@@ -281,7 +270,7 @@ TEST_F(MapStoreTest, RejectsATruncatedFile) {
   const fs::path file = writeStore("cut.vtrmap", 4, 2000);
   const auto size = fs::file_size(file);
   fs::resize_file(file, size / 2);
-  const std::string error = errorOf([&] { MapStore::open(file); });
+  const std::string error = storeErrorOf([&] { MapStore::open(file); });
   EXPECT_NE(error.find(file.string() + ": is truncated"), std::string::npos) << error;
 }
 
@@ -318,7 +307,7 @@ TEST_F(MapStoreTest, ATeachStoppedByAFullDiskOpensWithEveryFinishedSubmap) {
   fs::remove(left.string() + "-wal");
   fs::remove(left.string() + "-shm");
   setHeaderPageCount(left, static_cast<std::uint32_t>(fs::file_size(left) / 4096 + 20));
-  const std::string error = errorOf([&] { MapStore::open(left); });
+  const std::string error = storeErrorOf([&] { MapStore::open(left); });
   EXPECT_NE(error.find(left.string() + ": is truncated ("), std::string::npos) << error;
 }
 
@@ -335,36 +324,37 @@ TEST_F(MapStoreTest, RejectsCorruptRowsNamingTheSubmapAndColumn) {
                 "' || substr(landmark_positions, 5) WHERE id = 2");
   sql(file, "UPDATE submaps SET plane_nz = 5.0 WHERE id = 0");
   const MapStore store = MapStore::open(file);
-  std::string error = errorOf([&] { store.loadSubmap(SubmapId{1}); });
+  std::string error = storeErrorOf([&] { store.loadSubmap(SubmapId{1}); });
   EXPECT_NE(
       error.find(file.string() + ": submap 1: landmark_positions has 100 bytes, expected 6000"),
       std::string::npos)
       << error;
-  error = errorOf([&] { store.loadSubmap(SubmapId{2}); });
+  error = storeErrorOf([&] { store.loadSubmap(SubmapId{2}); });
   EXPECT_NE(error.find("submap 2: landmark_positions holds a non-finite number"), std::string::npos)
       << error;
-  error = errorOf([&] { store.loadSubmap(SubmapId{0}); });
+  error = storeErrorOf([&] { store.loadSubmap(SubmapId{0}); });
   EXPECT_NE(error.find("submap 0: plane normal is not a finite unit vector"), std::string::npos)
       << error;
-  error = errorOf([&] { store.loadSubmap(SubmapId{42}); });
+  error = storeErrorOf([&] { store.loadSubmap(SubmapId{42}); });
   EXPECT_NE(error.find(file.string() + ": has no submap 42"), std::string::npos) << error;
 }
 
 TEST_F(MapStoreTest, ReadOnlyStoreRefusesWrites) {
   MapStore store = MapStore::open(writeStore("ro.vtrmap", 1));
-  EXPECT_NE(errorOf([&] { store.writeSubmap(syntheticSubmap(SubmapId{5}, 10)); }).find("read-only"),
-            std::string::npos);
+  EXPECT_NE(
+      storeErrorOf([&] { store.writeSubmap(syntheticSubmap(SubmapId{5}, 10)); }).find("read-only"),
+      std::string::npos);
 }
 
 TEST_F(MapStoreTest, DuplicateIdIsRejectedAndLeavesTheStoreConsistent) {
   const fs::path file = dir_ / "dup.vtrmap";
   MapStore store = MapStore::create(file, metadata());
   store.writeSubmap(syntheticSubmap(SubmapId{0}, 50));
-  EXPECT_FALSE(errorOf([&] { store.writeSubmap(syntheticSubmap(SubmapId{0}, 50)); }).empty());
+  EXPECT_FALSE(storeErrorOf([&] { store.writeSubmap(syntheticSubmap(SubmapId{0}, 50)); }).empty());
   // An edge to a submap that is not stored is refused too (foreign key), atomically.
   Submap orphan = syntheticSubmap(SubmapId{9}, 50);
   orphan.edges = {{SubmapId{8}, SubmapId{9}, geometry::Transform::Identity()}};
-  EXPECT_FALSE(errorOf([&] { store.writeSubmap(orphan); }).empty());
+  EXPECT_FALSE(storeErrorOf([&] { store.writeSubmap(orphan); }).empty());
   store.writeSubmap(syntheticSubmap(SubmapId{1}, 50));
   EXPECT_EQ(store.submapCount(), 2u);
   EXPECT_EQ(store.edges().size(), 1u);
