@@ -38,6 +38,7 @@ function(vtr_add_module name)
       VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       VTR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
     gtest_discover_tests(${target}_tests
-      PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+      PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" LABELS ${name}
+      DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()

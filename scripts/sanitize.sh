@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Builds vtr with AddressSanitizer + UndefinedBehaviorSanitizer (preset sanitize) and runs the
+# tests under them. Any sanitizer report fails the test it happens in (exit codes 86/87, so a
+# report is never mistaken for a refusal the CLI test expects). Leaks in Mesa's software
+# renderer are suppressed (scripts/lsan.supp); leaks in vtr are not.
+#
+# Usage: bash scripts/sanitize.sh [--quick]   (after scripts/setup.sh)
+#   (default)  every test except the long closed-loop runs (EXCLUDE below, which the Release
+#              suite runs): all modules, the CLI's bad-input cases, the renderer.
+#   --quick    CI's subset: the tests of the modules below the simulator and the CLI
+#              (QUICK_MODULES: the library a robot runs, from images to commands, with the map
+#              store, the dataset readers and the config), built from the same sources.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+QUICK_MODULES="core geometry camera vision odometry io eval map localization control navigation runtime config"
+EXCLUDE="Example|SimDriver|LiveCamera|RawRecording"
+
+cmake --preset sanitize >/dev/null
+labels=""
+if [ "${1:-}" = "--quick" ]; then
+  targets=()
+  for m in $QUICK_MODULES; do targets+=("vtr_${m}_tests"); done
+  cmake --build --preset sanitize -j "$(nproc)" --target "${targets[@]}"
+  labels="^($(echo "$QUICK_MODULES" | tr ' ' '|'))\$"
+else
+  cmake --build --preset sanitize -j "$(nproc)"
+fi
+
+export ASAN_OPTIONS="exitcode=86:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+export UBSAN_OPTIONS="exitcode=87:halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
+export MESA_SHADER_CACHE_DISABLE=true
+args=(--test-dir build/sanitize --output-on-failure -j "$(nproc)" --timeout 900 -E "$EXCLUDE")
+[ -n "$labels" ] && args+=(-L "$labels")
+ctest "${args[@]}"
+echo "[sanitize] ASan + UBSan ${1:+($1) }tests clean (excluded: $EXCLUDE${labels:+; modules: $QUICK_MODULES})"
