@@ -317,3 +317,19 @@ runtime:
   max_frame_dt_s: 1.0
   # longest a command waits for the processing thread (s); > 0
   command_timeout_s: 10.0
+  # camera faults: black, saturated, frozen, missing, bad stamps
+  sensor_faults:
+    # check every frame before a pass sees it
+    enabled: true
+    # an image with a mean grey level below this is black; in [0, 255]
+    black_mean: 8.0
+    # ... above this, saturated; in [0, 255]
+    saturated_mean: 250.0
+    # an image byte-identical to the camera's previous one is frozen
+    detect_frozen: true
+    # bad frames in a row skipped (last command held); one more stops the pass; >= 0
+    max_bad_frames: 3
+    # the pass also stops once frames were bad this long since a good one (s); >= 0
+    max_bad_s: 0.5
+    # frames in a row refused for an out-of-order stamp; one more stops the pass; >= 0
+    max_bad_stamps: 3

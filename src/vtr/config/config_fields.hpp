@@ -311,6 +311,23 @@ void fields(V& v, navigation::RepeatConfig& c) {
 }
 
 template <class V>
+void fields(V& v, runtime::SensorFaultConfig& c) {
+  v.field("enabled", c.enabled, "check every frame before a pass sees it");
+  v.field("black_mean", c.black_mean, closed(0.0, 255.0),
+          "an image with a mean grey level below this is black");
+  v.field("saturated_mean", c.saturated_mean, closed(0.0, 255.0), "... above this, saturated");
+  v.field("detect_frozen", c.detect_frozen,
+          "an image byte-identical to the camera's previous one is frozen");
+  v.field("max_bad_frames", c.max_bad_frames, atLeast(0),
+          "bad frames in a row skipped (last command held); one more stops the pass");
+  v.field("max_bad_s", c.max_bad_s, atLeast(0.0),
+          "the pass also stops once frames were bad this long since a good one (s)");
+  v.field("max_bad_stamps", c.max_bad_stamps, atLeast(0),
+          "frames in a row refused for an out-of-order stamp; one more stops the pass");
+  v.check([&] { return runtime::validationError(c); });
+}
+
+template <class V>
 void fields(V& v, runtime::RuntimeConfig& c) {
   v.field("delivery", c.delivery, kFrameDeliveries,
           "frame delivery: drop late frames (camera) or wait (recording)");
@@ -323,6 +340,8 @@ void fields(V& v, runtime::RuntimeConfig& c) {
   v.field("max_frame_dt_s", c.max_frame_dt_s, positive(), "longer gaps are clamped to this (s)");
   v.field("command_timeout_s", c.command_timeout_s, positive(),
           "longest a command waits for the processing thread (s)");
+  v.section("sensor_faults", "camera faults: black, saturated, frozen, missing, bad stamps",
+            [&] { fields(v, c.sensor_faults); });
 }
 
 /// The whole file: one section per stage.

@@ -89,6 +89,7 @@ TEST(ConfigTable, EveryMemberOfEveryStructIsInTheTable) {
   EXPECT_EQ(tableEntries<navigation::RouteManagerConfig>(),
             memberCount<navigation::RouteManagerConfig>());
   EXPECT_EQ(tableEntries<runtime::RuntimeConfig>(), memberCount<runtime::RuntimeConfig>());
+  EXPECT_EQ(tableEntries<runtime::SensorFaultConfig>(), memberCount<runtime::SensorFaultConfig>());
   // RepeatConfig's tracker, route and localization are top-level sections of their own.
   EXPECT_EQ(tableEntries<navigation::RepeatConfig>() + 3, memberCount<navigation::RepeatConfig>());
   // The file's sections: extractor + odometry (front end), submap_builder (teach),

@@ -5,6 +5,7 @@
 #include "vtr/navigation/front_end.hpp"
 #include "vtr/navigation/repeat_types.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
+#include "vtr/runtime/sensor_health.hpp"
 
 namespace vtr::runtime {
 
@@ -31,6 +32,8 @@ struct RuntimeConfig {
   double max_frame_dt_s = 1.0;
   /// Longest a command (start, pause, ...) waits for the processing thread (s).
   double command_timeout_s = 10.0;
+  /// Frames checked before a pass sees them (sensor_health.hpp): skipped, then a stop.
+  SensorFaultConfig sensor_faults;
 };
 
 /// Every config struct of a session, one section each in the YAML file.
