@@ -27,11 +27,16 @@ void validate(const RuntimeConfig& c) {
         "max_frame_dt_s must be >= default_frame_dt_s");
   check(std::isfinite(c.command_timeout_s) && c.command_timeout_s > 0.0,
         "command_timeout_s must be > 0");
+  if (const auto e = validationError(c.sensor_faults))
+    throw std::invalid_argument("runtime config: sensor_faults." + *e);
 }
 
 }  // namespace
 
-Runtime::Impl::Impl(RuntimeSetup s) : setup(std::move(s)) {
+Runtime::Impl::Impl(RuntimeSetup s)
+    : setup(std::move(s)),
+      stamps_(setup.config.runtime.sensor_faults.max_bad_stamps),
+      health_(setup.config.runtime.sensor_faults) {
   validate(setup.config.runtime);
   factory =
       setup.factory
@@ -86,8 +91,18 @@ PushResult Runtime::Impl::push(StereoInput input) {
   last_arrival_ = Clock::now();
   if (!std::isfinite(input.stamp) || (last_pushed_stamp_ && !(input.stamp > *last_pushed_stamp_))) {
     ++counters_.rejected_stamps;
+    const Mode mode = mode_seen_.load();
+    const bool in_pass =
+        mode == Mode::kTeaching || mode == Mode::kRepeating || mode == Mode::kPaused;
+    if (in_pass)
+      if (const auto why = stamps_.refused(input.stamp, last_pushed_stamp_.value_or(NAN))) {
+        queueStop(*why);
+        lock.unlock();
+        wake_.notify_all();
+      }
     return PushResult::kRejectedStamp;
   }
+  stamps_.accepted();
   if (setup.config.runtime.delivery == FrameDelivery::kEveryFrame) {
     const bool taken = taken_.wait_for(lock, seconds(setup.config.runtime.command_timeout_s),
                                        [this] { return !slot_ || quit_; });
@@ -104,6 +119,15 @@ PushResult Runtime::Impl::push(StereoInput input) {
   lock.unlock();
   wake_.notify_all();
   return result;
+}
+
+void Runtime::Impl::queueStop(const std::string& why) {
+  commands_.emplace_back([this, why] {
+    if (!passRunning()) return CommandResult{false, "nothing to stop", std::nullopt};
+    stopWith(why);
+    publishEvent();
+    return CommandResult{true, last_event_, std::nullopt};
+  });
 }
 
 bool Runtime::Impl::flush(double timeout_s) {
@@ -135,6 +159,7 @@ void Runtime::Impl::run() {
       if (!commands_.empty()) {
         command = std::move(commands_.front());
         commands_.pop_front();
+        busy_ = true;  // flush() waits for it, as for a frame
       } else if (slot_) {
         frame = std::move(slot_);
         slot_.reset();
@@ -143,7 +168,14 @@ void Runtime::Impl::run() {
       }
     }
     taken_.notify_all();
-    if (command.valid()) command();
+    if (command.valid()) {
+      command();
+      {
+        const std::lock_guard lock(mutex_);
+        busy_ = false;
+      }
+      taken_.notify_all();
+    }
     if (frame) {
       processFrame(frame->input, frame->pushed);
       {

@@ -60,6 +60,7 @@ CommandResult Runtime::Impl::doStartTeach(const TeachRequest& request) {
     return refused(e.what());
   }
   mode_ = Mode::kTeaching;
+  startPassChecks();
   route_ = request.route;
   stop_reason_.clear();
   last_repeat_.reset();
@@ -115,6 +116,7 @@ CommandResult Runtime::Impl::doStartRepeat(const RepeatRequest& request) {
     return refused(e.what());
   }
   mode_ = Mode::kRepeating;
+  startPassChecks();
   route_ = request.route;
   stop_reason_.clear();
   last_repeat_.reset();

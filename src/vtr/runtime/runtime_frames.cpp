@@ -18,7 +18,9 @@ double msBetween(Clock::time_point a, Clock::time_point b) {
 
 double Runtime::Impl::frameDt(double stamp) {
   const RuntimeConfig& c = setup.config.runtime;
-  if (c.fixed_frame_dt_s > 0.0) return c.fixed_frame_dt_s;
+  const double frames = 1.0 + static_cast<double>(skipped_since_used_);  // the gap they span
+  skipped_since_used_ = 0;
+  if (c.fixed_frame_dt_s > 0.0) return std::min(frames * c.fixed_frame_dt_s, c.max_frame_dt_s);
   const bool first = restart_dt_ || !last_stamp_;
   restart_dt_ = false;
   if (first) return c.default_frame_dt_s;
@@ -48,10 +50,32 @@ void Runtime::Impl::stopWith(const std::string& why) {
   last_event_ = "stopped: " + why;
 }
 
+void Runtime::Impl::startPassChecks() {
+  health_.reset();
+  skipped_since_used_ = 0;
+  const std::lock_guard lock(mutex_);
+  stamps_.reset();
+}
+
+bool Runtime::Impl::checkFrame(const StereoInput& input, std::string* fault) {
+  const FrameDecision d = health_.check(input);
+  if (d.use) return true;
+  *fault = describe(d.verdict);
+  ++skipped_since_used_;
+  if (d.stop) {
+    stopWith(*d.stop);
+  } else if (passKind() == Mode::kRepeating) {  // the last command held while it lasts
+    send(mode_ == Mode::kPaused ? control::VelocityCommand{} : last_sent_, input.stamp);
+  }
+  return false;
+}
+
 void Runtime::Impl::processFrame(StereoInput& input, Clock::time_point pushed) {
   const auto start = Clock::now();
   PassFrame frame;
-  if (passRunning()) {
+  frame_fault_.clear();
+  const bool used = !passRunning() || checkFrame(input, &frame_fault_);
+  if (passRunning() && used) {
     try {
       frame = pass_->process(input, frameDt(input.stamp));
     } catch (const navigation::RepeatRefused& e) {
@@ -62,9 +86,9 @@ void Runtime::Impl::processFrame(StereoInput& input, Clock::time_point pushed) {
       stopWith(std::string(at) + e.what());
     }
   }
-  last_stamp_ = input.stamp;
+  if (used) last_stamp_ = input.stamp;
   const auto processed = Clock::now();
-  if (passRunning()) finishFrame(frame, input.stamp);
+  if (passRunning() && used) finishFrame(frame, input.stamp);
   if (frame.repeat) last_repeat_ = frame.repeat;
   if (frame.teach) last_teach_ = frame.teach;
   last_times_ = frame.times;
@@ -133,6 +157,8 @@ SnapshotPtr Runtime::Impl::makeSnapshot(bool frame, double stamp) const {
   s->last_refusal = last_refusal_;
   s->stop_reason = mode_ == Mode::kStopped ? stop_reason_ : std::string();
   s->last_event = last_event_;
+  s->faults = health_.counts();
+  s->frame_fault = frame ? frame_fault_ : std::string();
   return s;
 }
 
@@ -147,6 +173,7 @@ void Runtime::Impl::publish(const SnapshotPtr& snapshot) {
   {
     const std::lock_guard lock(mutex_);
     s->counters = counters_;
+    s->faults.stamps = stamps_.refusedCount();
   }
   mode_seen_ = mode_;
   {

@@ -30,6 +30,10 @@ struct Runtime::Impl {
   // Processing thread.
   void run();
   void processFrame(StereoInput& input, Clock::time_point pushed);
+  /// Runs the sensor checks; false: the frame is skipped (or the pass stopped) with *fault.
+  bool checkFrame(const StereoInput& input, std::string* fault);
+  void queueStop(const std::string& why);  ///< under mutex_: a stop between frames
+  void startPassChecks();
   void finishFrame(const PassFrame& frame, double stamp);
   void checkWatchdog();
   double frameDt(double stamp);
@@ -74,6 +78,7 @@ struct Runtime::Impl {
   bool quit_ = false;
   Counters counters_;
   std::optional<double> last_pushed_stamp_;
+  StampCheck stamps_;
   Clock::time_point last_arrival_ = Clock::now();
 
   std::mutex observers_mutex_;
@@ -93,6 +98,9 @@ struct Runtime::Impl {
   std::string last_refusal_, stop_reason_, last_event_;
   std::optional<double> last_stamp_;
   bool restart_dt_ = true;
+  SensorHealth health_;
+  std::uint64_t skipped_since_used_ = 0;  ///< frames skipped since the last one the pass saw
+  std::string frame_fault_;               ///< of the frame being published
   std::uint64_t sequence_ = 0;
   std::optional<RepeatState> last_repeat_;
   std::optional<TeachState> last_teach_;

@@ -36,10 +36,13 @@ class RuntimeTest : public ::testing::Test {
     s.factory = std::make_shared<FakeFactory>(b);
     return s;
   }
+  /// A textured pair, new noise every frame (so the sensor checks pass it).
   static StereoInput frame(double t) {
     StereoInput in;
     in.left = cv::Mat(4, 4, CV_8U);
     in.right = cv::Mat(4, 4, CV_8U);
+    cv::randu(in.left, 0, 256);
+    cv::randu(in.right, 0, 256);
     in.stamp = t;
     return in;
   }
@@ -261,6 +264,81 @@ TEST_F(RuntimeTest, AnInlineObserverMayCommandWithoutDeadlock) {
   EXPECT_EQ(rt.mode(), Mode::kStopped);
   EXPECT_EQ(rt.latest()->stop_reason, "observer saw enough");
   EXPECT_EQ(sink_->commands().back().v, 0.0);
+}
+
+/// Every snapshot's mode, command and skipped-frame fault, in order.
+class CommandLog final : public Observer {
+ public:
+  void onSnapshot(const SnapshotPtr& s) override { snapshots.push_back(s); }
+  std::vector<SnapshotPtr> snapshots;
+};
+
+TEST_F(RuntimeTest, SkipsAFaultyFrameHoldingTheCommandThenStopsAfterTooMany) {
+  Runtime rt(setup());
+  auto log = std::make_shared<CommandLog>();
+  rt.addObserver(log);
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  for (int i = 1; i <= 5; ++i) rt.push(frame(0.1 * i));
+  StereoInput black = frame(0.6);
+  black.left.setTo(0);
+  black.right.setTo(0);
+  rt.push(black);  // one black frame: skipped, the command held
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.mode(), Mode::kRepeating);
+  const SnapshotPtr skipped = rt.latest();
+  EXPECT_EQ(skipped->frame_fault, "images black");
+  EXPECT_DOUBLE_EQ(skipped->command.v, 0.4) << "held";
+  EXPECT_EQ(skipped->faults.black, 1u);
+  rt.push(frame(0.7));
+  StereoInput frozen = frame(0.8);
+  rt.push(frozen);
+  for (int i = 9; i <= 12; ++i) {  // frames 9-12 repeat frame 8
+    StereoInput again{frozen.left.clone(), frozen.right.clone(), 0.1 * i, std::nullopt, 0.0};
+    rt.push(again);
+  }
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.mode(), Mode::kStopped);
+  EXPECT_EQ(rt.latest()->stop_reason,
+            "camera frozen for 0.4 s (frames 9-12 identical to the one before)");
+  EXPECT_EQ(sink_->commands().back().v, 0.0);
+  EXPECT_EQ(sink_->commands().back().omega, 0.0);
+  std::size_t held = 0;
+  for (const SnapshotPtr& s : log->snapshots) {
+    EXPECT_TRUE(std::isfinite(s->command.v) && std::isfinite(s->command.omega));
+    if (s->mode == Mode::kStopped) {
+      EXPECT_EQ(s->command.v, 0.0) << "zero from the stop on";
+    }
+    if (s->frame && !s->frame_fault.empty() && s->mode == Mode::kRepeating) {
+      EXPECT_DOUBLE_EQ(s->command.v, 0.4);
+      ++held;
+    }
+  }
+  EXPECT_EQ(held, 4u) << "the black frame and frames 9-11";
+  EXPECT_EQ(rt.latest()->faults.frozen, 4u);
+}
+
+TEST_F(RuntimeTest, StopsARepeatAfterTooManyStampsOutOfOrder) {
+  RuntimeSetup s = setup();
+  s.config.runtime.sensor_faults.max_bad_stamps = 2;
+  Runtime rt(std::move(s));
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  ASSERT_TRUE(rt.startRepeat(repeat("r")));
+  for (int i = 1; i <= 5; ++i) rt.push(frame(0.1 * i));
+  EXPECT_EQ(rt.push(frame(0.5)), PushResult::kRejectedStamp);  // repeated: one, tolerated
+  EXPECT_EQ(rt.push(frame(0.6)), PushResult::kAccepted);
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.mode(), Mode::kRepeating);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(rt.push(frame(0.2)), PushResult::kRejectedStamp);
+  ASSERT_TRUE(rt.flush());
+  EXPECT_EQ(rt.mode(), Mode::kStopped);
+  EXPECT_EQ(rt.latest()->stop_reason,
+            "timestamps out of order: 3 frames in a row refused (stamp 0.200 s not after 0.600 s)");
+  EXPECT_EQ(rt.latest()->faults.stamps, 4u);
+  EXPECT_EQ(sink_->commands().back().v, 0.0);
+  EXPECT_EQ(rt.latest()->counters.processed, 6u) << "no refused frame reached the pass";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "vtr/geometry/se3.hpp"
 #include "vtr/localization/submap_localizer.hpp"
 #include "vtr/navigation/route_types.hpp"
+#include "vtr/runtime/sensor_health.hpp"
 #include "vtr/runtime/stereo_input.hpp"
 
 namespace vtr::runtime {
@@ -94,6 +95,8 @@ struct Snapshot {
   control::VelocityCommand command;  ///< as sent to the sink on this frame (zero if none)
   StageTimes times;
   Counters counters;
+  SensorFaultCounts faults;  ///< of the current (or last) pass
+  std::string frame_fault;   ///< this frame was skipped, for this fault ("images black")
   std::string last_refusal;  ///< the last refused command and why
   std::string stop_reason;   ///< why the runtime is stopped (kStopped)
   std::string last_event;    ///< e.g. "repeat of route r complete", "teach of route r saved"
