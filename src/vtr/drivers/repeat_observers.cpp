@@ -29,6 +29,8 @@ RepeatMetricsObserver::RepeatMetricsObserver(std::string name,
     : name_(std::move(name)), track_(groundTrack(teach_gt)), projector_(track_) {}
 
 void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
+  faults_ = s->faults;
+  if (s->mode == runtime::Mode::kStopped) outcome_ = s->stop_reason;  // also between frames
   if (!s->frame || !s->repeat || !s->truth) return;
   const runtime::RepeatState& r = *s->repeat;
   const FrameTruth truth = projector_.project(s->truth->T_w_v);
@@ -57,6 +59,7 @@ RepeatResult RepeatMetricsObserver::result() const {
   s.handoffs = handoffs_;
   eval::summarizeRepeat(samples_, s);
   out.gt = gt_;
+  out.faults = faults_;
   out.track = passTrack(name_, gt_);
   for (const eval::RepeatSample& sample : samples_) {
     out.track.lateral.push_back(sample.lateral_true);

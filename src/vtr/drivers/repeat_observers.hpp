@@ -35,7 +35,8 @@ class TruthProjector {
 struct RepeatResult {
   eval::RepeatSummary summary;
   eval::PassTrack track;
-  std::vector<io::StampedPose> gt;  ///< true T_w_v per frame
+  std::vector<io::StampedPose> gt;    ///< true T_w_v per frame
+  runtime::SensorFaultCounts faults;  ///< frames the runtime skipped or refused
 };
 
 class RepeatMetricsObserver final : public runtime::Observer {
@@ -56,6 +57,7 @@ class RepeatMetricsObserver final : public runtime::Observer {
   std::size_t handoffs_ = 0;
   bool completed_ = false;
   std::string outcome_;
+  runtime::SensorFaultCounts faults_;
 };
 
 class RepeatLogObserver final : public runtime::Observer {
