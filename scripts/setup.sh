@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libopencv-dev libceres-dev libyaml-cpp-dev libcli11-dev
-  libspdlog-dev libfmt-dev libsqlite3-dev libcairo2-dev
+  libspdlog-dev libfmt-dev libsqlite3-dev sqlite3 libcairo2-dev
   libegl-dev libegl1-mesa-dev libgles-dev libgl-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev valgrind clang-format
 )

@@ -13,4 +13,10 @@ if(VTR_BUILD_TESTS)
   add_test(NAME Cli.BadInput
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_bad_input_test.sh $<TARGET_FILE:vtr>
                    ${PROJECT_SOURCE_DIR}/../shared/data)
+  # SIGINT / SIGTERM during teach and repeat: a clean stop, one line, exit 130 / 143.
+  add_test(NAME Cli.Signals
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_signal_test.sh $<TARGET_FILE:vtr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(Cli.Signals PROPERTIES TIMEOUT 400
+                       ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()

@@ -1,16 +1,15 @@
 // vtr repeat: the repeat pass, through the runtime (vtr/drivers).
-//   vtr repeat --map ROUTE --sim WORLD [--reverse] [--changes
-//   lighting,gravel,blur,...]
+//   vtr repeat --map ROUTE --sim WORLD [--reverse] [--changes lighting,gravel,blur,...]
 //              [--drift-pass K --drift-passes N --drift-seed S]
-//       drives the simulated rover closed loop from an offset start and logs
-//       every frame (CSV) and a summary; errors are measured against --teach-gt
-//       (a TUM track of the teach pass) or, without it, against the world's
-//       route.
-//   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G
-//   --teach-dataset DIR]
-//       localizes a recorded sequence against the map open loop (no control)
-//       and, with ground truth, measures the localization error
-//       (drivers/dataset_driver.hpp).
+//       drives the simulated rover closed loop from an offset start and logs every frame
+//       (CSV) and a summary; errors are measured against --teach-gt (a TUM track of the
+//       teach pass) or, without it, against the world's route.
+//   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
+//       localizes a recorded sequence against the map open loop (no control) and, with
+//       ground truth, measures the localization error (drivers/dataset_driver.hpp).
+// SIGINT / SIGTERM stop the pass between frames (zero command): the pass is aborted in the
+// map with the reason, the experiences of its finished submaps kept; one line says so, the
+// exit code is 130 / 143.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +22,7 @@
 #include "config_option.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
+#include "stopped_line.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
@@ -35,101 +35,87 @@ namespace vtr::cli {
 namespace {
 
 struct RepeatOptions {
-  std::string map, sim, dataset, changes = "none", log, teach_gt, summary,
-                                 config;
+  std::string map, sim, dataset, changes = "none", log, teach_gt, summary, config;
   bool reverse = false;
   double lateral = 0.3, heading_deg = 5.0;
-  double max_vo_distance =
-      navigation::RouteManagerConfig{}.max_unlocalized_distance;
+  double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::uint64_t seed = 2;
   std::size_t first = 0, every = 1;
   double gain = 1.0;
   std::string teach_dataset;
-  int drift_pass =
-      -1; // >= 0: pass K of a drift series (sim/appearance_series.hpp)
+  int drift_pass = -1;  // >= 0: pass K of a drift series (sim/appearance_series.hpp)
   int drift_passes = sim::DriftSeriesConfig{}.passes;
   std::uint64_t drift_seed = 1;
   bool no_experience = false;
+  std::shared_ptr<const runtime::StopRequest> stop;
 };
 
-std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec &world) {
+std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
   const sim::World w(world);
   std::vector<io::StampedPose> track;
-  for (const sim::RoutePoint &p : w.route().points()) {
+  for (const sim::RoutePoint& p : w.route().points()) {
     const geometry::Mat3 C =
-        Eigen::AngleAxisd(p.heading, geometry::Vec3::UnitZ())
-            .toRotationMatrix();
+        Eigen::AngleAxisd(p.heading, geometry::Vec3::UnitZ()).toRotationMatrix();
     track.push_back({p.s, geometry::makeTransform(C, {p.x, p.y, p.z})});
   }
   return track;
 }
 
-/// The per-frame log: --log, else next to the map, else (a read-only map
-/// folder) in the current folder, said in a note. Checked before the pass
-/// starts.
-std::string logFile(const RepeatOptions &opt, const char *extension) {
+/// The per-frame log: --log, else next to the map, else (a read-only map folder) in the
+/// current folder, said in a note. Checked before the pass starts.
+std::string logFile(const RepeatOptions& opt, const char* extension) {
   if (!opt.log.empty()) {
     requireWritable(opt.log, "--log");
     return opt.log;
   }
-  const std::filesystem::path beside =
-      std::filesystem::path(opt.map).replace_extension(extension);
-  if (writableFolder(beside.parent_path()))
-    return beside.string();
+  const std::filesystem::path beside = std::filesystem::path(opt.map).replace_extension(extension);
+  if (writableFolder(beside.parent_path())) return beside.string();
   const std::filesystem::path here = beside.filename();
   requireWritable(here, "log (the map's folder is read-only, so here)");
   std::cout << "note: the map's folder " << beside.parent_path().string()
-            << " is read-only: the log goes to " << here.string()
-            << " (or give --log FILE)\n";
+            << " is read-only: the log goes to " << here.string() << " (or give --log FILE)\n";
   return here.string();
 }
 
 /// What the pass left in the map: its experiences, or why none.
-std::string experienceLine(const std::filesystem::path &file,
-                           const runtime::Config &config) {
-  if (!config.repeat.experiences.record)
-    return "experiences: not stored (--no-experience)\n";
+std::string experienceLine(const std::filesystem::path& file, const runtime::Config& config) {
+  if (!config.repeat.experiences.record) return "experiences: not stored (--no-experience)\n";
   const map::MapStore store = map::MapStore::open(file);
   const map::PassInfo pass = store.listPasses().back();
-  if (pass.kind != map::PassKind::kRepeat)
-    return "experiences: not stored (map read-only)\n";
+  if (pass.kind != map::PassKind::kRepeat) return "experiences: not stored (map read-only)\n";
   std::size_t mine = 0, all = 0;
-  for (const map::ExperienceInfo &e : store.listExperiences()) {
+  for (const map::ExperienceInfo& e : store.listExperiences()) {
     ++all;
     mine += e.pass == pass.id;
   }
-  return "experiences: pass " + std::to_string(pass.id.value) + " (" +
-         map::toString(pass.state) + ") stored " + std::to_string(mine) +
-         " submap experiences; the map holds " + std::to_string(all) + "\n";
+  return "experiences: pass " + std::to_string(pass.id.value) + " (" + map::toString(pass.state) +
+         ") stored " + std::to_string(mine) + " submap experiences; the map holds " +
+         std::to_string(all) + "\n";
 }
 
-/// What to say of a map whose teach was interrupted (empty for a complete one,
-/// or one that does not open: the repeat refuses it with the reason).
-std::string unfinishedNote(const std::string &file) {
+/// What to say of a map whose teach was interrupted (empty for a complete one, or one that
+/// does not open: the repeat refuses it with the reason).
+std::string unfinishedNote(const std::string& file) {
   try {
     const map::MapStore store = map::MapStore::open(file);
-    if (store.metadata().state == "complete")
-      return {};
-    return "map " + file +
-           " is unfinished (its teach was interrupted, state '" +
+    if (store.metadata().state == "complete") return {};
+    return "map " + file + " is unfinished (its teach was interrupted, state '" +
            store.metadata().state + "'): the route ends after its " +
            std::to_string(store.submapCount()) + " finished submaps";
-  } catch (const std::exception &) {
+  } catch (const std::exception&) {
     return {};
   }
 }
 
-void repeatSim(const RepeatOptions &opt) {
+void repeatSim(const RepeatOptions& opt) {
   const std::string unfinished = unfinishedNote(opt.map);
-  if (!unfinished.empty())
-    std::cout << "note: " << unfinished << "\n";
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   const sim::WorldSpec world = sim::loadWorld(opt.sim);
   std::vector<io::StampedPose> teach_gt;
   if (!opt.teach_gt.empty()) {
     teach_gt = io::readTrajectory(opt.teach_gt, io::TrajectoryFormat::kTum);
   } else {
-    std::cout << "note: no --teach-gt: errors are measured against the world's "
-                 "route, not the "
+    std::cout << "note: no --teach-gt: errors are measured against the world's route, not the "
                  "teach track\n";
     teach_gt = routeAsTrack(world);
   }
@@ -142,80 +128,68 @@ void repeatSim(const RepeatOptions &opt) {
     drift.passes = opt.drift_passes;
     drift.seed = opt.drift_seed;
     o.appearance = sim::driftPass(world, opt.drift_pass, drift);
-    o.name = "drift-" + std::to_string(opt.drift_pass) + "-of-" +
-             std::to_string(opt.drift_passes);
+    o.name = "drift-" + std::to_string(opt.drift_pass) + "-of-" + std::to_string(opt.drift_passes);
   }
   o.seed = opt.seed;
   o.reverse = opt.reverse;
   o.start_lateral = opt.lateral;
   o.start_heading_deg = opt.heading_deg;
   o.config = loadRunConfig(opt.config);
-  if (opt.no_experience)
-    o.config.repeat.experiences.record = false;
+  if (opt.no_experience) o.config.repeat.experiences.record = false;
   o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
   o.log_csv = logFile(opt, ".repeat.csv");
+  o.stop = opt.stop;
+  std::cout.flush();  // the notes now, not at the end of the pass
   drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
   if (!unfinished.empty() && r.summary.completed)
     r.summary.outcome = "completed the finished part of an unfinished route";
-  std::cout << eval::summaryTable({r.summary})
-            << experienceLine(o.map, o.config)
+  std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
             << "sensor faults: " << runtime::describe(r.faults) << "\n"
             << "log: " << o.log_csv.string() << "\n";
-  if (!unfinished.empty())
-    std::cout << "note: " << unfinished << "\n";
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) {
     std::ofstream out(opt.summary);
     out << eval::summaryJson({r.summary}, r.summary.wall_s);
     if (!out)
-      throw std::runtime_error("cannot write summary " + opt.summary + ": " +
-                               std::strerror(errno));
+      throw std::runtime_error("cannot write summary " + opt.summary + ": " + std::strerror(errno));
   }
   if (!r.summary.completed)
     throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
 }
 
-void printLocalization(const drivers::LocalizeOptions &o,
-                       const drivers::LocalizeResult &r) {
-  const eval::LocalizationSummary &s = r.summary;
+void printLocalization(const drivers::LocalizeOptions& o, const drivers::LocalizeResult& r) {
+  const eval::LocalizationSummary& s = r.summary;
   std::printf(
-      "open loop: %zu frames (first %zu, every %zu, gain %.2f), %.1f%% "
-      "localized, "
+      "open loop: %zu frames (first %zu, every %zu, gain %.2f), %.1f%% localized, "
       "longest dropout %zu frames, median %.1f ms per frame, %zu handoffs\n",
-      s.frames, o.first, o.every, o.gain, s.localized_percent,
-      s.longest_dropout_frames, s.median_ms, r.handoffs);
+      s.frames, o.first, o.every, o.gain, s.localized_percent, s.longest_dropout_frames,
+      s.median_ms, r.handoffs);
   if (r.have_truth && s.errors > 0)
-    std::printf("localization error vs ground truth (submap frame), m: median "
-                "%.3f, p95 %.3f, "
-                "max %.3f over %zu localized frames\n",
-                s.error_median_m, s.error_p95_m, s.error_max_m, s.errors);
-  else
     std::printf(
-        "localization error: not measured (%s)\n",
-        r.have_truth ? "no teach ground truth at the submaps' timestamps"
-        : !r.truth_note.empty() ? r.truth_note.c_str()
-                                : "no 6-DoF ground truth in both recordings");
+        "localization error vs ground truth (submap frame), m: median %.3f, p95 %.3f, "
+        "max %.3f over %zu localized frames\n",
+        s.error_median_m, s.error_p95_m, s.error_max_m, s.errors);
+  else
+    std::printf("localization error: not measured (%s)\n",
+                r.have_truth            ? "no teach ground truth at the submaps' timestamps"
+                : !r.truth_note.empty() ? r.truth_note.c_str()
+                                        : "no 6-DoF ground truth in both recordings");
 }
 
-void writeLocalizationJson(const std::string &file,
-                           const eval::LocalizationSummary &s) {
+void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {
   std::ofstream out(file);
-  if (!out)
-    throw std::runtime_error("cannot write summary " + file + ": " +
-                             std::strerror(errno));
-  out << "{\"frames\": " << s.frames
-      << ", \"localized_pct\": " << s.localized_percent
+  if (!out) throw std::runtime_error("cannot write summary " + file + ": " + std::strerror(errno));
+  out << "{\"frames\": " << s.frames << ", \"localized_pct\": " << s.localized_percent
       << ", \"longest_dropout_frames\": " << s.longest_dropout_frames
       << ", \"median_ms\": " << s.median_ms;
   if (s.errors > 0)
-    out << ", \"error_median_m\": " << s.error_median_m
-        << ", \"error_p95_m\": " << s.error_p95_m
+    out << ", \"error_median_m\": " << s.error_median_m << ", \"error_p95_m\": " << s.error_p95_m
         << ", \"error_max_m\": " << s.error_max_m;
   out << "}\n";
-  if (!out)
-    throw std::runtime_error("cannot write summary " + file);
+  if (!out) throw std::runtime_error("cannot write summary " + file);
 }
 
-void repeatDataset(const RepeatOptions &opt) {
+void repeatDataset(const RepeatOptions& opt) {
   drivers::LocalizeOptions o;
   o.map = opt.map;
   o.dataset = opt.dataset;
@@ -226,48 +200,39 @@ void repeatDataset(const RepeatOptions &opt) {
   o.reverse = opt.reverse;
   o.log = logFile(opt, ".open-loop.csv");
   o.config = loadRunConfig(opt.config);
-  if (opt.no_experience)
-    o.config.repeat.experiences.record = false;
+  if (opt.no_experience) o.config.repeat.experiences.record = false;
+  o.stop = opt.stop;
   const std::string unfinished = unfinishedNote(opt.map);
-  if (!unfinished.empty())
-    std::cout << "note: " << unfinished << "\n";
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << std::endl;
   const drivers::LocalizeResult r = drivers::localizeDataset(o);
   printLocalization(o, r);
-  if (!unfinished.empty())
-    std::cout << "note: " << unfinished << "\n";
-  if (!opt.summary.empty())
-    writeLocalizationJson(opt.summary, r.summary);
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
+  if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
   std::cout << "log: " << o.log.string() << "\n";
 }
 
-} // namespace
+}  // namespace
 
-void addRepeatCommand(CLI::App &app) {
-  auto *cmd = app.add_subcommand(
-      "repeat",
-      "Repeat pass: follow a taught route (simulator) or localize a sequence");
+void addRepeatCommand(CLI::App& app, SignalStop& signals) {
+  auto* cmd = app.add_subcommand(
+      "repeat", "Repeat pass: follow a taught route (simulator) or localize a sequence");
   auto opt = std::make_shared<RepeatOptions>();
   cmd->add_option("--map", opt->map, "Map store of the route")->required();
-  auto *sim =
-      cmd->add_option("--sim", opt->sim, "Simulator world: drive closed loop");
-  auto *dataset = cmd->add_option(
-      "--dataset", opt->dataset, "Recorded stereo dataset: localize open loop");
+  auto* sim = cmd->add_option("--sim", opt->sim, "Simulator world: drive closed loop");
+  auto* dataset =
+      cmd->add_option("--dataset", opt->dataset, "Recorded stereo dataset: localize open loop");
   sim->excludes(dataset);
-  cmd->add_flag("--reverse", opt->reverse,
-                "Drive the route backwards (from its end, in reverse)");
+  cmd->add_flag("--reverse", opt->reverse, "Drive the route backwards (from its end, in reverse)");
   cmd->add_option("--changes", opt->changes,
-                  "Appearance changes: "
-                  "lighting,gravel,gravel-all,objects,blur,lowlight or none");
-  auto *drift = cmd->add_option("--drift-pass", opt->drift_pass,
-                                "Appearance of pass K (0 = the teach's, N = "
-                                "dusk) of a drifting series: "
-                                "sun sinking to dusk, gravel re-laid, objects "
-                                "moved (instead of --changes)")
-                    ->needs(sim);
+                  "Appearance changes: lighting,gravel,gravel-all,objects,blur,lowlight or none");
+  auto* drift =
+      cmd->add_option("--drift-pass", opt->drift_pass,
+                      "Appearance of pass K (0 = the teach's, N = dusk) of a drifting series: "
+                      "sun sinking to dusk, gravel re-laid, objects moved (instead of --changes)")
+          ->needs(sim);
   drift->excludes("--changes");
   drift->check(wholeNumber(0));
-  cmd->add_option("--drift-passes", opt->drift_passes,
-                  "Passes N of the drift series")
+  cmd->add_option("--drift-passes", opt->drift_passes, "Passes N of the drift series")
       ->check(wholeNumber(1))
       ->capture_default_str()
       ->needs(drift);
@@ -275,21 +240,15 @@ void addRepeatCommand(CLI::App &app) {
       ->check(wholeNumber(0))
       ->capture_default_str()
       ->needs(drift);
-  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass")
-      ->check(wholeNumber(0));
-  cmd->add_option("--lateral", opt->lateral,
-                  "Start offset to the left of the route, m")
+  cmd->add_option("--seed", opt->seed, "Simulator seed of this pass")->check(wholeNumber(0));
+  cmd->add_option("--lateral", opt->lateral, "Start offset to the left of the route, m")
       ->check(numberIn(-5.0, 5.0));
-  cmd->add_option("--heading", opt->heading_deg,
-                  "Start heading offset, degrees")
+  cmd->add_option("--heading", opt->heading_deg, "Start heading offset, degrees")
       ->check(numberIn(-180.0, 180.0));
-  cmd->add_option("--log", opt->log,
-                  "Per-frame CSV log (default: next to the map)");
-  cmd->add_option("--teach-gt", opt->teach_gt,
-                  "Ground-truth track of the teach pass (TUM)");
-  cmd->add_option(
-         "--max-vo-distance", opt->max_vo_distance,
-         "Safety stop after driving this far (m) on visual odometry alone")
+  cmd->add_option("--log", opt->log, "Per-frame CSV log (default: next to the map)");
+  cmd->add_option("--teach-gt", opt->teach_gt, "Ground-truth track of the teach pass (TUM)");
+  cmd->add_option("--max-vo-distance", opt->max_vo_distance,
+                  "Safety stop after driving this far (m) on visual odometry alone")
       ->check(positiveNumber());
   cmd->add_option("--summary", opt->summary, "Write the summary as JSON here");
   cmd->add_option("--first", opt->first, "Dataset: first frame to localize")
@@ -298,31 +257,33 @@ void addRepeatCommand(CLI::App &app) {
   cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")
       ->check(wholeNumber(1))
       ->needs(dataset);
-  cmd->add_option("--gain", opt->gain,
-                  "Dataset: scale the images' brightness (0.6 = cut by 40%)")
+  cmd->add_option("--gain", opt->gain, "Dataset: scale the images' brightness (0.6 = cut by 40%)")
       ->check(numberIn(0.01, 4.0))
       ->needs(dataset);
-  cmd->add_option(
-         "--teach-dataset", opt->teach_dataset,
-         "Dataset: the recording the map was taught from, for its ground truth "
-         "(default: --dataset)")
+  cmd->add_option("--teach-dataset", opt->teach_dataset,
+                  "Dataset: the recording the map was taught from, for its ground truth "
+                  "(default: --dataset)")
       ->needs(dataset);
   cmd->add_flag("--no-experience", opt->no_experience,
-                "Do not store this pass's experiences in the map (they are "
-                "stored by default; "
+                "Do not store this pass's experiences in the map (they are stored by default; "
                 "stored ones are still used, see repeat.experiences.select)");
   addConfigOption(*cmd, opt->config);
-  cmd->callback([opt] {
+  cmd->callback([opt, &signals] {
     if (opt->sim.empty() == opt->dataset.empty())
-      throw std::invalid_argument(
-          "repeat: give exactly one of --sim WORLD or --dataset DIR");
-    if (!opt->summary.empty())
-      requireWritable(opt->summary, "--summary");
-    if (!opt->sim.empty())
-      repeatSim(*opt);
-    else
-      repeatDataset(*opt);
+      throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");
+    if (!opt->summary.empty()) requireWritable(opt->summary, "--summary");
+    opt->stop = signals.arm();
+    try {
+      if (!opt->sim.empty())
+        repeatSim(*opt);
+      else
+        repeatDataset(*opt);
+    } catch (const runtime::Interrupted& e) {
+      const bool recording =
+          !opt->no_experience && loadRunConfig(opt->config).repeat.experiences.record;
+      throw std::runtime_error(stoppedRepeatLine(e.what(), opt->map, recording));
+    }
   });
 }
 
-} // namespace vtr::cli
+}  // namespace vtr::cli

@@ -2,6 +2,8 @@
 // pilot, through the runtime (vtr/drivers); the route's submaps go to its map store.
 //   vtr teach --dataset DIR --map ROUTE [--replace] [--first K] [--every N] [--config FILE]
 //   vtr teach --sim WORLD   --map ROUTE [--replace] [--speed V] [--rate HZ] [--config FILE]
+// SIGINT / SIGTERM stop the teach between frames: its finished submaps are kept (state
+// "teaching"), one line says so, the exit code is 130 / 143.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "option_checks.hpp"
+#include "stopped_line.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -24,6 +27,7 @@ struct TeachOptions {
   std::size_t first = 0, every = 1;
   double speed = 0.5;
   double rate = 10.0;
+  std::shared_ptr<const runtime::StopRequest> stop;
 };
 
 void teachDataset(const TeachOptions& opt) {
@@ -33,6 +37,7 @@ void teachDataset(const TeachOptions& opt) {
   o.max_frames = opt.max_frames;
   o.replace = opt.replace;
   o.config = loadRunConfig(opt.config);
+  o.stop = opt.stop;
   const drivers::DatasetTeachResult r = drivers::teachDataset(opt.dataset, opt.map, o);
   if (!r.note.empty()) std::cout << "note: " << r.note << "\n";
   std::cout << navigation::formatTeachSummary(r.summary);
@@ -45,13 +50,14 @@ void teachSim(const TeachOptions& opt) {
   o.rate = opt.rate;
   o.replace = opt.replace;
   o.config = loadRunConfig(opt.config);
+  o.stop = opt.stop;
   const drivers::SimTeachResult r = drivers::teachInSim(sim::loadWorld(opt.sim), opt.map, o);
   std::cout << navigation::formatTeachSummary(r.summary);
 }
 
 }  // namespace
 
-void addTeachCommand(CLI::App& app) {
+void addTeachCommand(CLI::App& app, SignalStop& signals) {
   auto* cmd = app.add_subcommand("teach", "Teach pass: build a route's map of overlapping submaps");
   auto opt = std::make_shared<TeachOptions>();
   auto* dataset = cmd->add_option("--dataset", opt->dataset, "Recorded stereo dataset folder");
@@ -72,15 +78,18 @@ void addTeachCommand(CLI::App& app) {
   cmd->add_option("--rate", opt->rate, "Simulator: frames per second")
       ->check(numberIn(0.1, 1000.0));
   addConfigOption(*cmd, opt->config);
-  cmd->callback([opt] {
+  cmd->callback([opt, &signals] {
     if (opt->dataset.empty() == opt->sim.empty())
       throw std::invalid_argument("teach: give exactly one of --dataset DIR or --sim WORLD");
     const bool replacing = opt->replace && std::filesystem::exists(opt->map);
+    opt->stop = signals.arm();
     try {
       if (!opt->dataset.empty())
         teachDataset(*opt);
       else
         teachSim(*opt);
+    } catch (const runtime::Interrupted& e) {
+      throw std::runtime_error(stoppedTeachLine(e.what(), opt->map, replacing));
     } catch (const std::exception& e) {
       if (!replacing) throw;
       // The new route was built beside the old one (map_store.hpp): nothing was swapped in.

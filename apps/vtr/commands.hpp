@@ -3,14 +3,17 @@
 // declares flags; the work runs in the callback, which throws on bad input.
 #include <CLI/CLI.hpp>
 
+#include "signal_stop.hpp"
+
 namespace vtr::cli {
 
 void addOdometryCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addSimCommand(CLI::App& app);
 void addMapCommand(CLI::App& app);
-void addTeachCommand(CLI::App& app);
-void addRepeatCommand(CLI::App& app);
+/// teach and repeat stop cleanly on SIGINT / SIGTERM (signal_stop.hpp).
+void addTeachCommand(CLI::App& app, SignalStop& signals);
+void addRepeatCommand(CLI::App& app, SignalStop& signals);
 void addDemoCommand(CLI::App& app);
 void addConfigCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);

@@ -1,5 +1,7 @@
 // vtr: stereo visual teach & repeat. Parses flags, runs one subcommand, and
 // turns any error into a message and a non-zero exit.
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -41,9 +43,26 @@ std::optional<std::string> unknownCommand(CLI::App& app, int argc, char** argv) 
   return std::nullopt;
 }
 
+/// The one line after a signal stopped the command (stderr), and its exit code 128 + signal.
+int stoppedBy(vtr::cli::SignalStop& signals, const std::string& what) {
+  signals.finishing();
+  const int signal = signals.received();
+  const std::string line =
+      what.rfind("stopped by ", 0) == 0
+          ? what
+          : "stopped by " + vtr::cli::SignalStop::name(signal) + (what.empty() ? "" : ": " + what);
+  std::string one_line = line;
+  for (char& c : one_line)
+    if (c == '\n') c = ' ';
+  if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K";  // clear a progress line
+  std::cerr << "vtr: " << one_line << std::endl;
+  return 128 + signal;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  vtr::cli::SignalStop signals;  // first: blocks SIGINT and SIGTERM before any thread starts
   CLI::App app{"vtr: stereo visual teach & repeat"};
   app.set_version_flag("--version", VTR_VERSION);
   app.require_subcommand(1);
@@ -51,8 +70,8 @@ int main(int argc, char** argv) {
   vtr::cli::addEvalCommand(app);
   vtr::cli::addSimCommand(app);
   vtr::cli::addMapCommand(app);
-  vtr::cli::addTeachCommand(app);
-  vtr::cli::addRepeatCommand(app);
+  vtr::cli::addTeachCommand(app, signals);
+  vtr::cli::addRepeatCommand(app, signals);
   vtr::cli::addDemoCommand(app);
   vtr::cli::addConfigCommand(app);
   vtr::cli::addCalibrateCommand(app);
@@ -67,8 +86,10 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help, the version or what is wrong with the flags
     return code == 0 ? 0 : 2;      // a usage error: exit 2, a failed run: exit 1
   } catch (const std::exception& e) {
+    if (signals.received() != 0) return stoppedBy(signals, e.what());
     std::cerr << "vtr: error: " << e.what() << "\n";
     return 1;
   }
+  if (signals.received() != 0) return stoppedBy(signals, "after the command had finished");
   return 0;
 }

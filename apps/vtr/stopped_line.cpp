@@ -1,0 +1,41 @@
+#include "stopped_line.hpp"
+
+#include <filesystem>
+
+#include "vtr/map/map_store.hpp"
+
+namespace vtr::cli {
+
+std::string stoppedTeachLine(const std::string& why, const std::string& map, bool replacing) {
+  if (replacing)
+    return why + "; map " + map + " was not replaced: it holds the old route as it was";
+  if (!std::filesystem::exists(map)) return why + "; no map was written (" + map + ")";
+  try {
+    const map::MapStore store = map::MapStore::open(map);
+    const std::size_t n = store.submapCount();
+    return why + "; map " + map + " keeps " + std::to_string(n) + " finished submap" +
+           (n == 1 ? "" : "s") + " (state '" + store.metadata().state + "': teach interrupted)";
+  } catch (const std::exception& e) {
+    return why + "; map " + map + " does not open: " + e.what();
+  }
+}
+
+std::string stoppedRepeatLine(const std::string& why, const std::string& map, bool recording) {
+  if (!recording) return why + "; repeat of map " + map + " aborted, nothing stored in the map";
+  try {
+    const map::MapStore store = map::MapStore::open(map);
+    const std::vector<map::PassInfo> passes = store.listPasses();
+    if (passes.empty() || passes.back().kind != map::PassKind::kRepeat)
+      return why + "; repeat of map " + map + " aborted before its pass began, nothing stored";
+    const map::PassInfo& pass = passes.back();
+    std::size_t kept = 0;
+    for (const map::ExperienceInfo& e : store.listExperiences()) kept += e.pass == pass.id;
+    return why + "; map " + map + ": repeat pass " + std::to_string(pass.id.value) + " " +
+           map::toString(pass.state) + (pass.note.empty() ? "" : " ('" + pass.note + "')") + ", " +
+           std::to_string(kept) + " submap experience" + (kept == 1 ? "" : "s") + " kept";
+  } catch (const std::exception& e) {
+    return why + "; map " + map + " does not open: " + e.what();
+  }
+}
+
+}  // namespace vtr::cli
