@@ -61,7 +61,22 @@ runtime::StereoInput frame(const cv::Mat& left, const cv::Mat& right, double t) 
   return in;
 }
 
-void offline(const std::filesystem::path& dir, int frames, const cv::Mat& l, const cv::Mat& r) {
+/// Textured pairs, a different one every frame as from a real sensor (the runtime skips a
+/// frame identical to the one before as a frozen camera, runtime/sensor_health.hpp).
+struct Pairs {
+  cv::Mat left[2], right[2];
+  Pairs() {
+    for (int k = 0; k < 2; ++k) {
+      left[k] = cv::Mat(375, 1242, CV_8U);
+      right[k] = cv::Mat(375, 1242, CV_8U);
+      cv::randu(left[k], 20, 200);
+      cv::randu(right[k], 20, 200);
+    }
+  }
+};
+
+void offline(const std::filesystem::path& dir, int frames, const Pairs& p) {
+  const cv::Mat& l = p.left[0];
   runtime::Runtime rt(setup(dir, runtime::FrameDelivery::kEveryFrame));
   auto figures = std::make_shared<Figures>();
   rt.addObserver(figures);
@@ -80,7 +95,7 @@ void offline(const std::filesystem::path& dir, int frames, const cv::Mat& l, con
   std::vector<double> per_frame;
   for (int i = 1; i <= frames; ++i) {
     const auto start = Clock::now();
-    rt.push(frame(l, r, 0.05 * i));
+    rt.push(frame(p.left[i % 2], p.right[i % 2], 0.05 * i));
     rt.flush();
     per_frame.push_back(ms(Clock::now() - start));
   }
@@ -89,9 +104,13 @@ void offline(const std::filesystem::path& dir, int frames, const cv::Mat& l, con
   print("push + flush (all the runtime does per frame)", per_frame);
   print("hand-over, push to the processing thread", figures->handover);
   print("snapshot, observers and sink", figures->own);
+  const runtime::SnapshotPtr last = rt.latest();
+  std::printf("  still repeating after the last frame: %s; sensor faults: %s\n",
+              last->mode == runtime::Mode::kRepeating ? "yes" : "NO",
+              runtime::describe(last->faults).c_str());
 }
 
-void live(const std::filesystem::path& dir, int frames, const cv::Mat& l, const cv::Mat& r) {
+void live(const std::filesystem::path& dir, int frames, const Pairs& p) {
   runtime::Runtime rt(setup(dir, runtime::FrameDelivery::kNewestWins));
   runtime::TeachRequest teach;
   teach.route = "bench-live";
@@ -99,7 +118,7 @@ void live(const std::filesystem::path& dir, int frames, const cv::Mat& l, const 
   std::vector<double> push_ms;
   for (int i = 1; i <= frames; ++i) {
     const auto start = Clock::now();
-    rt.push(frame(l, r, 0.05 * i));
+    rt.push(frame(p.left[i % 2], p.right[i % 2], 0.05 * i));
     push_ms.push_back(ms(Clock::now() - start));
   }
   rt.flush();
@@ -117,9 +136,9 @@ int main(int argc, char** argv) {
   const auto dir = std::filesystem::temp_directory_path() / "vtr_bench_runtime";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const cv::Mat left(375, 1242, CV_8U, cv::Scalar(90)), right(375, 1242, CV_8U, cv::Scalar(80));
-  offline(dir, frames, left, right);
-  live(dir, frames, left, right);
+  const Pairs pairs;
+  offline(dir, frames, pairs);
+  live(dir, frames, pairs);
   std::filesystem::remove_all(dir);
   return 0;
 }
