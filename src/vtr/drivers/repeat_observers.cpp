@@ -91,8 +91,9 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const FrameTruth truth = projector_.project(s->truth->T_w_v);
   const geometry::Vec3 p = s->truth->T_w_v.translation();
   const runtime::StageTimes& t = s->times;
-  const std::string reason =
-      r.localization_reason + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
+  const std::string why =
+      s->frame_fault.empty() ? r.localization_reason : "frame skipped: " + s->frame_fault;
+  const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
   std::snprintf(
       line, sizeof(line),
