@@ -144,5 +144,25 @@ kill -s TERM "$PID"; wait "$PID"; code=$?; PID=""
 [ "$code" -eq 143 ] && ok "sim record: ended by SIGTERM (exit $code)" ||
   fail "sim record: exit $code after SIGTERM (want 143)"
 
+# 5. Two signals at once: the second may end the process at once; either way the exit is
+#    128 + the first signal handled, within 5 s, and the store opens whole.
+start double teach --sim paper-route --map "$WORK/double.vtrmap" --speed 1.0
+if wait_for double ", [1-9] submaps" 120; then
+  t0=$(date +%s%N)
+  kill -s TERM "$PID"; kill -s INT "$PID"
+  for _ in $(seq 1 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.1; done
+  wait "$PID"; code=$?; PID=""
+  ms=$((($(date +%s%N) - t0) / 1000000))
+  { [ "$code" -eq 143 ] || [ "$code" -eq 130 ]; } && [ "$ms" -lt 5000 ] &&
+    ok "two signals: exit $code after ${ms} ms" || fail "two signals: exit $code after ${ms} ms"
+  info=$("$VTR" map info "$WORK/double.vtrmap" 2>&1) && ok "two signals: vtr map info exits 0" ||
+    fail "two signals: vtr map info failed: $info"
+  integrity=$(sqlite3 "$WORK/double.vtrmap" "PRAGMA integrity_check" 2>&1)
+  [ "$integrity" = "ok" ] && ok "two signals: SQLite integrity ok" ||
+    fail "two signals: SQLite integrity: $integrity"
+else
+  fail "two signals: no submap within 120 s"; kill -9 "$PID"; PID=""
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
