@@ -116,6 +116,7 @@ if wait_for kitti-teach ", [1-9] submaps" 120; then
   interrupt kitti-teach INT 130 "^vtr: stopped by SIGINT; map .*kitti.vtrmap keeps [0-9]+ finished submaps"
   kept=$(sed -E 's/.* keeps ([0-9]+) finished.*/\1/' <<<"$LINE")
   check_store kitti-teach "$WORK/kitti.vtrmap" "${kept:-x}" teaching
+  kept_kitti="$kept"
 else
   fail "kitti-teach: no submap within 120 s: $(tail -c 300 "$WORK/kitti-teach.err")"
   kill -9 "$PID"; PID=""
@@ -133,6 +134,18 @@ if [ -f "$WORK/sim.vtrmap" ]; then
       fail "sim-repeat: no aborted pass in map info"
   else
     fail "sim-repeat: no handoff within 120 s: $(tail -c 300 "$WORK/sim-repeat.err")"
+    kill -9 "$PID"; PID=""
+  fi
+fi
+
+# 3b. Open-loop repeat of the KITTI route (dataset), SIGINT while it localizes.
+if [ -f "$WORK/kitti.vtrmap" ]; then
+  start kitti-repeat repeat --dataset "$KITTI_ROOT" --map "$WORK/kitti.vtrmap" --log "$WORK/k.csv"
+  if wait_for kitti-repeat "\[localize\] [1-9][0-9]*/" 120; then
+    interrupt kitti-repeat INT 130 "^vtr: stopped by SIGINT; map .*kitti.vtrmap: repeat pass [0-9]+ aborted \('stopped by SIGINT'\), [0-9]+ submap experiences? kept$"
+    check_store kitti-repeat "$WORK/kitti.vtrmap" "${kept_kitti:-x}" teaching
+  else
+    fail "kitti-repeat: no frame localized within 120 s: $(tail -c 300 "$WORK/kitti-repeat.err")"
     kill -9 "$PID"; PID=""
   fi
 fi
