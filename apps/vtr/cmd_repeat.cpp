@@ -7,6 +7,9 @@
 //   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
 //       localizes a recorded sequence against the map open loop (no control) and, with
 //       ground truth, measures the localization error (drivers/dataset_driver.hpp).
+// SIGINT / SIGTERM stop the pass between frames (zero command): the pass is aborted in the
+// map with the reason, the experiences of its finished submaps kept; one line says so, the
+// exit code is 130 / 143.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -19,6 +22,7 @@
 #include "config_option.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
+#include "stopped_line.hpp"
 #include "vtr/drivers/dataset_driver.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
@@ -43,6 +47,7 @@ struct RepeatOptions {
   int drift_passes = sim::DriftSeriesConfig{}.passes;
   std::uint64_t drift_seed = 1;
   bool no_experience = false;
+  std::shared_ptr<const runtime::StopRequest> stop;
 };
 
 std::vector<io::StampedPose> routeAsTrack(const sim::WorldSpec& world) {
@@ -133,10 +138,13 @@ void repeatSim(const RepeatOptions& opt) {
   if (opt.no_experience) o.config.repeat.experiences.record = false;
   o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
   o.log_csv = logFile(opt, ".repeat.csv");
+  o.stop = opt.stop;
+  std::cout.flush();  // the notes now, not at the end of the pass
   drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
   if (!unfinished.empty() && r.summary.completed)
     r.summary.outcome = "completed the finished part of an unfinished route";
   std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
+            << "sensor faults: " << runtime::describe(r.faults) << "\n"
             << "log: " << o.log_csv.string() << "\n";
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) {
@@ -193,8 +201,9 @@ void repeatDataset(const RepeatOptions& opt) {
   o.log = logFile(opt, ".open-loop.csv");
   o.config = loadRunConfig(opt.config);
   if (opt.no_experience) o.config.repeat.experiences.record = false;
+  o.stop = opt.stop;
   const std::string unfinished = unfinishedNote(opt.map);
-  if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
+  if (!unfinished.empty()) std::cout << "note: " << unfinished << std::endl;
   const drivers::LocalizeResult r = drivers::localizeDataset(o);
   printLocalization(o, r);
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
@@ -204,7 +213,7 @@ void repeatDataset(const RepeatOptions& opt) {
 
 }  // namespace
 
-void addRepeatCommand(CLI::App& app) {
+void addRepeatCommand(CLI::App& app, SignalStop& signals) {
   auto* cmd = app.add_subcommand(
       "repeat", "Repeat pass: follow a taught route (simulator) or localize a sequence");
   auto opt = std::make_shared<RepeatOptions>();
@@ -259,14 +268,21 @@ void addRepeatCommand(CLI::App& app) {
                 "Do not store this pass's experiences in the map (they are stored by default; "
                 "stored ones are still used, see repeat.experiences.select)");
   addConfigOption(*cmd, opt->config);
-  cmd->callback([opt] {
+  cmd->callback([opt, &signals] {
     if (opt->sim.empty() == opt->dataset.empty())
       throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");
     if (!opt->summary.empty()) requireWritable(opt->summary, "--summary");
-    if (!opt->sim.empty())
-      repeatSim(*opt);
-    else
-      repeatDataset(*opt);
+    opt->stop = signals.arm();
+    try {
+      if (!opt->sim.empty())
+        repeatSim(*opt);
+      else
+        repeatDataset(*opt);
+    } catch (const runtime::Interrupted& e) {
+      const bool recording =
+          !opt->no_experience && loadRunConfig(opt->config).repeat.experiences.record;
+      throw std::runtime_error(stoppedRepeatLine(e.what(), opt->map, recording));
+    }
   });
 }
 

@@ -63,12 +63,11 @@ StampedTruth truthInTeachFrame(const io::StereoDataset& repeat, const io::Stereo
   return StampedTruth(repeat, in_teach);
 }
 
+/// A frame refused for its stamp is counted by the runtime, which stops the pass after too
+/// many in a row (runtime/sensor_health.hpp).
 void pushOrThrow(runtime::Runtime& rt, runtime::StereoInput input, std::size_t index) {
   const runtime::PushResult r = rt.push(std::move(input));
-  if (r == runtime::PushResult::kRejectedStamp)
-    throw std::runtime_error("frame " + std::to_string(index) +
-                             ": its timestamp does not come after the previous frame's");
-  if (r != runtime::PushResult::kAccepted)
+  if (r != runtime::PushResult::kAccepted && r != runtime::PushResult::kRejectedStamp)
     throw std::runtime_error("frame " + std::to_string(index) + " was not taken by the runtime");
 }
 
@@ -107,11 +106,13 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
   if (const runtime::CommandResult r = rt.startTeach(request); !r)
     throw std::runtime_error(r.reason);
   for (std::size_t k = 0; k < n; ++k) {
+    stopIfRequested(rt, o.stop);
     const std::size_t index = o.first + o.every * k;
     pushOrThrow(rt, inputOf(dataset->load(index)), index);
     if (rt.mode() == runtime::Mode::kStopped) break;
   }
   rt.flush(120.0);
+  stopIfRequested(rt, o.stop);
   if (rt.mode() != runtime::Mode::kTeaching)
     throw std::runtime_error("teach stopped: " + rt.latest()->stop_reason);
   const runtime::CommandResult ended = rt.endTeach();
@@ -156,6 +157,7 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   if (const runtime::CommandResult r = rt.startRepeat(request); !r)
     throw navigation::RepeatRefused(r.reason);
   for (std::size_t k = 0; k < n && rt.mode() == runtime::Mode::kRepeating; ++k) {
+    stopIfRequested(rt, o.stop);
     const std::size_t index = o.first + o.every * k;
     io::StereoImages images = data->load(index);
     if (o.gain != 1.0) {
@@ -168,6 +170,7 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
     pushOrThrow(rt, std::move(input), index);
   }
   rt.flush(120.0);
+  stopIfRequested(rt, o.stop);
   if (rt.mode() == runtime::Mode::kStopped)
     throw std::runtime_error("localization stopped: " + rt.latest()->stop_reason);
   if (o.progress) progress->done();

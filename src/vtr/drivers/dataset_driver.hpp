@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <string>
 
+#include "vtr/drivers/stop_check.hpp"
 #include "vtr/eval/localization_metrics.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 #include "vtr/runtime/runtime_config.hpp"
@@ -28,6 +29,7 @@ struct DatasetTeachOptions {
   bool replace = false;
   bool progress = true;
   runtime::Config config;
+  StopPtr stop;  ///< checked between frames: stops the teach, keeping its finished submaps
 };
 
 struct DatasetTeachResult {
@@ -36,7 +38,7 @@ struct DatasetTeachResult {
 };
 
 /// Throws std::invalid_argument for bad options, io::DatasetError or MapStoreError naming the
-/// file for bad input.
+/// file for bad input, runtime::Interrupted when stopped by options.stop.
 DatasetTeachResult teachDataset(const std::filesystem::path& dataset,
                                 const std::filesystem::path& map, const DatasetTeachOptions& o);
 
@@ -49,6 +51,7 @@ struct LocalizeOptions {
   std::filesystem::path log;  ///< per-frame CSV
   bool progress = true;
   runtime::Config config;
+  StopPtr stop;  ///< checked between frames: aborts the pass
 };
 
 struct LocalizeResult {
@@ -58,6 +61,7 @@ struct LocalizeResult {
   std::size_t handoffs = 0;
 };
 
+/// Throws runtime::Interrupted when stopped by o.stop.
 LocalizeResult localizeDataset(const LocalizeOptions& o);
 
 }  // namespace vtr::drivers

@@ -55,10 +55,11 @@ runtime::StereoInput frameOf(const sim::StepResult& r, double render_ms) {
   return in;
 }
 
-/// Pushes one frame and waits for it; throws if the runtime does not take it.
+/// Pushes one frame and waits for it; throws if the runtime does not take it. A frame refused
+/// for its stamp is counted by the runtime, which stops after too many in a row.
 void pushAndWait(runtime::Runtime& rt, runtime::StereoInput input) {
   const runtime::PushResult pushed = rt.push(std::move(input));
-  if (pushed != runtime::PushResult::kAccepted)
+  if (pushed != runtime::PushResult::kAccepted && pushed != runtime::PushResult::kRejectedStamp)
     throw std::runtime_error("the runtime did not take a simulator frame");
   if (!rt.flush(120.0)) throw std::runtime_error("the runtime did not process a frame in 120 s");
 }
@@ -90,16 +91,19 @@ SimTeachResult teachInSim(const sim::WorldSpec& world, const std::filesystem::pa
   request.source = "sim world " + world.name;
   if (const runtime::CommandResult r = rt.startTeach(request); !r)
     throw std::runtime_error(r.reason);
+  stopIfRequested(rt, o.stop);
   PilotDriveLimits limits;
   limits.rate = o.rate;
   limits.substeps = kSubsteps;
   limits.max_progress_m = length;
   limits.max_frames = o.max_frames;
-  driveTeachPilot(sim, pilot, limits, [&rt](sim::StepResult& r, double render_ms) {
+  driveTeachPilot(sim, pilot, limits, [&rt, &o](sim::StepResult& r, double render_ms) {
+    stopIfRequested(rt, o.stop);
     pushAndWait(rt, frameOf(r, render_ms));
     if (rt.mode() != runtime::Mode::kTeaching)
       throw std::runtime_error("teach stopped: " + rt.latest()->stop_reason);
   });
+  stopIfRequested(rt, o.stop);
   const runtime::CommandResult ended = rt.endTeach();
   if (!ended || !ended.teach) throw std::runtime_error(ended.reason);
   if (o.progress) progress->done();
@@ -145,14 +149,18 @@ RepeatResult repeatInSim(const sim::WorldSpec& world, const std::vector<io::Stam
     throw navigation::RepeatRefused(r.reason);
   const auto max_frames = static_cast<std::size_t>(3.0 * length / 0.05 + 200);
   for (std::size_t frame = 0; frame < max_frames; ++frame) {
+    stopIfRequested(rt, o.stop);
     const auto render_start = Clock::now();
     const sim::StepResult r = sim.render();
-    pushAndWait(rt, frameOf(r, 1e3 * secondsSince(render_start)));
+    runtime::StereoInput input = frameOf(r, 1e3 * secondsSince(render_start));
+    if (o.filter) input = o.filter(std::move(input), frame);
+    pushAndWait(rt, std::move(input));
     if (rt.mode() != runtime::Mode::kRepeating) break;
     const control::VelocityCommand command = sink->get();
     for (int k = 0; k < kSubsteps; ++k) sim.advance(command.v, command.omega, 0.1 / kSubsteps);
   }
   if (o.progress) progress->done("end");
+  stopIfRequested(rt, o.stop);
   RepeatResult result = metrics->result();
   result.summary.wall_s = secondsSince(start);
   return result;

@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "vtr/drivers/frame_faults.hpp"
 #include "vtr/drivers/repeat_observers.hpp"
+#include "vtr/drivers/stop_check.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 #include "vtr/runtime/runtime_config.hpp"
 #include "vtr/sim/appearance.hpp"
@@ -34,6 +36,7 @@ struct SimTeachOptions {
   bool replace = true;   ///< overwrite an existing map store
   bool progress = true;  ///< progress line on stderr
   runtime::Config config;
+  StopPtr stop;  ///< checked between frames: stops the teach, keeping its finished submaps
 };
 
 struct SimTeachResult {
@@ -44,7 +47,7 @@ struct SimTeachResult {
 };
 
 /// Teaches `world` into `map`. Throws std::runtime_error (or MapStoreError) naming the file
-/// when the teach cannot start or fails.
+/// when the teach cannot start or fails, runtime::Interrupted when stopped by options.stop.
 SimTeachResult teachInSim(const sim::WorldSpec& world, const std::filesystem::path& map,
                           const SimTeachOptions& options, const Observers& observers = {});
 
@@ -61,11 +64,14 @@ struct SimRepeatOptions {
   std::filesystem::path log_csv;   ///< per-frame log, empty: none
   bool progress = true;
   runtime::Config config;
+  StopPtr stop;        ///< checked between frames: aborts the pass (runtime::Interrupted)
+  FrameFilter filter;  ///< between the renderer and the runtime (e.g. a FaultInjector)
 };
 
 /// Repeats `options.map` closed loop in `world`, measured against the teach ground truth.
 /// Throws navigation::RepeatRefused when the repeat is refused before it starts (missing or
 /// corrupt map, another rig); a start that does not localize ends the pass as a stop.
+/// Throws runtime::Interrupted when stopped by options.stop.
 RepeatResult repeatInSim(const sim::WorldSpec& world, const std::vector<io::StampedPose>& teach_gt,
                          const SimRepeatOptions& options, const Observers& observers = {});
 
