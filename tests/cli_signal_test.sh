@@ -110,8 +110,9 @@ else
   kill -9 "$PID"; PID=""
 fi
 
-# 2. Dataset teach (KITTI), SIGINT once a submap is stored.
-start kitti-teach teach --dataset "$KITTI_ROOT" --map "$WORK/kitti.vtrmap"
+# 2. Dataset teach (KITTI, played at its camera rate so that it is still running when the
+#    signal comes, however fast the machine), SIGINT once a submap is stored.
+start kitti-teach teach --dataset "$KITTI_ROOT" --map "$WORK/kitti.vtrmap" --pace 1
 if wait_for kitti-teach ", [1-9] submaps" 120; then
   interrupt kitti-teach INT 130 "^vtr: stopped by SIGINT; map .*kitti.vtrmap keeps [0-9]+ finished submaps"
   kept=$(sed -E 's/.* keeps ([0-9]+) finished.*/\1/' <<<"$LINE")
@@ -140,7 +141,8 @@ fi
 
 # 3b. Open-loop repeat of the KITTI route (dataset), SIGINT while it localizes.
 if [ -f "$WORK/kitti.vtrmap" ]; then
-  start kitti-repeat repeat --dataset "$KITTI_ROOT" --map "$WORK/kitti.vtrmap" --log "$WORK/k.csv"
+  start kitti-repeat repeat --dataset "$KITTI_ROOT" --map "$WORK/kitti.vtrmap" --log "$WORK/k.csv" \
+    --pace 1
   if wait_for kitti-repeat "\[localize\] [1-9][0-9]*/" 120; then
     interrupt kitti-repeat INT 130 "^vtr: stopped by SIGINT; map .*kitti.vtrmap: repeat pass [0-9]+ aborted \('stopped by SIGINT'\), [0-9]+ submap experiences? kept$"
     check_store kitti-repeat "$WORK/kitti.vtrmap" "${kept_kitti:-x}" teaching

@@ -42,6 +42,7 @@ struct RepeatOptions {
   std::uint64_t seed = 2;
   std::size_t first = 0, every = 1;
   double gain = 1.0;
+  double pace = 0.0;
   std::string teach_dataset;
   int drift_pass = -1;  // >= 0: pass K of a drift series (sim/appearance_series.hpp)
   int drift_passes = sim::DriftSeriesConfig{}.passes;
@@ -197,6 +198,7 @@ void repeatDataset(const RepeatOptions& opt) {
   o.first = opt.first;
   o.every = opt.every;
   o.gain = opt.gain;
+  o.pace = opt.pace;
   o.reverse = opt.reverse;
   o.log = logFile(opt, ".open-loop.csv");
   o.config = loadRunConfig(opt.config);
@@ -256,6 +258,11 @@ void addRepeatCommand(CLI::App& app, SignalStop& signals) {
       ->needs(dataset);
   cmd->add_option("--every", opt->every, "Dataset: localize every N-th frame")
       ->check(wholeNumber(1))
+      ->needs(dataset);
+  cmd->add_option("--pace", opt->pace,
+                  "Dataset: play the recording at this multiple of its camera rate, as a live "
+                  "camera would (1: real time; 0: as fast as it is processed)")
+      ->check(numberIn(0.0, 1000.0))
       ->needs(dataset);
   cmd->add_option("--gain", opt->gain, "Dataset: scale the images' brightness (0.6 = cut by 40%)")
       ->check(numberIn(0.01, 4.0))

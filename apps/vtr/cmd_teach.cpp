@@ -25,6 +25,7 @@ struct TeachOptions {
   bool replace = false;
   std::size_t max_frames = 0;
   std::size_t first = 0, every = 1;
+  double pace = 0.0;
   double speed = 0.5;
   double rate = 10.0;
   std::shared_ptr<const runtime::StopRequest> stop;
@@ -36,6 +37,7 @@ void teachDataset(const TeachOptions& opt) {
   o.every = opt.every;
   o.max_frames = opt.max_frames;
   o.replace = opt.replace;
+  o.pace = opt.pace;
   o.config = loadRunConfig(opt.config);
   o.stop = opt.stop;
   const drivers::DatasetTeachResult r = drivers::teachDataset(opt.dataset, opt.map, o);
@@ -72,6 +74,11 @@ void addTeachCommand(CLI::App& app, SignalStop& signals) {
       ->needs(dataset);
   cmd->add_option("--every", opt->every, "Dataset: teach every N-th frame")
       ->check(wholeNumber(1))
+      ->needs(dataset);
+  cmd->add_option("--pace", opt->pace,
+                  "Dataset: play the recording at this multiple of its camera rate, as a live "
+                  "camera would (1: real time; 0: as fast as it is processed)")
+      ->check(numberIn(0.0, 1000.0))
       ->needs(dataset);
   cmd->add_option("--speed", opt->speed, "Simulator: teach speed in m/s")
       ->check(numberIn(0.01, 10.0));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "vtr/drivers/localization_observer.hpp"
+#include "vtr/drivers/pacer.hpp"
 #include "vtr/drivers/progress_observer.hpp"
 #include "vtr/io/ground_truth_frame.hpp"
 #include "vtr/io/stereo_dataset.hpp"
@@ -103,12 +104,16 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
   auto progress = std::make_shared<ProgressObserver>("teach", double(std::max<std::size_t>(n, 1)),
                                                      ProgressObserver::Unit::kFrames);
   if (o.progress) rt.addObserver(progress);
+  Pacer pacer(o.pace);
   if (const runtime::CommandResult r = rt.startTeach(request); !r)
     throw std::runtime_error(r.reason);
   for (std::size_t k = 0; k < n; ++k) {
     stopIfRequested(rt, o.stop);
     const std::size_t index = o.first + o.every * k;
-    pushOrThrow(rt, inputOf(dataset->load(index)), index);
+    io::StereoImages images = dataset->load(index);
+    pacer.wait(images.timestamp);
+    stopIfRequested(rt, o.stop);
+    pushOrThrow(rt, inputOf(std::move(images)), index);
     if (rt.mode() == runtime::Mode::kStopped) break;
   }
   rt.flush(120.0);
@@ -142,6 +147,7 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   navigation::RouteManagerConfig& route = setup.config.repeat.route;
   route.max_unlocalized_distance = route.max_lateral_error = route.max_heading_error = 1e9;
   setup.config.repeat.max_start_distance_m = 1e9;  // open loop: never stop, just localize
+  Pacer pacer(o.pace);
   runtime::Runtime rt(std::move(setup));
   const std::size_t n = framesAfter(*data, o.first, o.every, "repeat");
   auto observer = std::make_shared<LocalizationObserver>(metadata.T_v_c.inverse(),
@@ -160,6 +166,8 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
     stopIfRequested(rt, o.stop);
     const std::size_t index = o.first + o.every * k;
     io::StereoImages images = data->load(index);
+    pacer.wait(images.timestamp);
+    stopIfRequested(rt, o.stop);
     if (o.gain != 1.0) {
       images.left.convertTo(images.left, -1, o.gain);  // saturating, like a shorter exposure
       images.right.convertTo(images.right, -1, o.gain);

@@ -27,6 +27,7 @@ struct DatasetTeachOptions {
   std::size_t first = 0, every = 1;  ///< frames first, first + every, ...
   std::size_t max_frames = 0;        ///< 0: all
   bool replace = false;
+  double pace = 0.0;  ///< play at this multiple of the camera rate (1: real time), 0: at once
   bool progress = true;
   runtime::Config config;
   StopPtr stop;  ///< checked between frames: stops the teach, keeping its finished submaps
@@ -48,6 +49,7 @@ struct LocalizeOptions {
   std::size_t first = 0, every = 1;
   double gain = 1.0;  ///< brightness factor applied to both images, (0, 4]
   bool reverse = false;
+  double pace = 0.0;  ///< play at this multiple of the camera rate (1: real time), 0: at once
   std::filesystem::path log;  ///< per-frame CSV
   bool progress = true;
   runtime::Config config;
