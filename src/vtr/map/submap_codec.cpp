@@ -64,7 +64,7 @@ Transform readTransform(const std::uint8_t* p, const char* column,
 void checkCounts(const SubmapRecord& r) {
   if (r.pose_count < 1 || r.pose_count > 100000)
     bad("pose_count", "is " + std::to_string(r.pose_count));
-  if (r.landmark_count < 0 || r.landmark_count > 10000000)
+  if (r.landmark_count < 0 || r.landmark_count > kMaxLandmarks)
     bad("landmark_count", "is " + std::to_string(r.landmark_count));
   if (r.descriptor_bytes < 1 || r.descriptor_bytes > 256)
     bad("descriptor_bytes", "is " + std::to_string(r.descriptor_bytes));
@@ -75,6 +75,12 @@ void checkCounts(const SubmapRecord& r) {
                                 r.plane_n[2] * r.plane_n[2]);
   if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6 || !std::isfinite(r.plane_b))
     bad("plane", "normal is not a finite unit vector");
+  // The plane is fitted to every tracked landmark, before the stored ones are chosen: as many
+  // as a submap may hold, not at most landmark_count.
+  if (r.plane_weighted < 0 || r.plane_weighted > kMaxLandmarks)
+    bad("plane_weighted", "is " + std::to_string(r.plane_weighted));
+  if (!std::isfinite(r.plane_weight_sum) || r.plane_weight_sum < 0.0)
+    bad("plane_weight_sum", "is invalid");
 }
 
 void decodePoses(const SubmapRecord& r, Submap& s) {
@@ -106,7 +112,7 @@ LandmarkBlobs encodeLandmarks(const Eigen::Matrix3Xf& landmarks_m, const cv::Mat
 }
 
 DecodedLandmarks decodeLandmarks(const LandmarkRecord& r) {
-  if (r.landmark_count < 0 || r.landmark_count > 10000000)
+  if (r.landmark_count < 0 || r.landmark_count > kMaxLandmarks)
     bad("landmark_count", "is " + std::to_string(r.landmark_count));
   if (r.descriptor_bytes < 1 || r.descriptor_bytes > 256)
     bad("descriptor_bytes", "is " + std::to_string(r.descriptor_bytes));

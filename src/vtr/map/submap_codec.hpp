@@ -21,6 +21,8 @@ inline constexpr std::size_t kTransformBytes = 12 * 8;
 /// teach's odometry frame) within 100,000 km.
 inline constexpr double kMaxLocalRangeM = 1e5;
 inline constexpr double kMaxRouteRangeM = 1e8;
+/// Most landmarks a submap (or an experience) holds.
+inline constexpr std::int64_t kMaxLandmarks = 10000000;
 
 struct SubmapRecord {
   std::int64_t id = 0;

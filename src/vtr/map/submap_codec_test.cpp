@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -186,6 +187,25 @@ TEST(SubmapCodec, BadCountsAndScalarsNameTheColumn) {
             "plane normal is not a finite unit vector");
   EXPECT_EQ(error([](SubmapRecord& r) { r.landmark_count = 41; }),
             "landmark_positions has 480 bytes, expected 492 (41 landmarks x 3 float32)");
+}
+
+// Found by fuzz/submap_codec.cpp: a plane_weighted beyond int was cut to garbage, a NaN
+// plane_weight_sum was accepted.
+TEST(SubmapCodec, BadPlaneFitSummaryNamesTheColumn) {
+  const Submap s = syntheticSubmap(SubmapId{2}, 40, 5);
+  const auto error = [&](auto edit) {
+    EditableRecord r(s);
+    edit(r.encoded.record);
+    return r.decodeError();
+  };
+  EXPECT_EQ(error([](SubmapRecord& r) { r.plane_weighted = (std::int64_t{7} << 56) + 3; }),
+            "plane_weighted is 504403158265495555");
+  EXPECT_EQ(error([](SubmapRecord& r) { r.plane_weighted = -1; }), "plane_weighted is -1");
+  EXPECT_EQ(error([](SubmapRecord& r) { r.plane_weight_sum = std::nan(""); }),
+            "plane_weight_sum is invalid");
+  EXPECT_EQ(error([](SubmapRecord& r) { r.plane_weight_sum = -0.5; }),
+            "plane_weight_sum is invalid");
+  EXPECT_EQ(error([](SubmapRecord& r) { r.plane_weighted = 10000000; }), "");
 }
 
 TEST(SubmapCodec, TransformRoundTripAndWrongSize) {
