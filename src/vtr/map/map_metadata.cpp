@@ -49,6 +49,34 @@ double number(const std::map<std::string, std::string>& rows, const std::string&
   return numbers(rows, key, 1).front();
 }
 
+/// A whole number in [lo, hi], checked before it becomes an int.
+int integer(const std::map<std::string, std::string>& rows, const std::string& key, int lo,
+            int hi) {
+  const double v = number(rows, key);
+  if (!(v >= lo && v <= hi && v == std::floor(v)))
+    throw std::invalid_argument("metadata key '" + key + "' must be an integer in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                                rows.at(key));
+  return static_cast<int>(v);
+}
+
+/// The camera mount: a rigid transform (orthonormal rotation, last row 0 0 0 1).
+geometry::Transform mount(const std::map<std::string, std::string>& rows) {
+  const std::vector<double> v = numbers(rows, "T_v_c", 16);
+  geometry::Transform T;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = v[static_cast<std::size_t>(4 * r + c)];
+  const geometry::Mat3 C = T.linear();
+  const bool rigid = (C * C.transpose() - geometry::Mat3::Identity()).norm() < 1e-6 &&
+                     C.determinant() > 0.0 &&
+                     (T.matrix().row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() == 0.0;
+  if (!rigid)
+    throw std::invalid_argument(
+        "metadata key 'T_v_c' is not a rigid transform (rotation not orthonormal or last row "
+        "not 0 0 0 1)");
+  return T;
+}
+
 }  // namespace
 
 std::map<std::string, std::string> toKeyValues(const MapMetadata& m) {
@@ -80,11 +108,11 @@ MapMetadata fromKeyValues(const std::map<std::string, std::string>& rows) {
   m.rig.cx = number(rows, "rig.cx");
   m.rig.cy = number(rows, "rig.cy");
   m.rig.baseline = number(rows, "rig.baseline");
-  m.rig.width = static_cast<int>(number(rows, "rig.width"));
-  m.rig.height = static_cast<int>(number(rows, "rig.height"));
-  const std::vector<double> T = numbers(rows, "T_v_c", 16);
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m.T_v_c.matrix()(r, c) = T[static_cast<std::size_t>(4 * r + c)];
+  m.rig.width = integer(rows, "rig.width", 1, camera::kMaxImageSidePx);
+  m.rig.height = integer(rows, "rig.height", 1, camera::kMaxImageSidePx);
+  if (const auto error = camera::validationError(m.rig))
+    throw std::invalid_argument("metadata key 'rig': invalid stereo calibration: " + *error);
+  m.T_v_c = mount(rows);
   const std::string& type = require(rows, "feature_type");
   if (type == vision::toString(vision::FeatureType::kOrb))
     m.feature_type = vision::FeatureType::kOrb;
@@ -93,9 +121,7 @@ MapMetadata fromKeyValues(const std::map<std::string, std::string>& rows) {
   else
     throw std::invalid_argument("metadata key 'feature_type' is '" + type +
                                 "', expected 'orb' or 'orb-upright'");
-  m.descriptor_bytes = static_cast<int>(number(rows, "descriptor_bytes"));
-  if (m.descriptor_bytes < 1 || m.descriptor_bytes > 256)
-    throw std::invalid_argument("metadata key 'descriptor_bytes' must be in [1, 256]");
+  m.descriptor_bytes = integer(rows, "descriptor_bytes", 1, 256);
   m.config = require(rows, "config");
   m.created_utc = require(rows, "created_utc");
   m.source = require(rows, "source");

@@ -27,7 +27,9 @@ struct MapMetadata {
 /// The meta table rows of `metadata` (numbers written to round-trip exactly).
 std::map<std::string, std::string> toKeyValues(const MapMetadata& metadata);
 
-/// Parses meta rows; throws std::invalid_argument naming the missing or bad key.
+/// Parses meta rows; throws std::invalid_argument naming the missing or bad key: a number
+/// that is not finite, a size that is not a whole number in range, a rig that
+/// camera::validationError refuses, a mount T_v_c that is not rigid.
 MapMetadata fromKeyValues(const std::map<std::string, std::string>& rows);
 
 /// The current UTC time as "YYYY-MM-DDTHH:MM:SSZ".

@@ -68,7 +68,8 @@ struct StoreUpgrade {
 
 class MapStore {
  public:
-  /// Creates a new store for a teach pass. Refuses (MapStoreError) when `file`
+  /// Creates a new store for a teach pass. Refuses (MapStoreError) metadata that open()
+  /// would refuse (fromKeyValues), and `file` when it
   /// exists, unless `replace`; never replaces a file that is not a vtr map, nor one
   /// another process is writing (a teach, a repeat storing experiences: file_lock.hpp).
   /// Replacing, the new store is built beside the route (file() is FILE.replacing) and

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "vtr/map/experience_table.hpp"
@@ -89,6 +90,11 @@ MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool repla
   if (metadata.created_utc.empty()) metadata.created_utc = utcNow();
   metadata.state = "teaching";
   metadata.completed_utc.clear();
+  try {  // never write a store that open() would refuse
+    fromKeyValues(toKeyValues(metadata));
+  } catch (const std::invalid_argument& e) {
+    throw MapStoreError(name + ": cannot create it: " + e.what());
+  }
   // A new route's file only ever appears with its schema and metadata committed (built
   // beside it, then put in place). A replacement is built beside the route, FILE.replacing,
   // and finish() swaps it in once complete and valid: until then the route stays as it was.
