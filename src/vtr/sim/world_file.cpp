@@ -294,7 +294,8 @@ WorldSpec loadWorldFile(const std::string& path) {
     throw std::invalid_argument(path + ": not valid YAML: " + e.what());
   }
   const Reader r(path);
-  if (!root["vtr_world"]) r.fail("vtr_world", "missing (is this a vtr world file?)");
+  if (!root.IsMap() || !root["vtr_world"])
+    r.fail("vtr_world", "missing (is this a vtr world file?)");
   WorldSpec spec;
   spec.source = path;
   try {

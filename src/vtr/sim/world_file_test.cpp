@@ -140,6 +140,17 @@ TEST(WorldFile, RefusesNonFiniteAndOutOfRangeNumbers) {
       << error;
 }
 
+// Found by fuzz/world_file.cpp: a file holding a YAML scalar escaped as YAML::BadSubscript.
+TEST(WorldFile, RefusesAFileThatIsNotAMap) {
+  for (const char* text : {"vtr_world\n", "- vtr_world: 1\n", "", "42"}) {
+    const std::string error = loadError("vtr_world_not_a_map.yaml", text);
+    EXPECT_NE(
+        error.find("vtr_world_not_a_map.yaml: vtr_world: missing (is this a vtr world file?)"),
+        std::string::npos)
+        << text << ": " << error;
+  }
+}
+
 TEST(WorldFile, RefusesAMisspeltKeyNamingTheKnownOnes) {
   std::string error =
       loadError("vtr_world_typo1.yaml",
