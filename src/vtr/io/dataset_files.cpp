@@ -149,6 +149,16 @@ std::vector<double> calibValue(const CalibText& calib, const std::string& key, s
   return it->second;
 }
 
+int imageSidePx(double pixels, const std::string& what, const fs::path& file) {
+  if (!(pixels >= 1.0 && pixels <= camera::kMaxImageSidePx && pixels == std::floor(pixels))) {
+    std::ostringstream os;
+    os << file.string() << ": " << what << " must be a whole number of pixels in [1, "
+       << camera::kMaxImageSidePx << "], got " << pixels;
+    throw DatasetError(os.str());
+  }
+  return static_cast<int>(pixels);
+}
+
 geometry::Transform transformFromRowMajor(const std::vector<double>& m) {
   geometry::Transform T = geometry::Transform::Identity();
   for (int r = 0; r < 3; ++r) {

@@ -42,6 +42,10 @@ CalibText readCalibText(const std::filesystem::path& file);
 std::vector<double> calibValue(const CalibText& calib, const std::string& key, std::size_t count,
                                const std::filesystem::path& file);
 
+/// `pixels` (an image width or height from a calibration file) as an int: a whole number in
+/// [1, camera::kMaxImageSidePx]; throws DatasetError "<file>: <what> must be ..." otherwise.
+int imageSidePx(double pixels, const std::string& what, const std::filesystem::path& file);
+
 /// Transform from a row-major 3x4 or 4x4 matrix (12 or 16 numbers).
 geometry::Transform transformFromRowMajor(const std::vector<double>& m);
 

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -28,10 +29,20 @@ YAML::Node loadOpenCvYaml(const fs::path& file) {
   }
 }
 
+/// The node of `key` (T_BS: its `data`), which must be there.
+YAML::Node valueOf(const YAML::Node& root, const std::string& key, const fs::path& file) {
+  const YAML::Node node = root[key];
+  if (!node) throw DatasetError(file.string() + ": missing key '" + key + "'");
+  if (key != "T_BS") return node;
+  if (!node.IsMap() || !node["data"])
+    throw DatasetError(file.string() + ": key 'T_BS' has no 'data' list");
+  return node["data"];
+}
+
+/// The `count` finite numbers of `key`.
 std::vector<double> numbers(const YAML::Node& root, const std::string& key, std::size_t count,
                             const fs::path& file) {
-  const YAML::Node node = key == "T_BS" ? root[key]["data"] : root[key];
-  if (!node) throw DatasetError(file.string() + ": missing key '" + key + "'");
+  const YAML::Node node = valueOf(root, key, file);
   std::vector<double> v;
   try {
     v = node.as<std::vector<double>>();
@@ -42,14 +53,27 @@ std::vector<double> numbers(const YAML::Node& root, const std::string& key, std:
     throw DatasetError(file.string() + ": key '" + key + "' needs " + std::to_string(count) +
                        " numbers, has " + std::to_string(v.size()));
   }
+  for (const double x : v)
+    if (!std::isfinite(x))
+      throw DatasetError(file.string() + ": key '" + key + "' holds a number that is not finite");
   return v;
+}
+
+std::string distortionModel(const YAML::Node& root, const fs::path& file) {
+  const YAML::Node node = root["distortion_model"];
+  if (!node) return "";
+  if (!node.IsScalar())
+    throw DatasetError(file.string() + ": key 'distortion_model' is not a name");
+  return node.Scalar();
 }
 
 }  // namespace
 
 AslCamera readAslCamera(const fs::path& file) {
   const YAML::Node root = loadOpenCvYaml(file);
-  const auto model = root["distortion_model"] ? root["distortion_model"].as<std::string>() : "";
+  if (!root.IsMap())
+    throw DatasetError(file.string() + ": not a camera calibration (the file is not a YAML map)");
+  const std::string model = distortionModel(root, file);
   if (model != "radial-tangential" && model != "radtan") {
     throw DatasetError(file.string() + ": distortion_model '" + model +
                        "' not supported (need radial-tangential)");
@@ -61,10 +85,11 @@ AslCamera readAslCamera(const fs::path& file) {
   AslCamera cam;
   cam.K = cv::Matx33d(k[0], 0, k[2], 0, k[1], k[3], 0, 0, 1);
   cam.distortion = cv::Vec4d(d[0], d[1], d[2], d[3]);
-  cam.size = cv::Size(static_cast<int>(res[0]), static_cast<int>(res[1]));
+  cam.size = cv::Size(imageSidePx(res[0], "key 'resolution' width", file),
+                      imageSidePx(res[1], "key 'resolution' height", file));
   cam.T_b_c = transformFromRowMajor(T);
-  if (k[0] <= 0 || k[1] <= 0 || cam.size.width <= 0 || cam.size.height <= 0) {
-    throw DatasetError(file.string() + ": intrinsics/resolution must be positive");
+  if (k[0] <= 0 || k[1] <= 0) {
+    throw DatasetError(file.string() + ": intrinsics fu and fv must be > 0");
   }
   const Eigen::Matrix3d C = cam.T_b_c.linear();
   if ((C * C.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4) {

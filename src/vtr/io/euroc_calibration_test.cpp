@@ -5,6 +5,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vtr/io/dataset_files.hpp"
 #include "vtr/io/test_folder.hpp"
 
 namespace vtr::io {
@@ -63,6 +64,55 @@ TEST(EurocCalibration, MissingKeyIsNamed) {
               std::string::npos)
         << e.what();
   }
+}
+
+/// The message of readAslCamera on cam0's sensor.yaml with the line starting with `key`
+/// replaced by `line` (appended when no line starts with it).
+std::string errorWith(const std::string& key, const std::string& line) {
+  testing::TestFolder dir("asl");
+  std::string text;
+  bool replaced = false;
+  for (const std::string& l : readLines(kCam + "0/sensor.yaml")) {
+    const bool match = !key.empty() && l.starts_with(key);
+    text += (match ? line : l) + "\n";
+    replaced = replaced || match;
+  }
+  if (key.empty())
+    text = line;
+  else if (!replaced)
+    text += line + "\n";
+  testing::writeText(dir.path() / "sensor.yaml", text);
+  try {
+    readAslCamera(dir.path() / "sensor.yaml");
+  } catch (const DatasetError& e) {
+    const std::string message = e.what();
+    const std::string name = (dir.path() / "sensor.yaml").string() + ": ";
+    return message.starts_with(name) ? message.substr(name.size()) : "(file not named) " + message;
+  }
+  return "";
+}
+
+// Found by fuzz/euroc_dataset.cpp: a file or key of another YAML type escaped as a YAML
+// exception, a size beyond int was cast to int, non-finite numbers were read.
+TEST(EurocCalibration, BadFilesAndKeysAreNamed) {
+  EXPECT_EQ(errorWith("", "just a scalar\n"),
+            "not a camera calibration (the file is not a YAML map)");
+  EXPECT_EQ(errorWith("", "- [1, 2]\n"), "not a camera calibration (the file is not a YAML map)");
+  EXPECT_EQ(errorWith("distortion_model", "distortion_model: [radtan]"),
+            "key 'distortion_model' is not a name");
+  EXPECT_EQ(errorWith("",
+                      "distortion_model: radtan\nintrinsics: [1, 1, 1, 1]\n"
+                      "distortion_coefficients: [0, 0, 0, 0]\nresolution: [2, 2]\nT_BS: 4\n"),
+            "key 'T_BS' has no 'data' list");
+  EXPECT_EQ(errorWith("resolution", "resolution: [1e300, 480]"),
+            "key 'resolution' width must be a whole number of pixels in [1, 100000], got 1e+300");
+  EXPECT_EQ(errorWith("resolution", "resolution: [752, 0]"),
+            "key 'resolution' height must be a whole number of pixels in [1, 100000], got 0");
+  EXPECT_EQ(errorWith("intrinsics", "intrinsics: [.nan, 457.296, 367.215, 248.375]"),
+            "key 'intrinsics' holds a number that is not finite");
+  EXPECT_EQ(errorWith("intrinsics", "intrinsics: [-458.654, 457.296, 367.215, 248.375]"),
+            "intrinsics fu and fv must be > 0");
+  EXPECT_EQ(errorWith("rate_hz", "rate_hz: 20"), "");
 }
 
 }  // namespace

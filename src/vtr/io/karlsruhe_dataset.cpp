@@ -34,8 +34,8 @@ camera::StereoRig readRig(const fs::path& file, const fs::path& first_image) {
   camera::StereoRig rig{p1[0], p1[5], p1[2], p1[6], -p2[3] / p2[0], 0, 0};
   if (calib.has("roi")) {
     const auto roi = calibValue(calib, "roi", 4, file);
-    rig.width = static_cast<int>(roi[1] - roi[0] + 1);
-    rig.height = static_cast<int>(roi[3] - roi[2] + 1);
+    rig.width = imageSidePx(roi[1] - roi[0] + 1, "calibration key 'roi' width", file);
+    rig.height = imageSidePx(roi[3] - roi[2] + 1, "calibration key 'roi' height", file);
   } else {
     const cv::Mat image = readGrayImage(first_image, {});
     rig.width = image.cols;

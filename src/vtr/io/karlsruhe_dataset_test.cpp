@@ -67,6 +67,25 @@ TEST(KarlsruheDataset, LeftRightCountMismatchIsReported) {
   }
 }
 
+// Found by fuzz/karlsruhe_dataset.cpp: a roi beyond int was cast to int (undefined behaviour).
+TEST(KarlsruheDataset, RoiMustGiveAWholeNumberOfPixels) {
+  testing::TestFolder dir("karlsruhe");
+  fs::create_directories(dir.path() / "images");
+  std::string calib;
+  for (const std::string& line : readLines(kKarlsruhe + "/calib.txt"))
+    calib += (line.starts_with("roi:") ? "roi: 0 4.41e+12 0 371" : line) + "\n";
+  testing::writeText(dir.path() / "calib.txt", calib);
+  try {
+    openDataset(dir.path());
+    FAIL() << "expected DatasetError";
+  } catch (const DatasetError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir.path() / "calib.txt").string() +
+                  ": calibration key 'roi' width must be a whole number of pixels in [1, 100000], "
+                  "got 4.41e+12");
+  }
+}
+
 TEST(KarlsruheDataset, NoTimestampsFallsBackToTenHertz) {
   testing::TestFolder dir("karlsruhe");
   fs::copy_file(kKarlsruhe + "/calib.txt", dir.path() / "calib.txt");

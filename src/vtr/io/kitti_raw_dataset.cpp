@@ -57,8 +57,8 @@ camera::StereoRig readRig(const fs::path& file, Transform* T_rect0_cam0) {
                         p0[2],
                         p0[6],
                         -p1[3] / p1[0],
-                        static_cast<int>(size[0]),
-                        static_cast<int>(size[1])};
+                        imageSidePx(size[0], "calibration key 'S_rect_00' width", file),
+                        imageSidePx(size[1], "calibration key 'S_rect_00' height", file)};
   checkRig(rig, file.string());
   *T_rect0_cam0 = geometry::makeTransform(R_rect0_cam0, geometry::Vec3::Zero());
   return rig;
@@ -157,8 +157,14 @@ double parseKittiTimestamp(const std::string& text, const std::string& where) {
     throw DatasetError(where + ": malformed timestamp '" + text + "'");
   }
   using namespace std::chrono;
-  const sys_days day{year{y} / month{static_cast<unsigned>(mo)} / static_cast<unsigned>(d)};
-  const double day_seconds = static_cast<double>(day.time_since_epoch().count()) * 86400.0;
+  const bool in_range = y >= 1900 && y <= 9999 && mo >= 1 && mo <= 12 && d >= 1 && d <= 31 &&
+                        h >= 0 && h <= 23 && mi >= 0 && mi <= 59 && s >= 0.0 && s < 61.0;
+  const year_month_day date{year{in_range ? y : 1970}, month{static_cast<unsigned>(mo)},
+                            day{static_cast<unsigned>(d)}};
+  if (!in_range || !date.ok())
+    throw DatasetError(where + ": timestamp '" + text + "' is not a valid date and time");
+  const double day_seconds =
+      static_cast<double>(sys_days{date}.time_since_epoch().count()) * 86400.0;
   return day_seconds + h * 3600.0 + mi * 60.0 + s;
 }
 

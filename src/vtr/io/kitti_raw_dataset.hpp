@@ -34,7 +34,8 @@ std::vector<geometry::Transform> oxtsToPoses(const std::vector<OxtsPacket>& pack
 /// packets of two recordings can share one origin.
 geometry::Transform oxtsPose(const OxtsPacket& packet, const OxtsPacket& origin);
 
-/// Parses KITTI timestamps "YYYY-MM-DD hh:mm:ss.fffffffff" to seconds since the epoch.
+/// Parses KITTI timestamps "YYYY-MM-DD hh:mm:ss.fffffffff" to seconds since the epoch; throws
+/// DatasetError naming `where` for a malformed one or an impossible date or time.
 double parseKittiTimestamp(const std::string& text, const std::string& where);
 
 }  // namespace vtr::io

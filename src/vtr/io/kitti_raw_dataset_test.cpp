@@ -91,7 +91,23 @@ TEST(KittiRawDataset, MountLooksForwardFromVehicle) {
 
 TEST(KittiRawDataset, TimestampParsing) {
   EXPECT_NEAR(parseKittiTimestamp("1970-01-02 00:00:01.5", "x"), 86401.5, 1e-9);
+  EXPECT_NEAR(parseKittiTimestamp("2012-02-29 23:59:60.5", "x"), 1330559999.0 + 1.5, 1e-6);
   EXPECT_THROW(parseKittiTimestamp("yesterday", "x"), DatasetError);
+}
+
+// Seen writing fuzz/calib_text.cpp: impossible dates and times were read as some other time.
+TEST(KittiRawDataset, TimestampsMustBeRealDatesAndTimes) {
+  for (const char* text : {"2011-13-26 13:02:25.9", "2011-02-29 13:02:25.9", "2011-09-31 13:02:25",
+                           "2011-09-26 24:00:00", "2011-09-26 13:60:00", "2011-09-26 13:02:inf",
+                           "2011-09-26 13:02:-1", "-2147483648-09-26 13:02:25"}) {
+    try {
+      parseKittiTimestamp(text, "timestamps.txt:3");
+      ADD_FAILURE() << text << " was read";
+    } catch (const DatasetError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("timestamps.txt:3: timestamp '") + text +
+                                           "' is not a valid date and time");
+    }
+  }
 }
 
 /// A two-frame KITTI raw copy: calibration files and the first two image pairs.
@@ -190,6 +206,25 @@ TEST(KittiRawDataset, DamagedCalibrationNamesTheKeyAndTheProblem) {
   setCalib(dir.path(), "P_rect_00", "7.215377e+02 0 6.095593e+02 0 0 7.215377e+02 inf 0 0 0 1 0");
   EXPECT_NE(openError(dir.path()).find("'P_rect_00' does not hold finite numbers"),
             std::string::npos);
+}
+
+// Found by fuzz/karlsruhe_dataset.cpp in its roi: an image size beyond int was cast to int
+// (undefined behaviour). S_rect_00 had the same cast.
+TEST(KittiRawDataset, ImageSizeMustBeAWholeNumberOfPixels) {
+  testing::TestFolder dir("kitti");
+  makeTinyKitti(dir.path());
+  setCalib(dir.path(), "S_rect_00", "1e300 3.750000e+02");
+  std::string error = openError(dir.path());
+  EXPECT_NE(error.find("calib_cam_to_cam.txt: calibration key 'S_rect_00' width must be a whole "
+                       "number of pixels in [1, 100000], got 1e+300"),
+            std::string::npos)
+      << error;
+  setCalib(dir.path(), "S_rect_00", "1.242000e+03 375.5");
+  error = openError(dir.path());
+  EXPECT_NE(error.find("calibration key 'S_rect_00' height must be a whole number of pixels in "
+                       "[1, 100000], got 375.5"),
+            std::string::npos)
+      << error;
 }
 
 TEST(DatasetFiles, NumbersMustBeFinite) {
