@@ -13,6 +13,7 @@ option(VTR_BUILD_BENCHMARKS "Build benchmark programs" ON)
 option(VTR_WERROR "Treat warnings as errors" OFF)
 option(VTR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VTR_TSAN "Build with ThreadSanitizer (the threaded runtime tests)" OFF)
+option(VTR_FUZZ "Build only the libFuzzer targets of fuzz/ (clang; preset fuzz, scripts/fuzz.sh)" OFF)
 
 include(cmake/CompilerOptions.cmake)
 include(cmake/VtrModule.cmake)
@@ -24,6 +25,13 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+if(VTR_FUZZ)
+  # The fuzz build compiles only the readers its targets exercise, instrumented, from their
+  # sources (fuzz/CMakeLists.txt): no module library, app, example, test or benchmark.
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 if(VTR_BUILD_TESTS)
   enable_testing()

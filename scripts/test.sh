@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Sets vtr up (packages + Release build), runs the threaded tests under ThreadSanitizer and
-# then every test. Usage: bash scripts/test.sh
+# Sets vtr up (packages + Release build), runs the threaded tests under ThreadSanitizer, each
+# fuzz target for VTR_FUZZ_SECONDS (default 10 s, scripts/fuzz.sh) and then every test.
+# Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/check_format.sh
 bash scripts/tsan.sh
+bash scripts/fuzz.sh "${VTR_FUZZ_SECONDS:-10}"
 export MESA_SHADER_CACHE_DISABLE=true
 ctest --test-dir build/current --output-on-failure -j "$(nproc)" --timeout 900

@@ -1,0 +1,319 @@
+# vtr configuration: every stage's tuning in one file (docs/configuration.md).
+# Every key is optional: one left out keeps the default printed by `vtr config`.
+# Check a file with `vtr config --check FILE`; pass it with `--config FILE`.
+# format version of this file
+vtr_config: 1
+
+# stereo features: detector, bucketing grid, stereo matching
+extractor:
+  # keypoint detector and descriptor; one of orb, orb-upright
+  feature_type: orb-upright
+  # ORB detector
+  orb:
+    # detector candidates before bucketing; >= 1
+    max_features: 1500
+    # scale between pyramid levels; in (1, 4]
+    scale_factor: 1.2
+    # pyramid levels; in [1, 16]
+    levels: 3
+    # FAST corner threshold (grey levels); in [0, 255]
+    fast_threshold: 15
+    # border without features (px); >= 0
+    edge_threshold: 19
+    # descriptor patch (px); >= 2
+    patch_size: 31
+  # spreads left keypoints over the image
+  grid:
+    # grid columns; >= 1
+    cols: 16
+    # grid rows; >= 1
+    rows: 6
+    # strongest keypoints kept per cell; >= 1
+    per_cell: 20
+  # stereo matching: SAD patch search, or descriptors in both images; one of patch, descriptor
+  method: patch
+  # method patch: SAD search along the row
+  patch:
+    # px; >= 0
+    min_disparity: 1
+    # px; in [1, 255]
+    max_disparity: 160
+    # SAD patch half size (4 = 9x9); in [1, 7]
+    half_window: 4
+    # best cost must be below this share of the runner-up; in (0, 1]
+    uniqueness: 0.85
+    # per pixel, on 8-bit images; >= 0
+    max_mean_sad: 25
+    # px; >= 0
+    left_right_tolerance: 1
+  # method descriptor: descriptor matching along the row
+  stereo:
+    # px; smaller is too far to triangulate; > 0
+    min_disparity: 0.5
+    # px; > 0
+    max_disparity: 160.0
+    # at octave 0, scaled per octave; >= 0
+    row_tolerance_px: 1.0
+    # Hamming; in [0, 256]
+    max_distance: 60
+    # best / second best descriptor distance; in (0, 1]
+    ratio: 0.85
+    # match back from right to left
+    left_right_check: true
+    # subpixel SAD patch half size; >= 1
+    sad_half_window: 3
+    # integer disparities tried around the match; in [1, 7]
+    refine_search_px: 2
+  # px, for the triangulation covariance; > 0
+  pixel_sigma: 0.5
+
+# stereo visual odometry
+odometry:
+  # search radius around the motion-prior prediction (px); > 0
+  search_radius_px: 40.0
+  # wider radius when the prior failed (px); > 0
+  search_radius_lost_px: 120.0
+  # Hamming; in [0, 256]
+  max_descriptor_distance: 80
+  # best / second best for a match; in (0, 1]
+  match_ratio: 0.9
+  # RANSAC iterations; >= 1
+  ransac_iterations: 100
+  # RANSAC inlier threshold (px, left and right images); > 0
+  ransac_threshold_px: 3.0
+  # fewest inliers for a tracked frame; >= 3
+  min_inliers: 12
+  # Gauss-Newton iterations; >= 0
+  refine_iterations: 10
+  # Cauchy loss scale (px); > 0
+  cauchy_scale_px: 1.0
+  # new keyframe after this translation (m); >= 0
+  keyframe_min_translation_m: 0.25
+  # new keyframe after this rotation (deg); >= 0
+  keyframe_min_rotation_deg: 3.0
+  # new keyframe when fewer of its features are matched; in [0, 1]
+  keyframe_min_match_fraction: 0.3
+  # farther points are not used for motion (m); > 0
+  max_depth_m: 80.0
+  # refine matches to subpixel against the keyframe image (KLT)
+  subpixel_refinement: true
+  # RANSAC seed
+  random_seed: 42
+
+# teach: submaps and their ground planes
+submap_builder:
+  # minimum distance between reference vehicle poses (m); > 0
+  min_spacing_m: 0.5
+  # a submap is finished when its path reaches this (m, at least 2 * min_spacing_m); > 0
+  path_length_m: 5.0
+  # fraction of the path kept for the next submap; in [0, 0.9]
+  overlap: 0.5
+  # landmarks seen in fewer frames are dropped; >= 1
+  min_track_frames: 2
+  # most landmarks per submap; 0 = no cap; >= 0
+  max_landmarks: 1600
+  # weighted ground-plane fit
+  plane:
+    # weight w_i = 1 / (d_i + sigma) (m); > 0
+    sigma_m: 0.01
+    # landmarks farther than this from every reference position get w = 0 (m); > 0
+    tau_m: 1.5
+    # fewest landmarks with w > 0 for a fit; fewer falls back to the vehicle poses; >= 3
+    min_weighted_landmarks: 10
+    # middle / largest eigenvalue below this is all on a line; in [0, 1)
+    min_spread_ratio: 0.001
+    # a normal tilted more than this from the vehicle up axis is a wall (deg); in (0, 90]
+    max_normal_tilt_deg: 45.0
+
+# repeat: localization against a submap
+localization:
+  # landmark matching (normal mode)
+  match:
+    # search radius while tracking (px); > 0
+    search_radius_px: 30.0
+    # Hamming, of 256 bits for ORB; in [0, 256]
+    max_distance: 64
+    # best < ratio * second best; in (0, 1]
+    ratio: 0.85
+    # m; >= 0
+    min_depth_m: 0.5
+    # m; > 0
+    max_depth_m: 60.0
+    # disparity within gate_px + gate_ratio * predicted disparity; >= 0
+    disparity_gate_px: 3.0
+    # see disparity_gate_px; >= 0
+    disparity_gate_ratio: 0.3
+    # match at most this many landmarks, evenly spread; 0 = all; >= 0
+    max_candidates: 0
+  # tried first while tracking (px); 0 = off; >= 0
+  narrow_search_radius_px: 10.0
+  # re-match around the estimate with all landmarks (px); 0 = off; >= 0
+  final_search_radius_px: 5.0
+  # landmarks matched in the first search per landmark set (teach, each experience), evenly spread; 0 = all; >= 0
+  search_max_candidates: 800
+  # search radius after a dropout (px); > 0
+  relocalize_search_radius_px: 100.0
+  # robust pose from landmark matches
+  ransac:
+    # RANSAC samples at most; >= 1
+    max_iterations: 300
+    # RANSAC samples at least; >= 1
+    min_iterations: 30
+    # stop when an all-inlier sample is this likely; in (0, 1)
+    confidence: 0.999
+    # on |(u, v, uR) residual| (px); > 0
+    threshold_px: 3.0
+    # pairwise distances may differ by tol_m + tol_ratio * distance; >= 0
+    rigidity_tol_m: 0.3
+    # see rigidity_tol_m; >= 0
+    rigidity_tol_ratio: 0.15
+    # Gauss-Newton steps per local optimisation; >= 0
+    local_iterations: 5
+    # local optimisation on at most this many inliers; 0 = all; >= 0
+    local_max_points: 300
+    # Cauchy loss scale (px); > 0
+    cauchy_scale_px: 1.0
+  # final Gauss-Newton iterations; >= 0
+  refine_iterations: 10
+  # Cauchy loss scale (px); > 0
+  cauchy_scale_px: 1.0
+  # fewest inliers while tracking; >= 3
+  min_inliers: 20
+  # fewest inliers after a dropout; >= 3
+  relocalize_min_inliers: 40
+  # RMS of the inlier residuals at most (px); > 0
+  max_rms_px: 2.0
+  # largest accepted correction of the prior (m); > 0
+  gate_m: 0.4
+  # largest accepted correction of the prior (deg); > 0
+  gate_deg: 5.0
+  # gate after a dropout (m); > 0
+  relocalize_gate_m: 2.0
+  # gate after a dropout (deg); > 0
+  relocalize_gate_deg: 20.0
+  # start search: radius around each start hypothesis (px), all candidates; > 0
+  search_radius_px: 40.0
+  # start search: smallest RANSAC fit re-matched and checked against relocalize_min_inliers; >= 3
+  search_min_ransac_inliers: 12
+  # RANSAC seed (reseeded per frame)
+  seed: 42
+
+# repeat: path tracker speeds and steering gains
+tracker:
+  # m/s on a straight path, small errors; > 0
+  nominal_speed: 0.5
+  # m/s, floor of the schedule, at most nominal_speed; >= 0
+  min_speed: 0.05
+  # m/s^2, limit on increasing |v|; > 0
+  max_accel: 0.25
+  # m/s^2, limit on decreasing |v|; > 0
+  max_decel: 0.5
+  # m/s^2, stop profile at the path end; > 0
+  stop_decel: 0.25
+  # rad/s, |omega| limit; > 0
+  max_omega: 0.8
+  # m/s^2, |v| <= sqrt(max_lateral_accel / |kappa|); > 0
+  max_lateral_accel: 0.1
+  # m ahead searched for the largest |kappa|; >= 0
+  curvature_lookahead: 1.5
+  # m, speed factor (1 - |e_y| / lateral_slowdown); > 0
+  lateral_slowdown: 1.0
+  # rad, speed factor (1 - |e_theta| / heading_slowdown); > 0
+  heading_slowdown: 0.8
+  # floor of the error speed factor; in (0, 1]
+  min_error_speed_factor: 0.3
+  # 1/m^2, steering gain on e_y; > 0
+  k_lateral: 2.25
+  # 1/m, on e_theta; 2 sqrt(k_lateral) = critical; > 0
+  k_heading: 3.0
+  # clamp of (1 - kappa e_y) near the singularity; in (0, 1]
+  min_curvature_denominator: 0.2
+  # m, done this close to the path end; > 0
+  goal_tolerance: 0.03
+  # segments searched either side of the last closest one; >= 1
+  search_window: 10
+
+# repeat: route following, handoffs and safety stops
+route_manager:
+  # m driven on VO alone before a stop; > 0
+  max_unlocalized_distance: 15.0
+  # m from the reference path; > 0
+  max_lateral_error: 0.75
+  # rad; > 0
+  max_heading_error: 0.5235987755982988
+  # m before the last pose that counts as arrived; keep >= tracker.goal_tolerance; > 0
+  end_tolerance: 0.03
+  # segments searched either side of the last closest one; >= 1
+  search_window: 10
+
+# repeat: the start
+repeat:
+  # refuse a start farther than this from the path (m); > 0
+  max_start_distance_m: 1.0
+  # after a dropout, the wide relocalizing search only once this far on VO alone (m); >= 0
+  relocalize_after_m: 5.0
+  # the start search while the vehicle stands still
+  start:
+    # frames standing still before a refusal; >= 1
+    max_frames: 40
+    # searches per frame; >= 1
+    hypotheses_per_frame: 6
+    # submaps either side of the start submap also searched; >= 0
+    neighbours: 1
+    # start hypotheses moved across the path in steps of this (m); >= 0
+    lateral_m: 0.25
+    # steps either side of the path; in [0, 10]
+    lateral_steps: 2
+    # and turned in steps of this (deg); >= 0
+    heading_deg: 5.0
+    # steps either way; in [0, 10]
+    heading_steps: 2
+    # two frames that agree, each with at least this many inliers, also start; >= 3
+    agree_min_inliers: 25
+    # agreement in translation (m); > 0
+    agree_m: 0.05
+    # agreement in rotation (deg); > 0
+    agree_deg: 1.0
+  # experiences: what a pass stores and what it localizes against
+  experiences:
+    # store this pass's experience of each submap it drives through
+    record: true
+    # stored experiences matched per frame besides the teach (0 = teach only); in [0, 16]
+    select: 4
+    # repeat experiences kept per submap; the least useful is dropped beyond it; >= 1
+    max_per_submap: 8
+    # frames on VO alone are stored up to this far past a localized one (m) ...; >= 0
+    dead_reckon_limit_m: 8.0
+    # ... if the next localization corrects VO by at most this (m); > 0
+    max_reacquire_correction_m: 0.1
+    # share of a submap's frames with a good pose needed to store its experience; in [0, 1]
+    min_usable_fraction: 0.5
+    # fewest landmarks of a stored experience; >= 3
+    min_landmarks: 100
+    # most landmarks stored (most observed); >= 3
+    max_landmarks: 1600
+    # landmarks seen in fewer frames are not stored; >= 1
+    min_track_frames: 2
+    # experiences are selected again every this many frames; >= 1
+    reselect_frames: 10
+    # a frame feature votes for an experience with a descriptor this close (Hamming); in [0, 256]
+    vote_distance: 40
+    # frame features that vote; >= 1
+    vote_features: 100
+    # weight of recent success along the pass against the vote share; >= 0
+    success_weight: 1.0
+
+# navigation runtime: frame delivery and timeouts
+runtime:
+  # frame delivery: drop late frames (camera) or wait (recording); one of newest_wins, every_frame
+  delivery: newest_wins
+  # safety stop after this long without a frame while repeating (s); 0 = off; >= 0
+  watchdog_s: 0.5
+  # tracker dt of every frame for a source with a fixed period (s); 0 = from stamps; >= 0
+  fixed_frame_dt_s: 0.0
+  # tracker dt for the first frame after a start or resume (s); > 0
+  default_frame_dt_s: 0.1
+  # longer gaps are clamped to this (s); > 0
+  max_frame_dt_s: 1.0
+  # longest a command waits for the processing thread (s); > 0
+  command_timeout_s: 10.0
