@@ -173,6 +173,12 @@ TEST(RigFile, BadRawSectionIsNamed) {
   expectError(good + "frames: interleaved\n", "'frames': must be 'separate' or 'side-by-side'");
   std::string no_right = good.substr(0, good.find("  right:"));
   expectError(no_right, "'raw.right': missing");
+  // Found by fuzz/rig_file.cpp: a key that is not a plain name (a YAML complex key) escaped
+  // as YAML::TypedBadConversion.
+  expectError(replaced("  left:\n    intrinsics", "  left:\n    ? {a: 1}\n    : 2\n    intrinsics"),
+              "'raw.left.?': a key must be a plain name");
+  expectError(replaced("  left:\n", "  ? [left]\n  : 1\n  left:\n"),
+              "'raw.?': a key must be a plain name");
 }
 
 TEST(RigFile, MissingFileIsNamed) {

@@ -112,7 +112,8 @@ void RigReader::onlyKeys(const std::string& group,
   const YAML::Node n = node(group);
   if (!n.IsMap()) fail(group, "must be a map");
   for (const auto& entry : n) {
-    const std::string name = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) fail(group + ".?", "a key must be a plain name");
+    const std::string& name = entry.first.Scalar();
     bool known = false;
     for (const char* a : allowed) known = known || name == a;
     if (!known) fail(group + "." + name, "unknown key");

@@ -35,7 +35,8 @@ class Reader {
     if (!n) return;
     if (!n.IsMap()) fail(where.empty() ? "(top level)" : where, "expected a map of keys");
     for (const auto& entry : n) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) fail(join(where, "?"), "a key must be a plain name");
+      const std::string& key = entry.first.Scalar();
       if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) !=
           known.end())
         continue;

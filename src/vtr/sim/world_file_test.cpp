@@ -166,6 +166,12 @@ TEST(WorldFile, RefusesAMisspeltKeyNamingTheKnownOnes) {
                     "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\n"
                     "objects: [{type: rock, centre: [2, 2], raduis: 0.5}]\n");
   EXPECT_NE(error.find("objects[0].raduis: unknown key"), std::string::npos) << error;
+  // Seen fixing the same in rig files (fuzz/rig_file.cpp): a complex key was "bad conversion".
+  error = loadError("vtr_world_typo4.yaml",
+                    "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\nterrain: {? [a]: 1}\n");
+  EXPECT_NE(error.find("vtr_world_typo4.yaml: terrain.?: a key must be a plain name"),
+            std::string::npos)
+      << error;
 }
 
 TEST(RouteGenerator, LengthAndSeedAreHonoured) {
