@@ -35,7 +35,8 @@ class Reader {
     if (!n) return;
     if (!n.IsMap()) fail(where.empty() ? "(top level)" : where, "expected a map of keys");
     for (const auto& entry : n) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) fail(join(where, "?"), "a key must be a plain name");
+      const std::string& key = entry.first.Scalar();
       if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) !=
           known.end())
         continue;
@@ -294,7 +295,8 @@ WorldSpec loadWorldFile(const std::string& path) {
     throw std::invalid_argument(path + ": not valid YAML: " + e.what());
   }
   const Reader r(path);
-  if (!root["vtr_world"]) r.fail("vtr_world", "missing (is this a vtr world file?)");
+  if (!root.IsMap() || !root["vtr_world"])
+    r.fail("vtr_world", "missing (is this a vtr world file?)");
   WorldSpec spec;
   spec.source = path;
   try {

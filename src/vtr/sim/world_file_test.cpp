@@ -140,6 +140,17 @@ TEST(WorldFile, RefusesNonFiniteAndOutOfRangeNumbers) {
       << error;
 }
 
+// Found by fuzz/world_file.cpp: a file holding a YAML scalar escaped as YAML::BadSubscript.
+TEST(WorldFile, RefusesAFileThatIsNotAMap) {
+  for (const char* text : {"vtr_world\n", "- vtr_world: 1\n", "", "42"}) {
+    const std::string error = loadError("vtr_world_not_a_map.yaml", text);
+    EXPECT_NE(
+        error.find("vtr_world_not_a_map.yaml: vtr_world: missing (is this a vtr world file?)"),
+        std::string::npos)
+        << text << ": " << error;
+  }
+}
+
 TEST(WorldFile, RefusesAMisspeltKeyNamingTheKnownOnes) {
   std::string error =
       loadError("vtr_world_typo1.yaml",
@@ -155,6 +166,12 @@ TEST(WorldFile, RefusesAMisspeltKeyNamingTheKnownOnes) {
                     "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\n"
                     "objects: [{type: rock, centre: [2, 2], raduis: 0.5}]\n");
   EXPECT_NE(error.find("objects[0].raduis: unknown key"), std::string::npos) << error;
+  // Seen fixing the same in rig files (fuzz/rig_file.cpp): a complex key was "bad conversion".
+  error = loadError("vtr_world_typo4.yaml",
+                    "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\nterrain: {? [a]: 1}\n");
+  EXPECT_NE(error.find("vtr_world_typo4.yaml: terrain.?: a key must be a plain name"),
+            std::string::npos)
+      << error;
 }
 
 TEST(RouteGenerator, LengthAndSeedAreHonoured) {
