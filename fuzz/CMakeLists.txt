@@ -72,7 +72,7 @@ vtr_fuzz_library(vtr_fuzz_config
           config/scalar_text.cpp config/field_range.cpp config/suggest.cpp config/extra_checks.cpp
           map/submap_builder_config.cpp localization/localization_config.cpp
           control/path_tracker_config.cpp navigation/route_types.cpp navigation/start_search.cpp
-          navigation/experience_config.cpp
+          navigation/experience_config.cpp runtime/sensor_health.cpp
   LIBS vtr_fuzz_geometry opencv_core yaml-cpp)
 
 add_library(vtr_fuzz_support STATIC fuzz_support.cpp recording.cpp map_fixtures.cpp)

@@ -76,16 +76,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  vtr::fuzz::Recordings& r = recordings();
-  const std::size_t index = r.replace(data, size);
-  const bool poses = index < r.files().size() && r.files()[index].path.begin()->string() != "kitti";
-  const auto root = r.root(poses ? "kitti-poses" : "kitti");
-  vtr::fuzz::readsOrRefuses<vtr::io::DatasetError>(
-      [&] {
-        const auto dataset = vtr::io::openKittiRaw(root);
-        for (std::size_t i = 0; i < dataset->size(); ++i) dataset->timestamp(i);
-        dataset->groundTruth();
-      },
-      root.string());
-  return 0;
+  return vtr::fuzz::fuzzRecording(recordings(), data, size, "kitti", "kitti-poses",
+                                  [](const auto& root) { return vtr::io::openKittiRaw(root); });
 }

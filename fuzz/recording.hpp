@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_support.hpp"
+#include "vtr/io/stereo_dataset.hpp"
+
 namespace vtr::fuzz {
 
 struct RecordingFile {
@@ -39,5 +42,25 @@ class Recordings {
 /// In LLVMFuzzerInitialize: with VTR_FUZZ_WRITE_SEEDS=DIR in the environment, writes the
 /// seeds of `recordings` to DIR and exits.
 void writeSeedsIfAsked(const Recordings& recordings);
+
+/// The dataset targets' one input: writes it over the file it picks, opens the recording that
+/// file belongs to (`other` when its first folder is not `main`) with `open` and reads every
+/// timestamp and the ground truth; the reader must return or refuse with a DatasetError
+/// naming the recording.
+template <class Open>
+int fuzzRecording(Recordings& r, const std::uint8_t* data, std::size_t size,
+                  const std::string& main, const std::string& other, Open&& open) {
+  const std::size_t index = r.replace(data, size);
+  const bool in_other = index < r.files().size() && r.files()[index].path.begin()->string() != main;
+  const auto root = r.root(in_other ? other : main);
+  readsOrRefuses<io::DatasetError>(
+      [&] {
+        const auto dataset = open(root);
+        for (std::size_t i = 0; i < dataset->size(); ++i) dataset->timestamp(i);
+        dataset->groundTruth();
+      },
+      root.string());
+  return 0;
+}
 
 }  // namespace vtr::fuzz

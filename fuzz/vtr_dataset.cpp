@@ -47,16 +47,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  vtr::fuzz::Recordings& r = recordings();
-  const std::size_t index = r.replace(data, size);
-  const bool vehicle = index < r.files().size() && r.files()[index].path.begin()->string() != "vtr";
-  const auto root = r.root(vehicle ? "vtr-vehicle" : "vtr");
-  vtr::fuzz::readsOrRefuses<vtr::io::DatasetError>(
-      [&] {
-        const auto dataset = vtr::io::openVtrDataset(root);
-        for (std::size_t i = 0; i < dataset->size(); ++i) dataset->timestamp(i);
-        dataset->groundTruth();
-      },
-      root.string());
-  return 0;
+  return vtr::fuzz::fuzzRecording(recordings(), data, size, "vtr", "vtr-vehicle",
+                                  [](const auto& root) { return vtr::io::openVtrDataset(root); });
 }
