@@ -7,12 +7,14 @@
 # Usage: bash scripts/sanitize.sh [--quick]   (after scripts/setup.sh)
 #   (default)  every test except the long closed-loop runs (EXCLUDE below, which the Release
 #              suite runs): all modules, the CLI's bad-input cases, the renderer.
-#   --quick    CI's subset: the tests of the modules below the simulator and the CLI
-#              (QUICK_MODULES: the library a robot runs, from images to commands, with the map
-#              store, the dataset readers and the config), built from the same sources.
+#   --quick    CI's subset: the tests of the modules a robot runs frame by frame, from images
+#              to commands (QUICK_MODULES). The readers of files (map store, datasets, config,
+#              rig, world) are left to the fuzz targets, which run them under ASan + UBSan
+#              (scripts/fuzz.sh), and to the full run; so are eval, the simulator and the CLI.
+# Built at -O1 -g1 (the preset): half the compile time of -O2 -g, line numbers in reports.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-QUICK_MODULES="core geometry camera vision odometry io eval map localization control navigation runtime config"
+QUICK_MODULES="core geometry camera vision odometry localization control navigation runtime"
 EXCLUDE="Example|SimDriver|LiveCamera|RawRecording"
 
 cmake --preset sanitize >/dev/null

@@ -5,8 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset tsan >/dev/null
-cmake --build --preset tsan -j "$(nproc)" --target vtr_runtime_tests vtr_map_tests
+cmake --build --preset tsan -j "$(nproc)" --target vtr_runtime_tests vtr_map_thread_tests
 export TSAN_OPTIONS="halt_on_error=1 exitcode=66"
 build/tsan/src/vtr/runtime/vtr_runtime_tests --gtest_brief=1
-build/tsan/src/vtr/map/vtr_map_tests --gtest_brief=1 --gtest_filter='MapStoreThreadTest.*'
+build/tsan/src/vtr/map/vtr_map_thread_tests --gtest_brief=1
 echo "[tsan] threaded tests clean"

@@ -7,3 +7,11 @@ vtr_add_module(map DEPS vtr::core vtr::geometry vtr::vision vtr::odometry SQLite
 add_library(vtr_map_testing STATIC testing/synthetic_route.cpp testing/store_damage.cpp)
 target_link_libraries(vtr_map_testing PUBLIC vtr::map vtr::camera PRIVATE SQLite::SQLite3
                       vtr_compile_options)
+
+# The ThreadSanitizer step (scripts/tsan.sh) needs only the store's thread test: built alone
+# it spares CI the rest of the map tests under TSan. The suite runs it in vtr_map_tests.
+if(VTR_TSAN AND VTR_BUILD_TESTS)
+  add_executable(vtr_map_thread_tests map_store_thread_test.cpp)
+  target_link_libraries(vtr_map_thread_tests PRIVATE vtr_map vtr_map_testing GTest::gtest_main
+                        vtr_compile_options)
+endif()
