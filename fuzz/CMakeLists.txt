@@ -1,4 +1,4 @@
-# libFuzzer targets for vtr's readers of untrusted input (docs/benchmarks.md, "Fuzzing";
+# libFuzzer targets for vtr's readers of untrusted input (docs/testing.md, "Fuzzing";
 # run them with scripts/fuzz.sh). Configure with the `fuzz` preset (clang).
 #
 # Only the sources the targets need are compiled, from src/vtr, with coverage instrumentation

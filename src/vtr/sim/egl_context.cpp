@@ -1,9 +1,14 @@
 #include "vtr/sim/egl_context.hpp"
 
 #include <EGL/eglext.h>
+#include <dlfcn.h>
+#include <link.h>
 
+#include <array>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace vtr::sim {
 namespace {
@@ -24,6 +29,32 @@ EGLDisplay openSurfacelessDisplay() {
   return display;
 }
 
+// Mesa's EGL and its software driver (with LLVM) are loaded by eglInitialize and unloaded
+// again by the last eglTerminate. Kept loaded for the life of the process instead: a
+// renderer made after another does not load them again, and the allocations they keep
+// until exit stay attributed to a loaded library, so sanitizers can tell them apart from
+// vtr's (scripts/lsan.supp).
+void keepDriverLoaded() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+          const std::string_view path = info->dlpi_name ? info->dlpi_name : "";
+          constexpr std::array<std::string_view, 5> kDriver = {"/dri/", "libEGL_mesa", "libgallium",
+                                                               "libglapi", "libLLVM"};
+          for (const std::string_view part : kDriver)
+            if (path.find(part) != std::string_view::npos) {
+              // Already loaded: RTLD_NOLOAD only marks it never to be unloaded.
+              if (void* handle = dlopen(info->dlpi_name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE))
+                dlclose(handle);
+              break;
+            }
+          return 0;
+        },
+        nullptr);
+  });
+}
+
 }  // namespace
 
 EglContext::EglContext() {
@@ -31,6 +62,7 @@ EglContext::EglContext() {
   EGLint major = 0;
   EGLint minor = 0;
   if (eglInitialize(display_, &major, &minor) != EGL_TRUE) fail("eglInitialize");
+  keepDriverLoaded();
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) fail("eglBindAPI(OpenGL)");
   const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                3,
