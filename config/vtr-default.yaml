@@ -179,6 +179,12 @@ localization:
   cauchy_scale_px: 1.0
   # fewest inliers while tracking; >= 3
   min_inliers: 20
+  # fewer inliers accepted while tracking when the correction is within the close gates; >= min_inliers: off; >= 3
+  close_min_inliers: 12
+  # see close_min_inliers (m); > 0
+  close_gate_m: 0.1
+  # see close_min_inliers (deg); > 0
+  close_gate_deg: 1.5
   # fewest inliers after a dropout; >= 3
   relocalize_min_inliers: 40
   # RMS of the inlier residuals at most (px); > 0

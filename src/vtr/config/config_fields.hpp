@@ -194,6 +194,11 @@ void fields(V& v, localization::LocalizationConfig& c) {
   v.field("refine_iterations", c.refine_iterations, atLeast(0), "final Gauss-Newton iterations");
   v.field("cauchy_scale_px", c.cauchy_scale_px, positive(), "Cauchy loss scale (px)");
   v.field("min_inliers", c.min_inliers, atLeast(3), "fewest inliers while tracking");
+  v.field("close_min_inliers", c.close_min_inliers, atLeast(3),
+          "fewer inliers accepted while tracking when the correction is within the close "
+          "gates; >= min_inliers: off");
+  v.field("close_gate_m", c.close_gate_m, positive(), "see close_min_inliers (m)");
+  v.field("close_gate_deg", c.close_gate_deg, positive(), "see close_min_inliers (deg)");
   v.field("relocalize_min_inliers", c.relocalize_min_inliers, atLeast(3),
           "fewest inliers after a dropout");
   v.field("max_rms_px", c.max_rms_px, positive(), "RMS of the inlier residuals at most (px)");

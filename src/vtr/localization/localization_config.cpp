@@ -27,6 +27,8 @@ std::optional<std::string> validationError(const LocalizationConfig& c) {
       {"max_rms_px", c.max_rms_px},
       {"gate_m", c.gate_m},
       {"gate_deg", c.gate_deg},
+      {"close_gate_m", c.close_gate_m},
+      {"close_gate_deg", c.close_gate_deg},
       {"relocalize_gate_m", c.relocalize_gate_m},
       {"relocalize_gate_deg", c.relocalize_gate_deg},
       {"search_radius_px", c.search_radius_px},
@@ -35,6 +37,8 @@ std::optional<std::string> validationError(const LocalizationConfig& c) {
     if (auto error = positive(name, value)) return error;
   if (c.match.ratio > 1.0) return "match.ratio must be <= 1, got " + std::to_string(c.match.ratio);
   if (c.min_inliers < 3) return "min_inliers must be >= 3, got " + std::to_string(c.min_inliers);
+  if (c.close_min_inliers < 3)  // above min_inliers it has no effect
+    return "close_min_inliers must be >= 3, got " + std::to_string(c.close_min_inliers);
   if (c.search_min_ransac_inliers < 3)
     return "search_min_ransac_inliers must be >= 3, got " +
            std::to_string(c.search_min_ransac_inliers);

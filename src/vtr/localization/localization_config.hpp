@@ -26,6 +26,14 @@ struct LocalizationConfig {
   int refine_iterations = 10;  ///< final one-sided Gauss-Newton
   double cauchy_scale_px = 1.0;
   int min_inliers = 20;
+  /// While tracking, a fit with fewer than min_inliers but at least close_min_inliers is
+  /// accepted when it agrees with the VO prior: a correction within close_gate_m and
+  /// close_gate_deg (VO drifts by centimetres over metres; a wrong fit on few inliers
+  /// rarely lands that close). Bridges stretches where most landmarks have changed, e.g.
+  /// re-laid gravel. close_min_inliers >= min_inliers turns it off.
+  int close_min_inliers = 12;
+  double close_gate_m = 0.10;
+  double close_gate_deg = 1.5;
   int relocalize_min_inliers = 40;
   double max_rms_px = 2.0;  ///< RMS of |(u, v, uR) residual| on inliers
   /// Largest accepted correction of the prior (translation, rotation).

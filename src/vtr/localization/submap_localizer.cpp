@@ -82,21 +82,28 @@ void SubmapLocalizer::setSubmap(std::shared_ptr<const map::Submap> submap) {
 SubmapLocalizer::Mode SubmapLocalizer::mode(bool relocalizing) const {
   const int cap = config_.final_search_radius_px > 0.0 ? config_.search_max_candidates
                                                        : config_.match.max_candidates;
-  if (relocalizing)
+  if (relocalizing)  // the prior has drifted: no close tier
     return {true,
             config_.relocalize_search_radius_px,
             config_.relocalize_min_inliers,
             config_.relocalize_gate_m,
             config_.relocalize_gate_deg,
             config_.relocalize_min_inliers,
-            cap};
+            cap,
+            config_.relocalize_min_inliers,
+            config_.relocalize_gate_m,
+            config_.relocalize_gate_deg};
+  const int fewest = std::min(config_.close_min_inliers, config_.min_inliers);
   return {false,
           config_.match.search_radius_px,
           config_.min_inliers,
           config_.gate_m,
           config_.gate_deg,
-          config_.min_inliers,
-          cap};
+          fewest,
+          cap,
+          fewest,
+          config_.close_gate_m,
+          config_.close_gate_deg};
 }
 
 LocalizationResult SubmapLocalizer::localize(const vision::StereoFrame& frame,
@@ -110,6 +117,7 @@ LocalizationResult SubmapLocalizer::search(const vision::StereoFrame& frame,
   Mode m = mode(true);
   m.radius_px = config_.search_radius_px;
   m.min_ransac_inliers = std::min(config_.search_min_ransac_inliers, m.min_inliers);
+  m.close_min_inliers = m.min_inliers;  // confirmed by relocalize_min_inliers only
   m.max_candidates = 0;
   return run(frame, T_m_c_prior, m);
 }
@@ -237,10 +245,20 @@ void SubmapLocalizer::rematchAndRefine(const vision::StereoFrame& frame, Fit& fi
 }
 
 std::string SubmapLocalizer::gateReason(const LocalizationResult& r, const Mode& m) const {
-  if (r.inliers < m.min_inliers)
+  const bool close_tier = r.inliers < m.min_inliers && r.inliers >= m.close_min_inliers;
+  if (r.inliers < m.min_inliers && !close_tier)
     return countReason("inliers", r.inliers, r.matches, m.min_inliers) + " matches";
   if (r.rms_px > config_.max_rms_px)
     return format("rms %.2f px exceeds %.2f px", r.rms_px, config_.max_rms_px);
+  if (close_tier && (r.correction_m > m.close_gate_m || r.correction_deg > m.close_gate_deg)) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%d inliers of %d matches (need %d, or %d with a correction within %.2f m and "
+                  "%.1f deg; it is %.2f m, %.1f deg)",
+                  r.inliers, r.matches, m.min_inliers, m.close_min_inliers, m.close_gate_m,
+                  m.close_gate_deg, r.correction_m, r.correction_deg);
+    return text;
+  }
   if (r.correction_m > m.gate_m)
     return format("correction %.2f m exceeds gate %.2f m", r.correction_m, m.gate_m);
   if (r.correction_deg > m.gate_deg)

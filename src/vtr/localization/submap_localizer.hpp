@@ -101,6 +101,9 @@ class SubmapLocalizer {
     double gate_deg;
     int min_ransac_inliers;  ///< RANSAC fit needed before the re-match
     int max_candidates;      ///< first search, evenly spread (0 = all)
+    int close_min_inliers;   ///< fewer inliers accepted within the close gates
+    double close_gate_m;
+    double close_gate_deg;
   };
   LocalizationResult run(const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior,
                          const Mode& mode) const;

@@ -85,6 +85,73 @@ TEST_F(SubmapLocalizerTest, GateRejectsACorrectionOf1Metre) {
   EXPECT_TRUE(r.T_m_c.isApprox(prior));
 }
 
+// Matches every landmark in its first search (no candidate cap), so that the few
+// features below all find theirs.
+SubmapLocalizer allCandidates(const Scene& scene) {
+  LocalizationConfig config;
+  config.search_max_candidates = 0;
+  SubmapLocalizer localizer(testRig(), config);
+  localizer.setSubmap(submapFromScene(scene));
+  return localizer;
+}
+
+// n features of a frame that the localizer matches as inliers from the true pose: as few
+// landmarks in view as on re-laid gravel.
+vision::StereoFrame fewInlierFeatures(const SubmapLocalizer& localizer,
+                                      const vision::StereoFrame& f, int n) {
+  const LocalizationResult all = localizer.localize(f, truePose());
+  vision::StereoFrame out = f;
+  out.features.clear();
+  std::vector<int> rows;
+  for (std::size_t i = 0; i < f.size() && static_cast<int>(rows.size()) < n; ++i)
+    for (const MatchedFeature& m : all.features)
+      if (m.inlier && m.u == static_cast<float>(f.features[i].obs.u) &&
+          m.v == static_cast<float>(f.features[i].obs.v)) {
+        rows.push_back(static_cast<int>(i));
+        out.features.push_back(f.features[i]);
+        break;
+      }
+  out.descriptors = cv::Mat(static_cast<int>(rows.size()), f.descriptors.cols, CV_8UC1);
+  for (std::size_t j = 0; j < rows.size(); ++j)
+    f.descriptors.row(rows[j]).copyTo(out.descriptors.row(static_cast<int>(j)));
+  return out;
+}
+
+TEST_F(SubmapLocalizerTest, FewInliersAreAcceptedWhenTheyAgreeWithTheVoPrior) {
+  // 15 features: under min_inliers (20), over close_min_inliers (12). A prior 5 cm and
+  // 0.5 deg off, as VO is after a few metres, is within the close gates (0.10 m, 1.5 deg).
+  const SubmapLocalizer localizer = allCandidates(scene_);
+  const vision::StereoFrame f = fewInlierFeatures(localizer, frame(), 15);
+  const LocalizationResult r = localizer.localize(f, offsetPose(truePose(), 0.05, 0.5));
+  ASSERT_TRUE(r.localized) << r.reason;
+  EXPECT_GE(r.inliers, 12);
+  EXPECT_LT(r.inliers, 20);
+  EXPECT_LT(positionError(r.T_m_c, truePose()), 0.02);
+}
+
+TEST_F(SubmapLocalizerTest, FewInliersFarFromTheVoPriorAreRefused) {
+  // The same 15 features from a prior 0.3 m off: within the normal gate (0.4 m), outside
+  // the close one, so the few inliers are not trusted.
+  const SubmapLocalizer localizer = allCandidates(scene_);
+  const vision::StereoFrame f = fewInlierFeatures(localizer, frame(), 15);
+  const geometry::Transform prior = offsetPose(truePose(), 0.3, 0.0);
+  const LocalizationResult r = localizer.localize(f, prior);
+  EXPECT_FALSE(r.localized);
+  EXPECT_NE(r.reason.find("or 12 with a correction within 0.10 m and 1.5 deg; it is 0.3"),
+            std::string::npos)
+      << r.reason;
+  EXPECT_TRUE(r.T_m_c.isApprox(prior));
+  // Off (close_min_inliers = min_inliers): refused for too few inliers, as before.
+  LocalizationConfig config;
+  config.search_max_candidates = 0;
+  config.close_min_inliers = config.min_inliers;
+  SubmapLocalizer strict(testRig(), config);
+  strict.setSubmap(submapFromScene(scene_));
+  const LocalizationResult s = strict.localize(f, offsetPose(truePose(), 0.05, 0.5));
+  EXPECT_FALSE(s.localized);
+  EXPECT_NE(s.reason.find("(need 20)"), std::string::npos) << s.reason;
+}
+
 TEST_F(SubmapLocalizerTest, GateRejectsARotationCorrectionOf8Degrees) {
   // 8 degrees move the image by ~70 px: search wide enough to find the matches.
   LocalizationConfig config;
