@@ -10,6 +10,8 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "fuzz_support.hpp"
@@ -178,17 +180,17 @@ void change(sqlite3* db, FuzzedDataProvider& in) {
   }
 }
 
-const fs::path& fixture(int version) {
-  static const fs::path v1 = [] {
-    const fs::path file = vtr::fuzz::scratchDir() / "fixture-v1.vtrmap";
-    vtr::fuzz::makeFixtureStore(file, 1, 1024);
-    return file;
-  }();
-  static const fs::path v2 = [] {
-    const fs::path file = vtr::fuzz::scratchDir() / "fixture-v2.vtrmap";
-    vtr::fuzz::makeFixtureStore(file, 2, 1024);
-    return file;
-  }();
+// The two fixture stores' bytes, made once. Each input starts from a fresh copy, written
+// with a stream (std::filesystem::copy_file gives up on EINTR, which libFuzzer's timer
+// signal causes now and then).
+const std::string& fixtureBytes(int version) {
+  auto make = [](int v) {
+    const fs::path file = vtr::fuzz::scratchDir() / ("fixture-v" + std::to_string(v) + ".vtrmap");
+    vtr::fuzz::makeFixtureStore(file, v, 1024);
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  static const std::string v1 = make(1), v2 = make(2);
   return version == 1 ? v1 : v2;
 }
 
@@ -208,7 +210,7 @@ void repeatPass(const fs::path& file) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   const fs::path file = vtr::fuzz::scratchDir() / "store.vtrmap";
-  fs::copy_file(fixture(in.ConsumeBool() ? 1 : 2), file, fs::copy_options::overwrite_existing);
+  vtr::fuzz::writeScratchFile("store.vtrmap", fixtureBytes(in.ConsumeBool() ? 1 : 2));
   sqlite3* db = nullptr;
   if (sqlite3_open(file.c_str(), &db) != SQLITE_OK) vtr::fuzz::finding("cannot open the copy");
   sqlite3_exec(db, "PRAGMA ignore_check_constraints = ON", nullptr, nullptr, nullptr);
