@@ -6,6 +6,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <system_error>
 
 #include "vtr/io/stereo_dataset.hpp"
 
@@ -13,14 +14,29 @@ namespace vtr::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The type of what is at `path`; not_found when nothing is. A path the system cannot look
+// at (a name too long, no permission) is refused naming it and the reason, where the
+// throwing std::filesystem calls would throw filesystem_error.
+fs::file_type typeOf(const fs::path& path, const std::string& what) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw DatasetError(path.string() + ": cannot look up the " + what + ": " + ec.message());
+  return status.type();
+}
+
+}  // namespace
+
 void requireDirectory(const fs::path& dir, const std::string& what) {
-  if (!fs::is_directory(dir)) {
+  if (typeOf(dir, what + " folder") != fs::file_type::directory) {
     throw DatasetError(dir.string() + ": " + what + " folder not found");
   }
 }
 
 void requireFile(const fs::path& file, const std::string& what) {
-  if (!fs::is_regular_file(file)) {
+  if (typeOf(file, what + " file") != fs::file_type::regular) {
     throw DatasetError(file.string() + ": " + what + " file not found");
   }
 }
@@ -95,7 +111,7 @@ void checkTimestampOrder(double t, const std::optional<double>& previous, const 
 }
 
 void checkTimestampCount(std::size_t timestamps, const fs::path& next_frame, const fs::path& file) {
-  if (!fs::exists(next_frame)) return;
+  if (typeOf(next_frame, "image") == fs::file_type::not_found) return;
   throw DatasetError(file.string() + ": has " + std::to_string(timestamps) +
                      " timestamps, but there are more frames (" + next_frame.string() +
                      " has none): one line per frame, in order");

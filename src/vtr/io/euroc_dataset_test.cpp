@@ -124,5 +124,27 @@ TEST(EurocDataset, MissingRightEntryIsAMismatch) {
   }
 }
 
+TEST(EurocDataset, AnImageNameTooLongForTheSystemIsADatasetError) {
+  // Found by the euroc_dataset fuzz target: std::filesystem threw "File name too long".
+  testing::TestFolder dir("euroc");
+  const fs::path mav = dir.path() / "mav0";
+  const std::string name(300, 'a');
+  for (const char* cam : {"cam0", "cam1"}) {
+    fs::create_directories(mav / cam / "data");
+    fs::copy_file(kEuroc + "/mav0/" + cam + "/sensor.yaml", mav / cam / "sensor.yaml");
+    testing::writeText(mav / cam / "data.csv", "#t,f\n1," + name + ".png\n");
+  }
+  try {
+    const auto dataset = openDataset(dir.path());
+    dataset->load(0);
+    FAIL() << "expected DatasetError";
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find(name + ".png: cannot look up the left frame file"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("File name too long"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace vtr::io
