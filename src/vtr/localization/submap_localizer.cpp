@@ -155,10 +155,16 @@ void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
   if (!m.relocalizing && narrow > 0.0 && narrow < m.radius_px) {
     LocalizationResult first = result;
     solve(frame, narrow, m, first);
-    if (first.localized) {
+    // A fit on few inliers (the close tier) is kept only if the wider search finds none
+    // better: it may hold enough inliers for the normal rule.
+    if (first.localized && first.inliers >= m.min_inliers) {
       result = std::move(first);
       return;
     }
+    LocalizationResult wide = result;
+    solve(frame, m.radius_px, m, wide);
+    result = first.localized && !wide.localized ? std::move(first) : std::move(wide);
+    return;
   }
   solve(frame, m.radius_px, m, result);
 }
