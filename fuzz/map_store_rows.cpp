@@ -209,8 +209,8 @@ void repeatPass(const fs::path& file) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  const fs::path file = vtr::fuzz::scratchDir() / "store.vtrmap";
-  vtr::fuzz::writeScratchFile("store.vtrmap", fixtureBytes(in.ConsumeBool() ? 1 : 2));
+  const fs::path file =
+      vtr::fuzz::writeScratchFile("store.vtrmap", fixtureBytes(in.ConsumeBool() ? 1 : 2));
   sqlite3* db = nullptr;
   if (sqlite3_open(file.c_str(), &db) != SQLITE_OK) vtr::fuzz::finding("cannot open the copy");
   sqlite3_exec(db, "PRAGMA ignore_check_constraints = ON", nullptr, nullptr, nullptr);
