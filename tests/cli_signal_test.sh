@@ -99,7 +99,7 @@ check_store() {
 # 1. Simulator teach, SIGTERM once two submaps are stored.
 start sim-teach teach --sim paper-route --map "$WORK/sim.vtrmap" --speed 1.0
 if wait_for sim-teach ", [2-9] submaps" 120; then
-  interrupt sim-teach TERM 143 "^vtr: stopped by SIGTERM; map .*sim.vtrmap keeps [0-9]+ finished submaps \(state 'teaching': teach interrupted\)$"
+  interrupt sim-teach TERM 143 "^vtr: stopped by SIGTERM; map .*sim.vtrmap keeps [0-9]+ finished submaps? \(state 'teaching': teach interrupted\)$"
   kept=$(sed -E 's/.* keeps ([0-9]+) finished.*/\1/' <<<"$LINE")
   [ "${kept:-0}" -ge 2 ] 2>/dev/null && ok "sim-teach: $kept submaps kept" ||
     fail "sim-teach: kept '${kept:-}' submaps (want >= 2)"
@@ -114,7 +114,7 @@ fi
 #    signal comes, however fast the machine), SIGINT once a submap is stored.
 start kitti-teach teach --dataset "$KITTI_ROOT" --map "$WORK/kitti.vtrmap" --pace 1
 if wait_for kitti-teach ", [1-9] submaps" 120; then
-  interrupt kitti-teach INT 130 "^vtr: stopped by SIGINT; map .*kitti.vtrmap keeps [0-9]+ finished submaps"
+  interrupt kitti-teach INT 130 "^vtr: stopped by SIGINT; map .*kitti.vtrmap keeps [0-9]+ finished submaps? \(state 'teaching': teach interrupted\)$"
   kept=$(sed -E 's/.* keeps ([0-9]+) finished.*/\1/' <<<"$LINE")
   check_store kitti-teach "$WORK/kitti.vtrmap" "${kept:-x}" teaching
   kept_kitti="$kept"
