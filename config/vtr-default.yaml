@@ -187,6 +187,8 @@ localization:
   close_gate_deg: 1.5
   # fewest inliers after a dropout; >= 3
   relocalize_min_inliers: 40
+  # repeat: an inlier stays matched to its landmark along its VO track
+  carry_matches: true
   # RMS of the inlier residuals at most (px); > 0
   max_rms_px: 2.0
   # largest accepted correction of the prior (m); > 0

@@ -201,6 +201,8 @@ void fields(V& v, localization::LocalizationConfig& c) {
   v.field("close_gate_deg", c.close_gate_deg, positive(), "see close_min_inliers (deg)");
   v.field("relocalize_min_inliers", c.relocalize_min_inliers, atLeast(3),
           "fewest inliers after a dropout");
+  v.field("carry_matches", c.carry_matches,
+          "repeat: an inlier stays matched to its landmark along its VO track");
   v.field("max_rms_px", c.max_rms_px, positive(), "RMS of the inlier residuals at most (px)");
   v.field("gate_m", c.gate_m, positive(), "largest accepted correction of the prior (m)");
   v.field("gate_deg", c.gate_deg, positive(), "largest accepted correction of the prior (deg)");

@@ -35,6 +35,12 @@ struct LocalizationConfig {
   double close_gate_m = 0.10;
   double close_gate_deg = 1.5;
   int relocalize_min_inliers = 40;
+  /// Landmark matches carried along VO's feature tracks (used by the repeat pipeline):
+  /// an inlier of a localized frame stays matched to its landmark in the later frames
+  /// where VO tracks the feature, and joins their RANSAC beside the descriptor matches.
+  /// Where most landmarks changed (re-laid gravel), the few that still match accumulate
+  /// over frames instead of being found again, or not, frame by frame.
+  bool carry_matches = true;
   double max_rms_px = 2.0;  ///< RMS of |(u, v, uR) residual| on inliers
   /// Largest accepted correction of the prior (translation, rotation).
   double gate_m = 0.4;

@@ -108,8 +108,8 @@ SubmapLocalizer::Mode SubmapLocalizer::mode(bool relocalizing) const {
 
 LocalizationResult SubmapLocalizer::localize(const vision::StereoFrame& frame,
                                              const geometry::Transform& T_m_c_prior,
-                                             bool relocalizing) const {
-  return run(frame, T_m_c_prior, mode(relocalizing));
+                                             bool relocalizing, const Carried& carried) const {
+  return run(frame, T_m_c_prior, mode(relocalizing), carried);
 }
 
 LocalizationResult SubmapLocalizer::search(const vision::StereoFrame& frame,
@@ -119,12 +119,12 @@ LocalizationResult SubmapLocalizer::search(const vision::StereoFrame& frame,
   m.min_ransac_inliers = std::min(config_.search_min_ransac_inliers, m.min_inliers);
   m.close_min_inliers = m.min_inliers;  // confirmed by relocalize_min_inliers only
   m.max_candidates = 0;
-  return run(frame, T_m_c_prior, m);
+  return run(frame, T_m_c_prior, m, {});
 }
 
 LocalizationResult SubmapLocalizer::run(const vision::StereoFrame& frame,
-                                        const geometry::Transform& T_m_c_prior,
-                                        const Mode& m) const {
+                                        const geometry::Transform& T_m_c_prior, const Mode& m,
+                                        const Carried& carried) const {
   const auto start = std::chrono::steady_clock::now();
   LocalizationResult result;
   result.T_m_c = T_m_c_prior;
@@ -142,7 +142,7 @@ LocalizationResult SubmapLocalizer::run(const vision::StereoFrame& frame,
           " bytes wide (" + std::to_string(frame.descriptors.rows) + " rows for " +
           std::to_string(frame.size()) + " features), " + submapName(*submap_) + "'s " +
           std::to_string(submap_->descriptors.cols));
-    estimate(frame, m, result);
+    estimate(frame, m, carried, result);
   }
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -150,11 +150,11 @@ LocalizationResult SubmapLocalizer::run(const vision::StereoFrame& frame,
 }
 
 void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
-                               LocalizationResult& result) const {
+                               const Carried& carried, LocalizationResult& result) const {
   const double narrow = config_.narrow_search_radius_px;
   if (!m.relocalizing && narrow > 0.0 && narrow < m.radius_px) {
     LocalizationResult first = result;
-    solve(frame, narrow, m, first);
+    solve(frame, narrow, m, carried, first);
     // A fit on few inliers (the close tier) is kept only if the wider search finds none
     // better: it may hold enough inliers for the normal rule.
     if (first.localized && first.inliers >= m.min_inliers) {
@@ -162,17 +162,18 @@ void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
       return;
     }
     LocalizationResult wide = result;
-    solve(frame, m.radius_px, m, wide);
+    solve(frame, m.radius_px, m, carried, wide);
     result = first.localized && !wide.localized ? std::move(first) : std::move(wide);
     return;
   }
-  solve(frame, m.radius_px, m, result);
+  solve(frame, m.radius_px, m, carried, result);
 }
 
 void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, const Mode& m,
-                            LocalizationResult& result) const {
+                            const Carried& carried, LocalizationResult& result) const {
   const geometry::Transform T_c_m_prior = result.T_m_c.inverse();
-  Fit fit = matchAndFit(frame, T_c_m_prior, radius_px, m.max_candidates);
+  Fit fit = matchAndFit(frame, T_c_m_prior, radius_px, m.max_candidates, carried);
+  result.carried = fit.carried;
   result.candidates = fit.candidates;
   result.matches = static_cast<int>(fit.cs.size());
   result.inliers = static_cast<int>(fit.inliers.size());
@@ -189,7 +190,8 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
         " matches";
     return;
   }
-  rematchAndRefine(frame, fit);
+  rematchAndRefine(frame, carried, fit);
+  result.carried = fit.carried;
   const geometry::Transform T_m_c = fit.T_c_m.inverse();
   const geometry::Transform correction = result.T_m_c.inverse() * T_m_c;
   result.matches = static_cast<int>(fit.cs.size());
@@ -201,8 +203,14 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
   result.correction_deg = geometry::rotationAngle(correction) * kRadToDeg;
   result.fit = T_m_c;
   result.inlier_landmarks.clear();
-  for (int i : fit.inliers)
-    result.inlier_landmarks.push_back(fit.cs[static_cast<std::size_t>(i)].ref);
+  result.inlier_features.clear();
+  result.inlier_points_m.clear();
+  for (int i : fit.inliers) {
+    const odometry::Correspondence& c = fit.cs[static_cast<std::size_t>(i)];
+    result.inlier_landmarks.push_back(c.ref);
+    result.inlier_features.push_back(c.cur);
+    result.inlier_points_m.push_back(c.p_r);
+  }
   result.reason = gateReason(result, m);
   if (!result.reason.empty()) return;
   result.localized = true;
@@ -211,7 +219,8 @@ void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, 
 
 SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& frame,
                                                   const geometry::Transform& T_c_m_prior,
-                                                  double radius_px, int max_candidates) const {
+                                                  double radius_px, int max_candidates,
+                                                  const Carried& carried) const {
   LandmarkMatchConfig match = config_.match;
   match.search_radius_px = radius_px;
   match.max_candidates = max_candidates * std::max(1, submap_->landmark_sets);
@@ -219,6 +228,7 @@ SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& fra
   Fit fit;
   fit.candidates = lm.candidates;
   fit.cs = std::move(lm.correspondences);
+  fit.carried = addCarried(frame, T_c_m_prior, carried, fit.cs);
   fit.T_c_m = T_c_m_prior;
   if (fit.cs.size() < 3) return fit;
   std::mt19937 rng(config_.seed);
@@ -232,22 +242,56 @@ SubmapLocalizer::Fit SubmapLocalizer::matchAndFit(const vision::StereoFrame& fra
 // Matches again around the RANSAC estimate in a small window (the wide first
 // search loses matches to the ratio test among its many neighbours), keeps
 // whichever set has more inliers and refines the pose on it.
-void SubmapLocalizer::rematchAndRefine(const vision::StereoFrame& frame, Fit& fit) const {
+void SubmapLocalizer::rematchAndRefine(const vision::StereoFrame& frame, const Carried& carried,
+                                       Fit& fit) const {
   if (config_.final_search_radius_px > 0.0) {
     LandmarkMatchConfig match = config_.match;
     match.search_radius_px = config_.final_search_radius_px;
     match.max_candidates = 0;
     LandmarkMatches lm = matchLandmarks(rig_, *submap_, frame, fit.T_c_m, match);
+    const int added = addCarried(frame, fit.T_c_m, carried, lm.correspondences);
     std::vector<int> inliers =
         oneSidedInliers(rig_, fit.T_c_m, lm.correspondences, config_.ransac.threshold_px);
     if (inliers.size() > fit.inliers.size()) {
       fit.cs = std::move(lm.correspondences);
       fit.inliers = std::move(inliers);
+      fit.carried = added;
     }
   }
   const odometry::RefineResult refined = refine(rig_, config_, fit.T_c_m, fit.cs, fit.inliers);
   fit.T_c_m = refined.T_c_r;
   fit.rms_px = refined.rms_px;
+}
+
+int SubmapLocalizer::addCarried(const vision::StereoFrame& frame, const geometry::Transform& T_c_m,
+                                const Carried& carried,
+                                std::vector<odometry::Correspondence>& cs) const {
+  if (carried.empty()) return 0;
+  const int landmarks = static_cast<int>(submap_->landmarkCount());
+  const int features = static_cast<int>(frame.size());
+  std::vector<char> feature_used(frame.size(), 0), landmark_used(submap_->landmarkCount(), 0);
+  for (const odometry::Correspondence& c : cs) {
+    feature_used[static_cast<std::size_t>(c.cur)] = 1;
+    if (c.ref >= 0) landmark_used[static_cast<std::size_t>(c.ref)] = 1;
+  }
+  int added = 0;
+  for (const CarriedMatch& m : carried) {
+    if (m.feature < 0 || m.feature >= features || m.landmark >= landmarks) continue;
+    const bool in_set = m.landmark >= 0;
+    if (!in_set && !m.p_m.allFinite()) continue;
+    char& f_used = feature_used[static_cast<std::size_t>(m.feature)];
+    if (f_used || (in_set && landmark_used[static_cast<std::size_t>(m.landmark)])) continue;
+    f_used = 1;
+    if (in_set) landmark_used[static_cast<std::size_t>(m.landmark)] = 1;
+    const geometry::Vec3 p_m =
+        in_set ? geometry::Vec3(submap_->landmarks_m.col(m.landmark).cast<double>()) : m.p_m;
+    const geometry::Vec3 p_c = T_c_m * p_m;
+    if (!(p_c.z() > 0.0)) continue;  // behind the camera under the prior: no prediction
+    const vision::StereoFeature& f = frame.features[static_cast<std::size_t>(m.feature)];
+    cs.push_back({m.landmark, m.feature, p_m, camera::project(rig_, p_c), f.p_c, f.obs});
+    ++added;
+  }
+  return added;
 }
 
 std::string SubmapLocalizer::gateReason(const LocalizationResult& r, const Mode& m) const {

@@ -41,6 +41,18 @@ struct MatchedFeature {
   bool inlier = false;
 };
 
+/// A frame feature matched to a landmark before this frame: the feature continues a VO
+/// track whose earlier feature was an inlier against that landmark (repeat pipeline,
+/// TrackedMatches). feature indexes this frame's features; landmark the current landmark
+/// set's landmarks, or -1 when the pair comes from another set (a submap handed over, an
+/// experience selection changed): then p_m, the landmark in the submap frame m, is used.
+struct CarriedMatch {
+  int feature = -1;
+  int landmark = -1;
+  geometry::Vec3 p_m = geometry::Vec3::Zero();
+  friend bool operator==(const CarriedMatch&, const CarriedMatch&) = default;
+};
+
 struct LocalizationResult {
   bool localized = false;
   std::string reason;  ///< why not, when not localized
@@ -60,6 +72,11 @@ struct LocalizationResult {
   std::optional<geometry::Transform> fit;
   /// Landmark indices (into the submap's landmarks) of the inliers of the fit.
   std::vector<int> inlier_landmarks;
+  /// Frame feature indices of the same inliers (parallel to inlier_landmarks; a carried
+  /// match of another landmark set has landmark -1) and their landmarks in the frame m.
+  std::vector<int> inlier_features;
+  std::vector<geometry::Vec3> inlier_points_m;
+  int carried = 0;  ///< carried matches offered (CarriedMatch) that joined the match set
   /// The matches of the final search with their inlier flags (empty before matching).
   std::vector<MatchedFeature> features;
 };
@@ -78,10 +95,12 @@ class SubmapLocalizer {
   /// T_m_c_prior: predicted pose of the current left camera in the submap
   /// frame. relocalizing: after a dropout (wider search and gate, more
   /// inliers needed). Throws std::invalid_argument when the frame's
-  /// descriptors differ in width from the submap's.
+  /// descriptors differ in width from the submap's. carried: matches known from earlier
+  /// frames, used beside the descriptor matches when their feature and landmark are not
+  /// matched already (invalid indices are ignored); RANSAC and the gates treat them alike.
   LocalizationResult localize(const vision::StereoFrame& frame,
-                              const geometry::Transform& T_m_c_prior,
-                              bool relocalizing = false) const;
+                              const geometry::Transform& T_m_c_prior, bool relocalizing = false,
+                              const std::vector<CarriedMatch>& carried = {}) const;
 
   /// The start search (the vehicle stands still; one of several start hypotheses):
   /// every landmark candidate is matched within search_radius_px of T_m_c_prior, and a
@@ -105,23 +124,28 @@ class SubmapLocalizer {
     double close_gate_m;
     double close_gate_deg;
   };
+  using Carried = std::vector<CarriedMatch>;
   LocalizationResult run(const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior,
-                         const Mode& mode) const;
+                         const Mode& mode, const Carried& carried) const;
   Mode mode(bool relocalizing) const;
-  void estimate(const vision::StereoFrame& frame, const Mode& mode,
+  void estimate(const vision::StereoFrame& frame, const Mode& mode, const Carried& carried,
                 LocalizationResult& result) const;
   void solve(const vision::StereoFrame& frame, double radius_px, const Mode& mode,
-             LocalizationResult& result) const;
+             const Carried& carried, LocalizationResult& result) const;
   struct Fit {
     int candidates = 0;
     std::vector<odometry::Correspondence> cs;
     std::vector<int> inliers;
     geometry::Transform T_c_m = geometry::Transform::Identity();
     double rms_px = 0.0;
+    int carried = 0;  ///< of cs, carried matches
   };
   Fit matchAndFit(const vision::StereoFrame& frame, const geometry::Transform& T_c_m_prior,
-                  double radius_px, int max_candidates) const;
-  void rematchAndRefine(const vision::StereoFrame& frame, Fit& fit) const;
+                  double radius_px, int max_candidates, const Carried& carried) const;
+  void rematchAndRefine(const vision::StereoFrame& frame, const Carried& carried, Fit& fit) const;
+  /// Appends the carried matches whose feature and landmark `cs` does not hold; how many.
+  int addCarried(const vision::StereoFrame& frame, const geometry::Transform& T_c_m,
+                 const Carried& carried, std::vector<odometry::Correspondence>& cs) const;
   std::string gateReason(const LocalizationResult& result, const Mode& mode) const;
 
   camera::StereoRig rig_;

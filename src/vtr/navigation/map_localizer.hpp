@@ -4,6 +4,7 @@
 // submap's landmarks, guided by a prior. localization::SubmapLocalizer is the default
 // (SubmapLocalizerAdapter); tests plug in fakes.
 #include <memory>
+#include <vector>
 
 #include "vtr/geometry/se3.hpp"
 #include "vtr/localization/submap_localizer.hpp"
@@ -17,14 +18,15 @@ class MapLocalizer {
   virtual ~MapLocalizer() = default;
   virtual void setSubmap(std::shared_ptr<const map::Submap> submap) = 0;
   /// relocalizing: the prior is poor (first frame, after a dropout): search wider and gate looser.
-  virtual localization::LocalizationResult localize(const vision::StereoFrame& frame,
-                                                    const geometry::Transform& T_m_c_prior,
-                                                    bool relocalizing) = 0;
+  /// carried: matches known from earlier frames along VO tracks (tracked_matches.hpp).
+  virtual localization::LocalizationResult localize(
+      const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior, bool relocalizing,
+      const std::vector<localization::CarriedMatch>& carried) = 0;
   /// The start search (start_search.hpp): the vehicle stands still, one hypothesis of
   /// several; slower and more thorough. Defaults to a relocalizing localize().
   virtual localization::LocalizationResult search(const vision::StereoFrame& frame,
                                                   const geometry::Transform& T_m_c_prior) {
-    return localize(frame, T_m_c_prior, true);
+    return localize(frame, T_m_c_prior, true, {});
   }
 };
 

@@ -153,6 +153,7 @@ void RepeatPipeline::enterSubmap(Loaded loaded) {
   current_experiences_ = std::move(loaded.experiences);
   selector_.setSubmap(current_, current_experiences_);
   localizer_->setSubmap(current_);
+  tracked_matches_.forgetLandmarkIndices();
   storeUses();
 }
 
@@ -281,6 +282,7 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
     return std::nullopt;
   }
   T_m_c_ = *T_mnew_mold * T_m_c_;  // T_mnew_c = T_mnew_mold * T_mold_c
+  tracked_matches_.moveTo(*T_mnew_mold);
   enterSubmap(std::move(next));
   route_.completeHandoff(RouteSubmapId{current_->id.value}, referencePath2d(*current_));
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
@@ -375,11 +377,18 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
   const geometry::Transform& T_prev_c = tracked.estimate.T_prev_c;
   const geometry::Transform prior = T_m_c_ * T_prev_c;  // T_m_c = T_m_c_prev * T_prev_c
   Localized out;
-  if (std::shared_ptr<const map::Submap> landmarks = selector_.select(tracked.frame))
+  if (std::shared_ptr<const map::Submap> landmarks = selector_.select(tracked.frame)) {
     localizer_->setSubmap(std::move(landmarks));
+    tracked_matches_.forgetLandmarkIndices();  // indices of another set, the same frame m
+  }
   const bool relocalizing =
       !last_localized_ && route_.status().unlocalized_distance > config_.relocalize_after_m;
-  out.result = localizer_->localize(tracked.frame, prior, relocalizing);
+  const std::vector<odometry::TrackId>& tracks = tracked.estimate.track_ids;
+  const bool carry = config_.localization.carry_matches;
+  out.result = localizer_->localize(
+      tracked.frame, prior, relocalizing,
+      carry ? tracked_matches_.carried(tracks) : std::vector<localization::CarriedMatch>{});
+  if (carry) tracked_matches_.update(tracks, out.result);
   selector_.observe(out.result);
   T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized
   // Distance the vehicle origin moved: |r| of T_v_prev_v = T_v_c T_prev_c T_c_v.

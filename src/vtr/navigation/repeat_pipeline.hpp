@@ -48,6 +48,7 @@
 #include "vtr/navigation/route_geometry.hpp"
 #include "vtr/navigation/route_manager.hpp"
 #include "vtr/navigation/start_search.hpp"
+#include "vtr/navigation/tracked_matches.hpp"
 
 namespace vtr::navigation {
 
@@ -146,6 +147,7 @@ class RepeatPipeline {
   std::future<Loaded> next_;
   std::vector<std::shared_ptr<const map::SubmapExperience>> current_experiences_;
   ExperienceSelector selector_;
+  TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;
   std::string pass_label_, pass_changes_;

@@ -37,8 +37,9 @@ class BasinLocalizer final : public MapLocalizer {
   int calls = 0;
 
   void setSubmap(std::shared_ptr<const map::Submap> submap) override { id_ = submap->id.value; }
-  localization::LocalizationResult localize(const vision::StereoFrame&,
-                                            const geometry::Transform& prior, bool) override {
+  localization::LocalizationResult localize(
+      const vision::StereoFrame&, const geometry::Transform& prior, bool,
+      const std::vector<localization::CarriedMatch>&) override {
     ++calls;
     localization::LocalizationResult r;
     r.T_m_c = prior;

@@ -14,10 +14,10 @@ class SubmapLocalizerAdapter final : public MapLocalizer {
   void setSubmap(std::shared_ptr<const map::Submap> submap) override {
     localizer_.setSubmap(std::move(submap));
   }
-  localization::LocalizationResult localize(const vision::StereoFrame& frame,
-                                            const geometry::Transform& T_m_c_prior,
-                                            bool relocalizing) override {
-    return localizer_.localize(frame, T_m_c_prior, relocalizing);
+  localization::LocalizationResult localize(
+      const vision::StereoFrame& frame, const geometry::Transform& T_m_c_prior, bool relocalizing,
+      const std::vector<localization::CarriedMatch>& carried) override {
+    return localizer_.localize(frame, T_m_c_prior, relocalizing, carried);
   }
   localization::LocalizationResult search(const vision::StereoFrame& frame,
                                           const geometry::Transform& T_m_c_prior) override {
