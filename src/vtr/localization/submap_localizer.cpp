@@ -151,9 +151,10 @@ LocalizationResult SubmapLocalizer::run(const vision::StereoFrame& frame,
 
 void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
                                const Carried& carried, LocalizationResult& result) const {
+  const LocalizationResult prior = result;
   const double narrow = config_.narrow_search_radius_px;
   if (!m.relocalizing && narrow > 0.0 && narrow < m.radius_px) {
-    LocalizationResult first = result;
+    LocalizationResult first = prior;
     solve(frame, narrow, m, carried, first);
     // A fit on few inliers (the close tier) is kept only if the wider search finds none
     // better: it may hold enough inliers for the normal rule.
@@ -161,12 +162,23 @@ void SubmapLocalizer::estimate(const vision::StereoFrame& frame, const Mode& m,
       result = std::move(first);
       return;
     }
-    LocalizationResult wide = result;
+    LocalizationResult wide = prior;
     solve(frame, m.radius_px, m, carried, wide);
     result = first.localized && !wide.localized ? std::move(first) : std::move(wide);
-    return;
+  } else {
+    solve(frame, m.radius_px, m, carried, result);
   }
-  solve(frame, m.radius_px, m, carried, result);
+  // Few matches among the evenly spread candidates: those that still match may be among the
+  // ones left out (re-laid gravel leaves a few in a thousand). Once more with all of them.
+  if (!result.localized && !m.relocalizing && m.max_candidates > 0 &&
+      result.candidates > m.max_candidates * std::max(1, submap_->landmark_sets) &&
+      result.inliers < m.min_inliers) {
+    Mode all = m;
+    all.max_candidates = 0;
+    LocalizationResult uncapped = prior;
+    solve(frame, m.radius_px, all, carried, uncapped);
+    if (uncapped.localized || uncapped.inliers > result.inliers) result = std::move(uncapped);
+  }
 }
 
 void SubmapLocalizer::solve(const vision::StereoFrame& frame, double radius_px, const Mode& m,

@@ -152,6 +152,21 @@ TEST_F(SubmapLocalizerTest, FewInliersFarFromTheVoPriorAreRefused) {
   EXPECT_NE(s.reason.find("(need 20)"), std::string::npos) << s.reason;
 }
 
+TEST_F(SubmapLocalizerTest, FewMatchesAreSearchedAgainAmongAllCandidates) {
+  // The first search matches 100 evenly spread candidates of ~2300 in view: of the 15
+  // features left, it finds one or two. The retry with every candidate finds them all.
+  LocalizationConfig config;
+  config.search_max_candidates = 100;
+  SubmapLocalizer capped(testRig(), config);
+  capped.setSubmap(submapFromScene(scene_));
+  const vision::StereoFrame f = fewInlierFeatures(allCandidates(scene_), frame(), 15);
+  const LocalizationResult r = capped.localize(f, offsetPose(truePose(), 0.05, 0.5));
+  ASSERT_TRUE(r.localized) << r.reason;
+  EXPECT_GE(r.inliers, 12);
+  EXPECT_GT(r.candidates, 1000);
+  EXPECT_LT(positionError(r.T_m_c, truePose()), 0.02);
+}
+
 TEST_F(SubmapLocalizerTest, GateRejectsARotationCorrectionOf8Degrees) {
   // 8 degrees move the image by ~70 px: search wide enough to find the matches.
   LocalizationConfig config;
