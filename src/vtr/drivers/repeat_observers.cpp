@@ -82,7 +82,7 @@ RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
   csv_ << "frame,t,submap,localized,matches,inliers,quality,est_x,est_y,est_theta,est_lateral,"
           "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
           "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
-          "render_ms,experience_inliers,experiences_selected,reason\n";
+          "render_ms,experience_inliers,experiences_selected,carried,reason\n";
 }
 
 void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
@@ -95,16 +95,17 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
       s->frame_fault.empty() ? r.localization_reason : "frame skipped: " + s->frame_fault;
   const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
-  std::snprintf(
-      line, sizeof(line),
-      "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
-      "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,\"%s\"\n",
-      frames_++, s->stamp, static_cast<long long>(r.submap), r.localized, r.matches, r.inliers,
-      r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error, r.heading_error, p.x(),
-      p.y(), p.z(), truth.yaw, truth.projection.lateral, truth.heading_error, truth.projection.s,
-      s->command.v, s->command.omega, std::string(navigation::toString(r.route_state)).c_str(),
-      r.handoff, r.handoff_waited, t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms,
-      t.pipeline_ms, t.source_ms, r.experience_inliers, r.experiences_selected, reason.c_str());
+  std::snprintf(line, sizeof(line),
+                "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
+                "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\"\n",
+                frames_++, s->stamp, static_cast<long long>(r.submap), r.localized, r.matches,
+                r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
+                r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
+                truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
+                std::string(navigation::toString(r.route_state)).c_str(), r.handoff,
+                r.handoff_waited, t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms,
+                t.pipeline_ms, t.source_ms, r.experience_inliers, r.experiences_selected, r.carried,
+                reason.c_str());
   csv_ << line;
   if (!csv_) throw std::runtime_error("cannot write log " + file_.string() + " (disk full?)");
 }

@@ -296,6 +296,7 @@ RepeatFrame RepeatPipeline::recordOf(const localization::LocalizationResult& loc
   record.localized = loc.localized;
   record.candidates = loc.candidates;
   record.matches = loc.matches;
+  record.carried = loc.carried;
   record.inliers = loc.inliers;
   record.quality = loc.quality;
   record.localization_reason = loc.reason;

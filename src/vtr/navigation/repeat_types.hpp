@@ -83,6 +83,7 @@ struct RepeatFrame {
   int inliers = 0;
   int experience_inliers = 0;    ///< of the inliers, landmarks of stored repeat experiences
   int experiences_selected = 0;  ///< stored experiences matched besides the teach
+  int carried = 0;               ///< of the matches, carried along VO tracks (tracked_matches.hpp)
   double quality = 0.0;
   std::string localization_reason;                     ///< why not localized
   std::vector<localization::MatchedFeature> features;  ///< matched to the map, with inlier flags

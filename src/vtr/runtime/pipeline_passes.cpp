@@ -78,6 +78,7 @@ RepeatState repeatState(const navigation::RepeatFrame& f, const navigation::Repe
   s.inliers = f.inliers;
   s.experience_inliers = f.experience_inliers;
   s.experiences_selected = f.experiences_selected;
+  s.carried = f.carried;
   s.experiences_stored = p.experienceReport().stored;
   s.quality = f.quality;
   s.localization_reason = f.localization_reason;

@@ -45,6 +45,7 @@ struct RepeatState {
   int candidates = 0, matches = 0, inliers = 0;
   int experience_inliers = 0;          ///< of the inliers, from stored repeat experiences
   int experiences_selected = 0;        ///< stored experiences matched besides the teach
+  int carried = 0;                     ///< of the matches, carried along VO tracks
   std::size_t experiences_stored = 0;  ///< by this pass so far
   double quality = 0.0;  ///< inliers / matches of the final estimate (0 if rejected before it)
   std::string localization_reason;    ///< why not localized
