@@ -109,7 +109,17 @@ SubmapLocalizer::Mode SubmapLocalizer::mode(bool relocalizing) const {
 LocalizationResult SubmapLocalizer::localize(const vision::StereoFrame& frame,
                                              const geometry::Transform& T_m_c_prior,
                                              bool relocalizing, const Carried& carried) const {
-  return run(frame, T_m_c_prior, mode(relocalizing), carried);
+  if (!relocalizing) return run(frame, T_m_c_prior, mode(false), carried);
+  // After a dropout the dead-reckoned prior is often still good to centimetres: first the
+  // tracking search (fewer distractors than the wide window) with the normal rule, no close
+  // tier; the wide search and its stricter rule only when that does not localize.
+  Mode tracking = mode(false);
+  tracking.close_min_inliers = tracking.min_ransac_inliers = tracking.min_inliers;
+  LocalizationResult near = run(frame, T_m_c_prior, tracking, carried);
+  if (near.localized) return near;
+  LocalizationResult wide = run(frame, T_m_c_prior, mode(true), carried);
+  wide.time_ms += near.time_ms;
+  return wide;
 }
 
 LocalizationResult SubmapLocalizer::search(const vision::StereoFrame& frame,

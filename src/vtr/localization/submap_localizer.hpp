@@ -93,7 +93,8 @@ class SubmapLocalizer {
   const LocalizationConfig& config() const { return config_; }
 
   /// T_m_c_prior: predicted pose of the current left camera in the submap
-  /// frame. relocalizing: after a dropout (wider search and gate, more
+  /// frame. relocalizing: after a dropout (tried first as while tracking, without the close
+  /// tier; then a wider search and gate, more
   /// inliers needed). Throws std::invalid_argument when the frame's
   /// descriptors differ in width from the submap's. carried: matches known from earlier
   /// frames, used beside the descriptor matches when their feature and landmark are not

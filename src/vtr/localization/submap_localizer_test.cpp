@@ -193,6 +193,22 @@ TEST_F(SubmapLocalizerTest, RelocalizingAcceptsTheLargerCorrection) {
   EXPECT_FALSE(far.localized);
 }
 
+TEST_F(SubmapLocalizerTest, RelocalizingTriesTheTrackingRuleFirst) {
+  // 25 features: too few for the relocalize rule (40), enough for the normal one (20) when
+  // the dead-reckoned prior is still close, as VO is after a few metres.
+  const SubmapLocalizer localizer = allCandidates(scene_);
+  const vision::StereoFrame f = fewInlierFeatures(localizer, frame(), 25);
+  const LocalizationResult r = localizer.localize(f, offsetPose(truePose(), 0.05, 0.5), true);
+  ASSERT_TRUE(r.localized) << r.reason;
+  EXPECT_GE(r.inliers, 20);
+  EXPECT_LT(r.inliers, 40);
+  EXPECT_LT(positionError(r.T_m_c, truePose()), 0.02);
+  // 15 features: the close tier does not apply after a dropout.
+  const vision::StereoFrame few = fewInlierFeatures(localizer, frame(), 15);
+  EXPECT_FALSE(localizer.localize(few, offsetPose(truePose(), 0.05, 0.5), true).localized);
+  EXPECT_TRUE(localizer.localize(few, offsetPose(truePose(), 0.05, 0.5)).localized);
+}
+
 TEST_F(SubmapLocalizerTest, RmsGateRejectsNoisyFit) {
   LocalizationConfig config;
   config.max_rms_px = 0.3;
