@@ -114,7 +114,8 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       route_(routeIds(chain_), direction, config_.route),
       tracker_(config_.tracker),
       T_c_v_(store_.metadata().T_v_c.inverse()),
-      selector_(config_.experiences) {
+      selector_(config_.experiences),
+      close_guard_(config_.localization) {
   report_.recording = config_.experiences.record && store_.writable();
   if (config_.experiences.record && !store_.writable())
     report_.errors.push_back("experiences not stored: map " + store_.file().string() +
@@ -283,6 +284,7 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
   }
   T_m_c_ = *T_mnew_mold * T_m_c_;  // T_mnew_c = T_mnew_mold * T_mold_c
   tracked_matches_.moveTo(*T_mnew_mold);
+  close_guard_.moveTo(*T_mnew_mold);
   enterSubmap(std::move(next));
   route_.completeHandoff(RouteSubmapId{current_->id.value}, referencePath2d(*current_));
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
@@ -361,6 +363,7 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
                         outcome.reason + "); is the vehicle at the start of the route?");
   record.localized = true;
   T_m_c_ = outcome.T_ms_c;
+  close_guard_.anchor(T_m_c_);
   route_.start(RouteSubmapId{first.value}, referencePath2d(*current_));
   const double distance = route_.currentPath().project(poseInP()).distance_to_path;
   if (distance > config_.max_start_distance_m)
@@ -389,6 +392,8 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
   out.result = localizer_->localize(
       tracked.frame, prior, relocalizing,
       carry ? tracked_matches_.carried(tracks) : std::vector<localization::CarriedMatch>{});
+  close_guard_.propagate(T_prev_c);
+  close_guard_.check(out.result, prior);
   if (carry) tracked_matches_.update(tracks, out.result);
   selector_.observe(out.result);
   T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized

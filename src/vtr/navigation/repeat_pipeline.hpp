@@ -40,6 +40,7 @@
 
 #include "vtr/control/path_tracker.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/navigation/close_fit_guard.hpp"
 #include "vtr/navigation/experience_recorder.hpp"
 #include "vtr/navigation/experience_selector.hpp"
 #include "vtr/navigation/front_end.hpp"
@@ -148,6 +149,7 @@ class RepeatPipeline {
   std::vector<std::shared_ptr<const map::SubmapExperience>> current_experiences_;
   ExperienceSelector selector_;
   TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
+  CloseFitGuard close_guard_;       ///< close-tier fits stay near VO since the last full fit
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;
   std::string pass_label_, pass_changes_;
