@@ -30,6 +30,10 @@ extractor:
     rows: 6
     # strongest keypoints kept per cell; >= 1
     per_cell: 20
+    # a cell the detector leaves with fewer keypoints gets FAST corners of its own up to this many; 0 = off; >= 0
+    fill_per_cell: 5
+    # FAST threshold of the fill (grey levels); in [0, 255]
+    fill_threshold: 7
   # stereo matching: SAD patch search, or descriptors in both images; one of patch, descriptor
   method: patch
   # method patch: SAD search along the row

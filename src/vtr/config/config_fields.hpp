@@ -53,6 +53,11 @@ void fields(V& v, vision::GridConfig& c) {
   v.field("cols", c.cols, atLeast(1), "grid columns");
   v.field("rows", c.rows, atLeast(1), "grid rows");
   v.field("per_cell", c.per_cell, atLeast(1), "strongest keypoints kept per cell");
+  v.field("fill_per_cell", c.fill_per_cell, atLeast(0),
+          "a cell the detector leaves with fewer keypoints gets FAST corners of its own up "
+          "to this many; 0 = off");
+  v.field("fill_threshold", c.fill_threshold, closed(0, 255),
+          "FAST threshold of the fill (grey levels)");
 }
 
 template <class V>

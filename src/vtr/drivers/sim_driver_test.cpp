@@ -1,9 +1,11 @@
 // The simulator gate (style.md "the simulator is a gate"): teach the first metres of
 // paper-route in the simulator, repeat them closed loop through the rendered images from a
 // 0.3 m / 5 deg offset start, all through the runtime, and fail if the repeat stops early or
-// its ground-truth lateral error passes a bound. A second run crosses the first gravel hill
-// with the gravel re-laid where the rover drove: localization drops out there and VO alone
-// must carry the rover through to relocalization, as in the paper.
+// its ground-truth lateral error passes a bound. Two more runs cross the first gravel hill
+// with the gravel re-laid where the rover drove. With the grid's sparse cells filled
+// (the default), the walls and far texture keep it localized; without the fill,
+// localization drops out there and VO alone must carry the rover through to
+// relocalization, as in the paper.
 #include "vtr/drivers/sim_driver.hpp"
 
 #include <gtest/gtest.h>
@@ -37,13 +39,14 @@ struct ClosedLoopRun {
   std::size_t late_handoffs = 0;
 };
 
-ClosedLoopRun teachAndRepeat(double length, const std::string& changes) {
+ClosedLoopRun teachAndRepeat(double length, const std::string& changes, bool fill = true) {
   const fs::path map =
       fs::temp_directory_path() / ("vtr_closed_loop_" + std::to_string(::getpid()) + ".vtrmap");
   const sim::WorldSpec world = sim::loadWorld("paper-route");
   SimTeachOptions teach;
   teach.max_length_m = length;
   teach.progress = false;
+  if (!fill) teach.config.front_end.extractor.grid.fill_per_cell = 0;
   const SimTeachResult taught = teachInSim(world, map, teach);
   EXPECT_NEAR(taught.summary.length_m, length, 1.0);
   SimRepeatOptions repeat;
@@ -51,6 +54,7 @@ ClosedLoopRun teachAndRepeat(double length, const std::string& changes) {
   repeat.changes = changes;
   repeat.seed = 5;
   repeat.progress = false;
+  repeat.config.front_end = teach.config.front_end;
   auto late = std::make_shared<LateHandoffs>();
   ClosedLoopRun run;
   run.result = repeatInSim(world, taught.gt, repeat, {late});
@@ -75,8 +79,23 @@ TEST(SimDriver, RepeatsTheFirstMetresOfPaperRouteFromAnOffsetStart) {
   EXPECT_EQ(s.handoff_waits, 0u);
 }
 
-TEST(SimDriver, CarriesThroughReLaidGravelOnVisualOdometry) {
+TEST(SimDriver, StaysLocalizedOnReLaidGravelByTheFilledCells) {
   const ClosedLoopRun run = teachAndRepeat(kGravelTeachLength, "gravel");
+  const eval::RepeatSummary& s = run.result.summary;
+  std::cout << "gravel, filled cells: localized " << s.localized_percent << " %, longest dropout "
+            << s.longest_dropout_m << " m, lateral RMS " << s.lateral.rms << " m, max after 3 m "
+            << run.max_after_3m << " m\n";
+  EXPECT_TRUE(s.completed) << s.outcome;
+  EXPECT_GT(s.distance_m, kGravelTeachLength - 1.5);
+  EXPECT_GT(s.localized_percent, 98.0);  // 100 % measured; without the fill 86.9 %
+  EXPECT_LT(s.longest_dropout_m, 0.5);
+  EXPECT_LT(s.lateral.rms, 0.12);
+  EXPECT_LT(run.max_after_3m, 0.10);
+  EXPECT_EQ(run.late_handoffs, 0u);
+}
+
+TEST(SimDriver, CarriesThroughReLaidGravelOnVisualOdometry) {
+  const ClosedLoopRun run = teachAndRepeat(kGravelTeachLength, "gravel", false);
   const eval::RepeatSummary& s = run.result.summary;
   std::cout << "gravel: localized " << s.localized_percent << " %, longest dropout "
             << s.longest_dropout_m << " m, lateral RMS " << s.lateral.rms << " m, max after 3 m "

@@ -10,14 +10,20 @@ namespace vtr::odometry {
 namespace {
 
 // Current features binned in square cells of the search radius.
+bool inSubset(const vision::StereoFeature& f, FeatureSubset subset) {
+  return subset == FeatureSubset::kAll || f.fill == (subset == FeatureSubset::kFill);
+}
+
 class FeatureGrid {
  public:
-  FeatureGrid(const vision::StereoFrame& frame, int width, int height, double cell)
+  FeatureGrid(const vision::StereoFrame& frame, int width, int height, double cell,
+              FeatureSubset subset)
       : cell_(cell),
         cols_(std::max(1, int(std::ceil(width / cell)))),
         rows_(std::max(1, int(std::ceil(height / cell)))),
         bins_(cols_ * rows_) {
     for (std::size_t i = 0; i < frame.features.size(); ++i) {
+      if (!inSubset(frame.features[i], subset)) continue;
       const auto& o = frame.features[i].obs;
       bins_[index(col(o.u), row(o.v))].push_back(static_cast<int>(i));
     }
@@ -64,12 +70,12 @@ std::vector<Correspondence> matchFrames(const camera::StereoRig& rig,
                                         const geometry::Transform& T_c_r,
                                         const FrameMatchConfig& cfg) {
   const double radius = cfg.search_radius_px;
-  const FeatureGrid grid(cur, rig.width, rig.height, radius);
+  const FeatureGrid grid(cur, rig.width, rig.height, radius, cfg.subset);
   const int bytes = cur.descriptors.cols;
   std::vector<Best> for_ref(ref.size()), for_cur(cur.size());
   for (std::size_t i = 0; i < ref.size(); ++i) {
     const vision::StereoFeature& f = ref.features[i];
-    if (f.p_c.z() > cfg.max_depth_m) continue;
+    if (!inSubset(f, cfg.subset) || f.p_c.z() > cfg.max_depth_m) continue;
     const geometry::Vec3 p_c = T_c_r * f.p_c;
     if (p_c.z() < 0.1) continue;
     const camera::StereoObservation pred = camera::project(rig, p_c);

@@ -11,11 +11,19 @@
 
 namespace vtr::odometry {
 
+/// Which features take part, in both frames (vision::StereoFeature::fill).
+enum class FeatureSubset {
+  kAll,
+  kStrong,  ///< the detector's strongest
+  kFill,    ///< the fill of sparse grid cells
+};
+
 struct FrameMatchConfig {
   double search_radius_px = 40.0;
   int max_distance = 64;
   double ratio = 0.9;
   double max_depth_m = 80.0;
+  FeatureSubset subset = FeatureSubset::kAll;
 };
 
 std::vector<Correspondence> matchFrames(const camera::StereoRig& rig,

@@ -1,5 +1,6 @@
 #include "vtr/odometry/visual_odometry.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -29,6 +30,7 @@ struct VisualOdometry::State {
 
   vision::StereoFrame keyframe;
   std::vector<TrackId> keyframe_ids;
+  std::size_t keyframe_strong = 0;  ///< keyframe features not from the cell fill
   geometry::Transform T_o_kf = geometry::Transform::Identity();
   geometry::Transform T_o_prev = geometry::Transform::Identity();
   geometry::Transform T_c_prev_velocity = geometry::Transform::Identity();
@@ -43,6 +45,9 @@ struct VisualOdometry::State {
                    const geometry::Transform& T_o_c) {
     keyframe = frame;
     keyframe_ids = ids;
+    keyframe_strong = static_cast<std::size_t>(
+        std::count_if(frame.features.begin(), frame.features.end(),
+                      [](const vision::StereoFeature& f) { return !f.fill; }));
     T_o_kf = T_o_c;
   }
 
@@ -50,11 +55,13 @@ struct VisualOdometry::State {
     if (geometry::translationNorm(T_c_kf) >= config.keyframe_min_translation_m) return true;
     if (geometry::rotationAngle(T_c_kf) >= config.keyframe_min_rotation_deg * kDegToRad)
       return true;
-    return inliers < config.keyframe_min_match_fraction * double(keyframe.size());
+    return inliers < config.keyframe_min_match_fraction * double(keyframe_strong);
   }
 
   std::optional<RansacResult> estimate(const std::vector<Correspondence>& cs,
                                        const geometry::Transform& prior, FrameEstimate& out);
+  void continueFillTracks(const vision::StereoFrame& frame, const geometry::Transform& T_c_kf,
+                          FrameEstimate& out) const;
 };
 
 std::optional<RansacResult> VisualOdometry::State::estimate(const std::vector<Correspondence>& cs,
@@ -75,6 +82,19 @@ std::optional<RansacResult> VisualOdometry::State::estimate(const std::vector<Co
   out.times.refine_ms = ms(t1, Clock::now());
   if (static_cast<int>(ransac->inliers.size()) < config.min_inliers) return std::nullopt;
   return ransac;
+}
+
+// Matches the fill features of the keyframe and the frame under the estimated motion
+// and gives those consistent with it their keyframe feature's track id.
+void VisualOdometry::State::continueFillTracks(const vision::StereoFrame& frame,
+                                               const geometry::Transform& T_c_kf,
+                                               FrameEstimate& out) const {
+  constexpr double kFillRadiusPx = 8.0;  // around the prediction by the estimated motion
+  const FrameMatchConfig mc{kFillRadiusPx, config.max_descriptor_distance, config.match_ratio,
+                            config.max_depth_m, FeatureSubset::kFill};
+  const std::vector<Correspondence> cs = matchFrames(rig, keyframe, frame, T_c_kf, mc);
+  for (int i : inlierIndices(rig, T_c_kf, cs, config.ransac_threshold_px))
+    out.track_ids[cs[i].cur] = keyframe_ids[cs[i].ref];
 }
 
 VisualOdometry::VisualOdometry(const camera::StereoRig& rig, const OdometryConfig& config)
@@ -103,9 +123,12 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
   }
   const geometry::Transform T_prev_kf = s.T_o_prev.inverse() * s.T_o_kf;
   const geometry::Transform prior_T_c_kf = s.T_c_prev_velocity * T_prev_kf;
+  // The motion comes from the detector's strongest features alone; the fill features
+  // of sparse cells (weaker corners) only continue their tracks under that motion.
   FrameMatchConfig mc{
       s.consecutive_failures > 0 ? s.config.search_radius_lost_px : s.config.search_radius_px,
-      s.config.max_descriptor_distance, s.config.match_ratio, s.config.max_depth_m};
+      s.config.max_descriptor_distance, s.config.match_ratio, s.config.max_depth_m,
+      FeatureSubset::kStrong};
   const auto t0 = Clock::now();
   std::vector<Correspondence> cs = matchFrames(s.rig, s.keyframe, frame, prior_T_c_kf, mc);
   if (s.config.subpixel_refinement)
@@ -121,6 +144,7 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
     out.status = TrackingStatus::kTracked;
     out.inliers = static_cast<int>(est->inliers.size());
     for (int i : est->inliers) out.track_ids[cs[i].cur] = s.keyframe_ids[cs[i].ref];
+    s.continueFillTracks(frame, T_c_kf, out);
     s.consecutive_failures = 0;
   } else {
     out.status = TrackingStatus::kPredicted;

@@ -66,5 +66,54 @@ TEST(VisualOdometry, PredictsThroughABadFrameAndRecovers) {
   EXPECT_TRUE(est.T_o_c.matrix().allFinite());
 }
 
+// Features of sparse grid cells (vision::StereoFeature::fill) continue their tracks but
+// take no part in the motion: a third of the features are fill, half of those 15 px off
+// in u and in disparity each frame; the poses equal those of VO on the frames without
+// any of them.
+TEST(VisualOdometry, FillFeaturesKeepTracksButDoNotMoveTheEstimate) {
+  const auto rig = testing::testRig();
+  const auto scene = testing::makeScene(3000, 13);
+  std::mt19937 rng(4);
+  VisualOdometry with_fill(rig), strong_only(rig);
+  std::unordered_map<std::uint64_t, int> good_fill_seen, bad_fill_seen;
+  FrameEstimate a, b;
+  for (int k = 0; k < 15; ++k) {
+    std::vector<int> landmark;
+    vision::StereoFrame frame = testing::observe(scene, rig, poseAt(k), 0.2, rng, &landmark);
+    vision::StereoFrame strong;
+    std::vector<int> rows;
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      vision::StereoFeature& f = frame.features[i];
+      f.fill = landmark[i] % 3 == 0;
+      if (landmark[i] % 6 == 0) {
+        const double off = k % 2 == 0 ? 15.0 : -15.0;
+        f.obs.u += off;
+        f.obs.d = std::max(1.0, f.obs.d + off);
+        f.p_c = camera::triangulate(rig, f.obs);
+      }
+      if (!f.fill) {
+        strong.features.push_back(f);
+        rows.push_back(static_cast<int>(i));
+      }
+    }
+    strong.descriptors.create(static_cast<int>(rows.size()), 32, CV_8U);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      frame.descriptors.row(rows[r]).copyTo(strong.descriptors.row(static_cast<int>(r)));
+    a = with_fill.process(frame);
+    b = strong_only.process(strong);
+    ASSERT_EQ(a.status, b.status) << "frame " << k;
+    EXPECT_EQ(a.inliers, b.inliers) << "frame " << k;
+    EXPECT_LT((a.T_o_c.matrix() - b.T_o_c.matrix()).norm(), 1e-12) << "frame " << k;
+    for (std::size_t i = 0; i < frame.size(); ++i)
+      if (frame.features[i].fill)
+        ++(landmark[i] % 6 == 0 ? bad_fill_seen : good_fill_seen)[a.track_ids[i].value];
+  }
+  int good_multi = 0, bad_multi = 0;
+  for (const auto& [id, n] : good_fill_seen) good_multi += n > 1;
+  for (const auto& [id, n] : bad_fill_seen) bad_multi += n > 1;
+  EXPECT_GT(good_multi, 100);             // fill features consistent with the motion keep their ids
+  EXPECT_LT(bad_multi, good_multi / 10);  // 15 px off: (almost) never continued
+}
+
 }  // namespace
 }  // namespace vtr::odometry

@@ -16,6 +16,11 @@ class FeatureDetector {
   /// descriptor row per keypoint.
   virtual void detectAndDescribe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints,
                                  cv::Mat& descriptors) = 0;
+  /// Keypoints only (with their orientation when the type has one).
+  virtual std::vector<cv::KeyPoint> detect(const cv::Mat& image) = 0;
+  /// Descriptors of keypoints from detect() on the same image, one row per keypoint;
+  /// keypoints the descriptor cannot cover are removed from `keypoints`.
+  virtual cv::Mat describe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints) = 0;
   virtual FeatureType type() const = 0;
   /// Scale between pyramid levels (octave o has scale factor^o).
   virtual double scaleFactor() const = 0;

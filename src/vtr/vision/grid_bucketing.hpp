@@ -9,6 +9,10 @@ struct GridConfig {
   int cols = 16;
   int rows = 6;
   int per_cell = 20;
+  /// A cell the detector leaves with fewer keypoints gets FAST corners of its own up to
+  /// this many (cell_fill.hpp); 0 = off.
+  int fill_per_cell = 5;
+  int fill_threshold = 7;  ///< FAST threshold of the fill (grey levels)
 };
 
 /// Indices of the kept keypoints (strongest response first within a cell).

@@ -22,13 +22,22 @@ class OrbDetector final : public FeatureDetector {
 
   void detectAndDescribe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints,
                          cv::Mat& descriptors) override {
-    if (!upright_) {
-      orb_->detectAndCompute(image, cv::noArray(), keypoints, descriptors);
-      return;
-    }
+    keypoints = detect(image);
+    descriptors = describe(image, keypoints);
+  }
+
+  std::vector<cv::KeyPoint> detect(const cv::Mat& image) override {
+    std::vector<cv::KeyPoint> keypoints;
     orb_->detect(image, keypoints);
-    for (cv::KeyPoint& k : keypoints) k.angle = 0.0f;
+    if (upright_)
+      for (cv::KeyPoint& k : keypoints) k.angle = 0.0f;
+    return keypoints;
+  }
+
+  cv::Mat describe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints) override {
+    cv::Mat descriptors;
     orb_->compute(image, keypoints, descriptors);  // provided keypoints keep their angle
+    return descriptors;
   }
 
   FeatureType type() const override {

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vtr/vision/cell_fill.hpp"
+
 namespace vtr::vision {
 namespace {
 
@@ -44,19 +46,25 @@ StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, 
   checkImage(left, "left", rig_);
   checkImage(right, "right", rig_);
   const auto t0 = Clock::now();
-  std::vector<cv::KeyPoint> left_all, right_kps;
-  cv::Mat left_desc_all, right_desc;
-  detector_->detectAndDescribe(left, left_all, left_desc_all);
+  // Detect many candidates, spread them over the grid, then describe only those kept:
+  // a view dominated by strong texture (gravel) no longer crowds weak but stable texture
+  // (walls, far terrain) out of the candidates, and descriptors cost only what is kept.
+  const std::vector<cv::KeyPoint> left_all = detector_->detect(left);
+  std::vector<cv::KeyPoint> right_kps;
+  cv::Mat right_desc;
   if (config_.method == StereoMethod::kDescriptor)
     detector_->detectAndDescribe(right, right_kps, right_desc);
   const std::vector<int> kept = bucketKeypoints(left_all, rig_.width, rig_.height, config_.grid);
   std::vector<cv::KeyPoint> left_kps;
   left_kps.reserve(kept.size());
-  cv::Mat left_desc(static_cast<int>(kept.size()), left_desc_all.cols, left_desc_all.type());
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    left_kps.push_back(left_all[kept[i]]);
-    left_desc_all.row(kept[i]).copyTo(left_desc.row(static_cast<int>(i)));
-  }
+  for (int i : kept) left_kps.push_back(left_all[static_cast<std::size_t>(i)]);
+  const CellFillOptions fill{.border = config_.orb.edge_threshold,
+                             .size = static_cast<float>(config_.orb.patch_size),
+                             .oriented = detector_->type() == FeatureType::kOrb};
+  for (const cv::KeyPoint& k : fillSparseCells(left, left_kps, config_.grid, fill))
+    left_kps.push_back(k);
+  // describe() may reorder the keypoints (ORB groups them by level).
+  const cv::Mat left_desc = detector_->describe(left, left_kps);
   const auto t1 = Clock::now();
 
   const std::vector<StereoMatch> matches =
@@ -78,6 +86,7 @@ StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, 
     f.cov_c = camera::triangulationCovariance(rig_, f.obs, config_.pixel_sigma);
     f.response = left_kps[m.left].response;
     f.octave = static_cast<std::uint8_t>(left_kps[m.left].octave);
+    f.fill = left_kps[m.left].class_id == kFillClassId;
     frame.features.push_back(f);
     left_desc.row(m.left).copyTo(frame.descriptors.row(static_cast<int>(i)));
   }

@@ -1,7 +1,8 @@
 #pragma once
-// The stereo front end: a rectified pair in, a StereoFrame out. Detects and
-// describes keypoints in both images, spreads the left ones over a grid,
-// matches them along epipolar rows and triangulates each match.
+// The stereo front end: a rectified pair in, a StereoFrame out. Detects keypoints,
+// spreads the left ones over a grid, fills the cells the detector left sparse with
+// weaker corners of their own (cell_fill.hpp, marked StereoFeature::fill), describes
+// what is kept, matches it along epipolar rows and triangulates each match.
 #include <memory>
 #include <opencv2/core.hpp>
 

@@ -25,6 +25,9 @@ struct StereoFeature {
   geometry::Mat3 cov_c = geometry::Mat3::Zero();  ///< covariance of p_c (m^2), first order
   float response = 0.0f;                          ///< detector score
   std::uint8_t octave = 0;                        ///< pyramid level the keypoint came from
+  /// Found by the fill of a sparse grid cell (cell_fill.hpp), not among the detector's
+  /// strongest: weaker corners, used for tracks and localization, not for VO's motion.
+  bool fill = false;
 };
 
 struct StereoFrame {

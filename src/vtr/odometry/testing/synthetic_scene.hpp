@@ -28,10 +28,11 @@ inline Scene makeScene(int n, unsigned seed) {
   return s;
 }
 
-/// The stereo frame seen from T_w_c, with pixel noise sigma_px.
+/// The stereo frame seen from T_w_c, with pixel noise sigma_px; landmark_of, when given,
+/// receives the scene landmark of each feature.
 inline vision::StereoFrame observe(const Scene& s, const camera::StereoRig& rig,
                                    const geometry::Transform& T_w_c, double sigma_px,
-                                   std::mt19937& rng) {
+                                   std::mt19937& rng, std::vector<int>* landmark_of = nullptr) {
   std::normal_distribution<double> noise(0.0, sigma_px);
   vision::StereoFrame f;
   std::vector<int> rows;
@@ -54,6 +55,7 @@ inline vision::StereoFrame observe(const Scene& s, const camera::StereoRig& rig,
   f.descriptors.create(int(rows.size()), 32, CV_8U);
   for (std::size_t k = 0; k < rows.size(); ++k)
     s.descriptors.row(rows[k]).copyTo(f.descriptors.row(int(k)));
+  if (landmark_of) *landmark_of = rows;
   return f;
 }
 
