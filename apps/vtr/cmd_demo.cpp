@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "option_checks.hpp"
 #include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
+#include "vtr/map/map_store.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/report/repeat_report.hpp"
 #include "vtr/sim/appearance.hpp"
@@ -98,6 +100,18 @@ std::string machineNote() {
   return "machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 }
 
+// The reused teach map's submaps, landmarks and size, as a teach would have reported them.
+void describeStore(navigation::TeachSummary& s) {
+  const map::MapStore store = map::MapStore::open(s.store);
+  for (const map::SubmapInfo& info : store.listSubmaps()) {
+    ++s.submaps;
+    s.landmarks += static_cast<std::size_t>(info.landmark_count);
+    s.fallback_planes += info.plane_method != map::PlaneMethod::kWeightedLandmarks;
+  }
+  s.bytes = static_cast<std::int64_t>(std::filesystem::file_size(s.store));
+  if (s.length_m > 0.0) s.mb_per_km = s.bytes / 1e6 / (s.length_m / 1000.0);
+}
+
 drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
                                      const DemoOptions& opt, const runtime::Config& config) {
   if (opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
@@ -109,6 +123,7 @@ drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::fil
     teach.summary.store = out / "teach.vtrmap";
     teach.summary.frames = teach.gt.size();
     teach.summary.length_m = teach.track.distance.back();
+    describeStore(teach.summary);
     return teach;
   }
   std::cout << "demo: teaching " << opt.world << " in the simulator" << std::endl;
