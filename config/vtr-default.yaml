@@ -264,6 +264,8 @@ repeat:
   max_start_distance_m: 1.0
   # after a dropout, the wide relocalizing search only once this far on VO alone (m); >= 0
   relocalize_after_m: 5.0
+  # frames in a row whose well-supported fit was refused only by the tracking gate, with the same correction, before the next relocalizes (the prior is wrong); 0 = never; >= 0
+  relocalize_after_refusals: 3
   # the start search while the vehicle stands still
   start:
     # frames standing still before a refusal; >= 1

@@ -316,6 +316,10 @@ void fields(V& v, navigation::RepeatConfig& c) {
           "refuse a start farther than this from the path (m)");
   v.field("relocalize_after_m", c.relocalize_after_m, atLeast(0.0),
           "after a dropout, the wide relocalizing search only once this far on VO alone (m)");
+  v.field("relocalize_after_refusals", c.relocalize_after_refusals, atLeast(0),
+          "frames in a row whose well-supported fit was refused only by the tracking gate, "
+          "with the same correction, before the next relocalizes (the prior is wrong); 0 = "
+          "never");
   v.section("start", "the start search while the vehicle stands still",
             [&] { fields(v, c.start); });
   v.section("experiences", "experiences: what a pass stores and what it localizes against",

@@ -115,7 +115,8 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       tracker_(config_.tracker),
       T_c_v_(store_.metadata().T_v_c.inverse()),
       selector_(config_.experiences),
-      close_guard_(config_.localization) {
+      close_guard_(config_.localization),
+      gate_refusals_(config_.localization, config_.relocalize_after_refusals) {
   report_.recording = config_.experiences.record && store_.writable();
   if (config_.experiences.record && !store_.writable())
     report_.errors.push_back("experiences not stored: map " + store_.file().string() +
@@ -386,7 +387,8 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
     tracked_matches_.forgetLandmarkIndices();  // indices of another set, the same frame m
   }
   const bool relocalizing =
-      !last_localized_ && route_.status().unlocalized_distance > config_.relocalize_after_m;
+      (!last_localized_ && route_.status().unlocalized_distance > config_.relocalize_after_m) ||
+      gate_refusals_.relocalize();
   const std::vector<odometry::TrackId>& tracks = tracked.estimate.track_ids;
   const bool carry = config_.localization.carry_matches;
   out.result = localizer_->localize(
@@ -394,6 +396,7 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
       carry ? tracked_matches_.carried(tracks) : std::vector<localization::CarriedMatch>{});
   close_guard_.propagate(T_prev_c);
   close_guard_.check(out.result, prior);
+  gate_refusals_.observe(out.result, prior);
   if (carry) tracked_matches_.update(tracks, out.result);
   selector_.observe(out.result);
   T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized

@@ -44,6 +44,7 @@
 #include "vtr/navigation/experience_recorder.hpp"
 #include "vtr/navigation/experience_selector.hpp"
 #include "vtr/navigation/front_end.hpp"
+#include "vtr/navigation/gate_refusals.hpp"
 #include "vtr/navigation/map_localizer.hpp"
 #include "vtr/navigation/repeat_types.hpp"
 #include "vtr/navigation/route_geometry.hpp"
@@ -150,6 +151,7 @@ class RepeatPipeline {
   ExperienceSelector selector_;
   TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
   CloseFitGuard close_guard_;       ///< close-tier fits stay near VO since the last full fit
+  GateRefusals gate_refusals_;      ///< a wrong prior, refused fit after fit
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;
   std::string pass_label_, pass_changes_;

@@ -97,6 +97,60 @@ TEST_F(RepeatPipelineTest, HandsOverAsOftenAsALongStepNeeds) {
   for (const RepeatFrame& r : records) EXPECT_TRUE(r.localized) << "frame " << r.index;
 }
 
+/// A localizer whose tracking fits land 0.5 m to the side of the prior, as after a start on
+/// a false fit: refused by the tracking gate, accepted by the relocalizing one.
+class WrongPriorLocalizer final : public MapLocalizer {
+ public:
+  void setSubmap(std::shared_ptr<const map::Submap>) override {}
+  localization::LocalizationResult localize(
+      const vision::StereoFrame&, const geometry::Transform& prior, bool relocalizing,
+      const std::vector<localization::CarriedMatch>&) override {
+    relocalizing_calls.push_back(relocalizing);
+    localization::LocalizationResult r;
+    geometry::Transform side = geometry::Transform::Identity();
+    side.translation().x() = 0.5;
+    r.fit = prior * side;
+    r.inliers = r.matches = 300;
+    r.correction_m = 0.5;
+    r.localized = relocalizing;
+    r.T_m_c = r.localized ? *r.fit : prior;
+    if (!r.localized) r.reason = "correction 0.50 m exceeds gate 0.40 m";
+    return r;
+  }
+  localization::LocalizationResult search(const vision::StereoFrame&,
+                                          const geometry::Transform& prior) override {
+    localization::LocalizationResult r;  // the start: found where it was put
+    r.localized = true;
+    r.fit = r.T_m_c = prior;
+    r.inliers = r.matches = 300;
+    return r;
+  }
+  std::vector<bool> relocalizing_calls;
+};
+
+TEST_F(RepeatPipelineTest, AWrongPriorRefusedFrameAfterFrameRelocalizesAtOnce) {
+  auto owned = std::make_unique<WrongPriorLocalizer>();
+  WrongPriorLocalizer* localizer = owned.get();
+  RepeatConfig config;  // relocalize_after_refusals = 3
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward, config, {},
+                        std::move(owned));
+  const std::vector<RepeatFrame> records = driveFrames(repeat, *route_, {0, 1, 2, 3, 4, 5});
+  ASSERT_EQ(records.size(), 6u);
+  ASSERT_EQ(localizer->relocalizing_calls.size(), 5u);  // frame 0 was the start
+  EXPECT_EQ(localizer->relocalizing_calls, (std::vector<bool>{false, false, false, true, false}));
+  EXPECT_FALSE(records[3].localized);
+  EXPECT_TRUE(records[4].localized);   // moved 0.5 m in one step, after three refusals
+  EXPECT_FALSE(records[5].localized);  // the fake keeps its 0.5 m offset: refused again
+
+  config.relocalize_after_refusals = 0;  // off: the tracking gate holds until 5 m on VO
+  auto never = std::make_unique<WrongPriorLocalizer>();
+  WrongPriorLocalizer* second = never.get();
+  RepeatPipeline held(openRepeatStore(store()), kRig, control::Direction::kForward, config, {},
+                      std::move(never));
+  driveFrames(held, *route_, {0, 1, 2, 3, 4, 5});
+  for (bool r : second->relocalizing_calls) EXPECT_FALSE(r);
+}
+
 TEST_F(RepeatPipelineTest, StopsAtASubmapThatCannotBeLoadedAndNamesIt) {
   std::vector<map::SubmapId> chain;
   {

@@ -31,6 +31,10 @@ struct RepeatConfig {
   /// inliers and gates: VO drifts ~1 %, so the prior stays good to a centimetre or two) until
   /// the vehicle has driven this far on VO alone; then the wide relocalizing search and gates.
   double relocalize_after_m = 5.0;
+  /// Frames in a row whose fit (at least localization.relocalize_min_inliers inliers) was
+  /// refused only by the tracking gate, all with the same correction, after which the next
+  /// frame relocalizes at once: the prior is wrong (gate_refusals.hpp); 0 = never.
+  int relocalize_after_refusals = 3;
   /// How the start searches while the vehicle stands still (zero command) before it is
   /// refused.
   StartSearchConfig start;
