@@ -7,12 +7,6 @@
 namespace vtr::vision {
 namespace {
 
-int cellOf(const cv::Point2f& pt, int width, int height, const GridConfig& grid) {
-  const int cx = std::clamp(static_cast<int>(pt.x * grid.cols / width), 0, grid.cols - 1);
-  const int cy = std::clamp(static_cast<int>(pt.y * grid.rows / height), 0, grid.rows - 1);
-  return cy * grid.cols + cx;
-}
-
 // The strongest FAST corners inside `cell` (clipped to the usable area), at most `want`.
 std::vector<cv::KeyPoint> cornersIn(const cv::Mat& image, const cv::Rect& cell, int threshold,
                                     int want) {
@@ -65,7 +59,7 @@ std::vector<cv::KeyPoint> fillSparseCells(const cv::Mat& image,
   const int width = image.cols, height = image.rows;
   std::vector<int> count(static_cast<std::size_t>(grid.cols * grid.rows), 0);
   for (const cv::KeyPoint& k : kept)
-    ++count[static_cast<std::size_t>(cellOf(k.pt, width, height, grid))];
+    ++count[static_cast<std::size_t>(gridCell(k.pt, width, height, grid))];
   const int border = std::max(options.border, 3);
   const cv::Rect usable(border, border, width - 2 * border, height - 2 * border);
   if (usable.width <= 0 || usable.height <= 0) return added;
@@ -74,7 +68,7 @@ std::vector<cv::KeyPoint> fillSparseCells(const cv::Mat& image,
     for (int cx = 0; cx < grid.cols; ++cx) {
       const int want = grid.fill_per_cell - count[static_cast<std::size_t>(cy * grid.cols + cx)];
       if (want <= 0) continue;
-      // The same integer cell bounds cellOf() assigns points by.
+      // The same integer cell bounds gridCell() assigns points by.
       const int x0 = (cx * width + grid.cols - 1) / grid.cols;
       const int x1 = ((cx + 1) * width + grid.cols - 1) / grid.cols;
       const int y0 = (cy * height + grid.rows - 1) / grid.rows;

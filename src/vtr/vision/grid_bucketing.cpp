@@ -5,6 +5,12 @@
 
 namespace vtr::vision {
 
+int gridCell(const cv::Point2f& pt, int width, int height, const GridConfig& grid) {
+  const int cx = std::clamp(static_cast<int>(pt.x * grid.cols / width), 0, grid.cols - 1);
+  const int cy = std::clamp(static_cast<int>(pt.y * grid.rows / height), 0, grid.rows - 1);
+  return cy * grid.cols + cx;
+}
+
 std::vector<int> bucketKeypoints(const std::vector<cv::KeyPoint>& keypoints, int width, int height,
                                  const GridConfig& config) {
   std::vector<int> order(keypoints.size());
@@ -16,10 +22,7 @@ std::vector<int> bucketKeypoints(const std::vector<cv::KeyPoint>& keypoints, int
   std::vector<int> kept;
   kept.reserve(std::min<std::size_t>(keypoints.size(), cells * config.per_cell));
   for (int i : order) {
-    const cv::Point2f& pt = keypoints[i].pt;
-    const int cx = std::clamp(static_cast<int>(pt.x * config.cols / width), 0, config.cols - 1);
-    const int cy = std::clamp(static_cast<int>(pt.y * config.rows / height), 0, config.rows - 1);
-    int& n = count[cy * config.cols + cx];
+    int& n = count[gridCell(keypoints[i].pt, width, height, config)];
     if (n < config.per_cell) {
       ++n;
       kept.push_back(i);

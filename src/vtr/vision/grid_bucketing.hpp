@@ -15,6 +15,10 @@ struct GridConfig {
   int fill_threshold = 7;  ///< FAST threshold of the fill (grey levels)
 };
 
+/// The cell (row-major index) of `grid` that image point `pt` falls in; points outside
+/// the image go to the nearest cell.
+int gridCell(const cv::Point2f& pt, int width, int height, const GridConfig& grid);
+
 /// Indices of the kept keypoints (strongest response first within a cell).
 std::vector<int> bucketKeypoints(const std::vector<cv::KeyPoint>& keypoints, int width, int height,
                                  const GridConfig& config);
