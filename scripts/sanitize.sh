@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 QUICK_MODULES="core geometry camera vision odometry localization control navigation runtime"
-EXCLUDE="Example|SimDriver|LiveCamera|RawRecording"
+EXCLUDE="Example|SimPasses|LiveCamera|RawRecording"
 
 cmake --preset sanitize >/dev/null
 labels=""

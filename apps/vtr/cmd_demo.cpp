@@ -21,10 +21,10 @@
 #include "config_option.hpp"
 #include "demo_experiences.hpp"
 #include "option_checks.hpp"
-#include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
+#include "vtr/passes/sim_passes.hpp"
 #include "vtr/report/repeat_report.hpp"
 #include "vtr/sim/appearance.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -41,8 +41,8 @@ struct DemoOptions {
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::string config;
   std::string passes;  ///< comma-separated pass kinds; empty: the default six (or one, quick)
-  double start_lateral = drivers::SimRepeatOptions{}.start_lateral;
-  double start_heading = drivers::SimRepeatOptions{}.start_heading_deg;
+  double start_lateral = passes::SimRepeatOptions{}.start_lateral;
+  double start_heading = passes::SimRepeatOptions{}.start_heading_deg;
   int experiences = 0;  ///< > 0: the drifting series with and without experiences
   std::uint64_t drift_seed = 1;
 };
@@ -112,14 +112,14 @@ void describeStore(navigation::TeachSummary& s) {
   if (s.length_m > 0.0) s.mb_per_km = s.bytes / 1e6 / (s.length_m / 1000.0);
 }
 
-drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
-                                     const DemoOptions& opt, const runtime::Config& config) {
+passes::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
+                                    const DemoOptions& opt, const runtime::Config& config) {
   if (opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
       std::filesystem::exists(out / "teach_gt.tum")) {
     std::cout << "demo: reusing the teach pass in " << out.string() << std::endl;
-    drivers::SimTeachResult teach;
+    passes::SimTeachResult teach;
     teach.gt = io::readTrajectory(out / "teach_gt.tum", io::TrajectoryFormat::kTum);
-    teach.track = drivers::passTrack("teach", teach.gt);
+    teach.track = observers::passTrack("teach", teach.gt);
     teach.summary.store = out / "teach.vtrmap";
     teach.summary.frames = teach.gt.size();
     teach.summary.length_m = teach.track.distance.back();
@@ -127,10 +127,10 @@ drivers::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::fil
     return teach;
   }
   std::cout << "demo: teaching " << opt.world << " in the simulator" << std::endl;
-  drivers::SimTeachOptions o;
+  passes::SimTeachOptions o;
   o.max_length_m = opt.max_length;
   o.config = config;
-  drivers::SimTeachResult teach = drivers::teachInSim(world, out / "teach.vtrmap", o);
+  passes::SimTeachResult teach = passes::teachInSim(world, out / "teach.vtrmap", o);
   io::writeTrajectory(out / "teach_gt.tum", teach.gt, io::TrajectoryFormat::kTum);
   return teach;
 }
@@ -141,7 +141,7 @@ void runDemo(const DemoOptions& opt) {
   std::filesystem::create_directories(out);
   const sim::WorldSpec world = sim::loadWorld(opt.world);
   const runtime::Config config = loadRunConfig(opt.config);
-  const drivers::SimTeachResult teach = teachOrReuse(world, out, opt, config);
+  const passes::SimTeachResult teach = teachOrReuse(world, out, opt, config);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
   if (opt.experiences > 0) {
     ExperienceDemoOptions e;
@@ -160,7 +160,7 @@ void runDemo(const DemoOptions& opt) {
   const std::vector<DemoRepeat> passes =
       opt.passes.empty() ? demoRepeats(opt.quick) : parsePasses(opt.passes);
   for (const DemoRepeat& r : passes) {
-    drivers::SimRepeatOptions o;
+    passes::SimRepeatOptions o;
     o.name = r.name;
     o.map = out / "teach.vtrmap";
     o.changes = r.changes;
@@ -174,7 +174,7 @@ void runDemo(const DemoOptions& opt) {
     std::cout << "demo: repeat " << r.name << " (changes: " << r.changes
               << (r.reverse ? ", reverse" : "") << ")" << std::endl;
     try {
-      drivers::RepeatResult res = drivers::repeatInSim(world, teach.gt, o);
+      observers::RepeatResult res = passes::repeatInSim(world, teach.gt, o);
       io::writeTrajectory(out / ("repeat_" + r.name + "_gt.tum"), res.gt,
                           io::TrajectoryFormat::kTum);
       report.repeats.push_back(res.track);

@@ -6,9 +6,9 @@
 #include "config_option.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
-#include "vtr/drivers/odometry_run.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/io/trajectory_io.hpp"
+#include "vtr/passes/odometry_run.hpp"
 
 namespace vtr::cli {
 
@@ -32,10 +32,10 @@ void addOdometryCommand(CLI::App& app) {
     const auto format = io::parseTrajectoryFormat(opt->format);
     const runtime::Config config = loadRunConfig(opt->config);
     const auto dataset = io::openDataset(opt->dataset);
-    const drivers::OdometryRun run =
-        drivers::runOdometry(*dataset, opt->max_frames, true, config.front_end);
+    const passes::OdometryRun run =
+        passes::runOdometry(*dataset, opt->max_frames, true, config.front_end);
     io::writeTrajectory(opt->out, run.poses, format);
-    std::cout << drivers::formatOdometrySummary(*dataset, run);
+    std::cout << passes::formatOdometrySummary(*dataset, run);
     std::cout << "wrote " << run.poses.size() << " poses to " << opt->out << "\n";
   });
 }

@@ -1,4 +1,4 @@
-// vtr repeat: the repeat pass, through the runtime (vtr/drivers).
+// vtr repeat: the repeat pass, through the runtime (vtr/passes).
 //   vtr repeat --map ROUTE --sim WORLD [--reverse] [--changes lighting,gravel,blur,...]
 //              [--drift-pass K --drift-passes N --drift-seed S]
 //       drives the simulated rover closed loop from an offset start and logs every frame
@@ -6,7 +6,7 @@
 //       teach pass) or, without it, against the world's route.
 //   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
 //       localizes a recorded sequence against the map open loop (no control) and, with
-//       ground truth, measures the localization error (drivers/dataset_driver.hpp).
+//       ground truth, measures the localization error (passes/dataset_passes.hpp).
 // SIGINT / SIGTERM stop the pass between frames (zero command): the pass is aborted in the
 // map with the reason, the experiences of its finished submaps kept; one line says so, the
 // exit code is 130 / 143.
@@ -23,10 +23,10 @@
 #include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "stopped_line.hpp"
-#include "vtr/drivers/dataset_driver.hpp"
-#include "vtr/drivers/sim_driver.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/passes/dataset_passes.hpp"
+#include "vtr/passes/sim_passes.hpp"
 #include "vtr/sim/appearance_series.hpp"
 #include "vtr/sim/world.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -120,7 +120,7 @@ void repeatSim(const RepeatOptions& opt) {
                  "teach track\n";
     teach_gt = routeAsTrack(world);
   }
-  drivers::SimRepeatOptions o;
+  passes::SimRepeatOptions o;
   o.name = opt.reverse ? "reverse" : "repeat";
   o.map = opt.map;
   o.changes = opt.changes;
@@ -141,7 +141,7 @@ void repeatSim(const RepeatOptions& opt) {
   o.log_csv = logFile(opt, ".repeat.csv");
   o.stop = opt.stop;
   std::cout.flush();  // the notes now, not at the end of the pass
-  drivers::RepeatResult r = drivers::repeatInSim(world, teach_gt, o);
+  observers::RepeatResult r = passes::repeatInSim(world, teach_gt, o);
   if (!unfinished.empty() && r.summary.completed)
     r.summary.outcome = "completed the finished part of an unfinished route";
   std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
@@ -158,7 +158,7 @@ void repeatSim(const RepeatOptions& opt) {
     throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
 }
 
-void printLocalization(const drivers::LocalizeOptions& o, const drivers::LocalizeResult& r) {
+void printLocalization(const passes::LocalizeOptions& o, const passes::LocalizeResult& r) {
   const eval::LocalizationSummary& s = r.summary;
   std::printf(
       "open loop: %zu frames (first %zu, every %zu, gain %.2f), %.1f%% localized, "
@@ -191,7 +191,7 @@ void writeLocalizationJson(const std::string& file, const eval::LocalizationSumm
 }
 
 void repeatDataset(const RepeatOptions& opt) {
-  drivers::LocalizeOptions o;
+  passes::LocalizeOptions o;
   o.map = opt.map;
   o.dataset = opt.dataset;
   o.teach_dataset = opt.teach_dataset;
@@ -206,7 +206,7 @@ void repeatDataset(const RepeatOptions& opt) {
   o.stop = opt.stop;
   const std::string unfinished = unfinishedNote(opt.map);
   if (!unfinished.empty()) std::cout << "note: " << unfinished << std::endl;
-  const drivers::LocalizeResult r = drivers::localizeDataset(o);
+  const passes::LocalizeResult r = passes::localizeDataset(o);
   printLocalization(o, r);
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);

@@ -14,15 +14,15 @@
 
 #include "commands.hpp"
 #include "option_checks.hpp"
-#include "vtr/drivers/pilot_drive.hpp"
-#include "vtr/drivers/progress_line.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/io/rig_file.hpp"
 #include "vtr/io/vtr_dataset.hpp"
+#include "vtr/observers/progress_line.hpp"
 #include "vtr/sim/simulator.hpp"
 #include "vtr/sim/teach_pilot.hpp"
 #include "vtr/sim/top_down_map.hpp"
 #include "vtr/sim/world_file.hpp"
+#include "vtr/sources/pilot_drive.hpp"
 
 namespace vtr::cli {
 namespace {
@@ -87,14 +87,14 @@ void record(const SimOptions& opt) {
   sim::TeachPilot pilot(sim.route(), pilot_config);
   io::VtrDatasetWriter writer(opt.out, rig_file);
   const std::size_t total = expectedFrames(opt, sim);
-  drivers::ProgressLine progress("sim record " + opt.world, total);
-  drivers::PilotDriveLimits limits;
+  observers::ProgressLine progress("sim record " + opt.world, total);
+  sources::PilotDriveLimits limits;
   limits.rate = opt.rate;
   limits.max_odometer_m = opt.distance;
   limits.max_frames = opt.frames;
   std::size_t written = 0;
-  const drivers::PilotDriveSummary driven =
-      drivers::driveTeachPilot(sim, pilot, limits, [&](sim::StepResult& r, double) {
+  const sources::PilotDriveSummary driven =
+      sources::driveTeachPilot(sim, pilot, limits, [&](sim::StepResult& r, double) {
         if (to_raw) to_raw->apply(r.left.clone(), r.right.clone(), &r.left, &r.right);
         writer.add(r.left, r.right, r.t, r.T_w_c, r.T_w_v);
         char extra[96];

@@ -1,5 +1,5 @@
 // vtr teach: the teach pass, on a recorded dataset or on the simulator driven by its teach
-// pilot, through the runtime (vtr/drivers); the route's submaps go to its map store.
+// pilot, through the runtime (vtr/passes); the route's submaps go to its map store.
 //   vtr teach --dataset DIR --map ROUTE [--replace] [--first K] [--every N] [--config FILE]
 //   vtr teach --sim WORLD   --map ROUTE [--replace] [--speed V] [--rate HZ] [--config FILE]
 // SIGINT / SIGTERM stop the teach between frames: its finished submaps are kept (state
@@ -13,8 +13,8 @@
 #include "config_option.hpp"
 #include "option_checks.hpp"
 #include "stopped_line.hpp"
-#include "vtr/drivers/dataset_driver.hpp"
-#include "vtr/drivers/sim_driver.hpp"
+#include "vtr/passes/dataset_passes.hpp"
+#include "vtr/passes/sim_passes.hpp"
 #include "vtr/sim/world_file.hpp"
 
 namespace vtr::cli {
@@ -32,7 +32,7 @@ struct TeachOptions {
 };
 
 void teachDataset(const TeachOptions& opt) {
-  drivers::DatasetTeachOptions o;
+  passes::DatasetTeachOptions o;
   o.first = opt.first;
   o.every = opt.every;
   o.max_frames = opt.max_frames;
@@ -40,20 +40,20 @@ void teachDataset(const TeachOptions& opt) {
   o.pace = opt.pace;
   o.config = loadRunConfig(opt.config);
   o.stop = opt.stop;
-  const drivers::DatasetTeachResult r = drivers::teachDataset(opt.dataset, opt.map, o);
+  const passes::DatasetTeachResult r = passes::teachDataset(opt.dataset, opt.map, o);
   if (!r.note.empty()) std::cout << "note: " << r.note << "\n";
   std::cout << navigation::formatTeachSummary(r.summary);
 }
 
 void teachSim(const TeachOptions& opt) {
-  drivers::SimTeachOptions o;
+  passes::SimTeachOptions o;
   o.max_frames = opt.max_frames;
   o.speed = opt.speed;
   o.rate = opt.rate;
   o.replace = opt.replace;
   o.config = loadRunConfig(opt.config);
   o.stop = opt.stop;
-  const drivers::SimTeachResult r = drivers::teachInSim(sim::loadWorld(opt.sim), opt.map, o);
+  const passes::SimTeachResult r = passes::teachInSim(sim::loadWorld(opt.sim), opt.map, o);
   std::cout << navigation::formatTeachSummary(r.summary);
 }
 

@@ -16,11 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-eval::RepeatSummary runPass(const sim::WorldSpec& world, const drivers::SimTeachResult& teach,
+eval::RepeatSummary runPass(const sim::WorldSpec& world, const passes::SimTeachResult& teach,
                             const fs::path& map, const fs::path& out, const std::string& name,
                             const sim::AppearanceConfig& appearance, runtime::Config config,
                             const ExperienceDemoOptions& opt, report::RepeatReport& report) {
-  drivers::SimRepeatOptions o;
+  passes::SimRepeatOptions o;
   o.name = name;
   o.map = map;
   o.appearance = appearance;
@@ -32,7 +32,7 @@ eval::RepeatSummary runPass(const sim::WorldSpec& world, const drivers::SimTeach
   o.log_csv = out / ("repeat_" + name + ".csv");
   eval::RepeatSummary summary;
   try {
-    drivers::RepeatResult res = drivers::repeatInSim(world, teach.gt, o);
+    observers::RepeatResult res = passes::repeatInSim(world, teach.gt, o);
     report.repeats.push_back(res.track);
     summary = res.summary;
   } catch (const navigation::RepeatRefused& e) {
@@ -85,7 +85,7 @@ std::string experienceTable(const std::vector<ExperienceDemoRow>& rows) {
 
 std::vector<ExperienceDemoRow> runExperienceDemo(const sim::WorldSpec& world,
                                                  const std::string& world_name,
-                                                 const drivers::SimTeachResult& teach,
+                                                 const passes::SimTeachResult& teach,
                                                  const fs::path& out, const runtime::Config& config,
                                                  const ExperienceDemoOptions& opt) {
   const std::vector<sim::AppearanceConfig> series =

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "vtr/drivers/sim_driver.hpp"
+#include "vtr/passes/sim_passes.hpp"
 #include "vtr/runtime/runtime_config.hpp"
 #include "vtr/sim/world_file.hpp"
 
@@ -33,7 +33,7 @@ struct ExperienceDemoRow {
 /// writing the report if any pass of the series with experiences did not complete.
 std::vector<ExperienceDemoRow> runExperienceDemo(const sim::WorldSpec& world,
                                                  const std::string& world_name,
-                                                 const drivers::SimTeachResult& teach,
+                                                 const passes::SimTeachResult& teach,
                                                  const std::filesystem::path& out,
                                                  const runtime::Config& config,
                                                  const ExperienceDemoOptions& options);

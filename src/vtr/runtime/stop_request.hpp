@@ -1,6 +1,6 @@
 #pragma once
 // A request to stop a pass from outside the loop that drives it (an operator, a signal
-// thread in the CLI): the drivers (vtr/drivers) check it between frames, stop the runtime
+// thread in the CLI): the pass scripts (vtr/passes) check it between frames, stop the runtime
 // with the reason (zero command, the current write finished or rolled back, the store
 // closed) and throw Interrupted. Any thread; not for a signal handler (it takes a lock).
 #include <atomic>

@@ -1,0 +1,113 @@
+#include "vtr/observers/repeat_observers.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+
+#include "vtr/geometry/rotations.hpp"
+
+namespace vtr::observers {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+}  // namespace
+
+FrameTruth TruthProjector::project(const geometry::Transform& T_w_v) {
+  FrameTruth t;
+  const geometry::Vec3 p = T_w_v.translation();
+  t.projection = track_.project({p.x(), p.y()}, hint_);
+  hint_ = t.projection.segment;
+  t.yaw = geometry::toYawPitchRoll(T_w_v.rotation()).yaw;
+  t.heading_error = geometry::wrapAngle(t.yaw - t.projection.heading);
+  return t;
+}
+
+RepeatMetricsObserver::RepeatMetricsObserver(std::string name,
+                                             const std::vector<io::StampedPose>& teach_gt)
+    : name_(std::move(name)), track_(groundTrack(teach_gt)), projector_(track_) {}
+
+void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
+  faults_ = s->faults;
+  if (s->mode == runtime::Mode::kStopped) outcome_ = s->stop_reason;  // also between frames
+  if (!s->frame || !s->repeat || !s->truth) return;
+  const runtime::RepeatState& r = *s->repeat;
+  const FrameTruth truth = projector_.project(s->truth->T_w_v);
+  const geometry::Vec3 p = s->truth->T_w_v.translation();
+  if (!gt_.empty()) driven_ += (p - gt_.back().T.translation()).norm();
+  gt_.push_back({s->stamp, s->truth->T_w_v});
+  samples_.push_back({driven_, p.x(), p.y(), truth.projection.lateral, truth.heading_error,
+                      r.localized, s->times.pipeline_ms, r.handoff_waited});
+  stage_sums_[0] += s->times.extract_ms;
+  stage_sums_[1] += s->times.odometry_ms;
+  stage_sums_[2] += s->times.localize_ms;
+  stage_sums_[3] += s->times.control_ms;
+  handoffs_ = r.handoffs;
+  completed_ = r.route_state == navigation::RouteState::kComplete;
+  outcome_ = s->mode == runtime::Mode::kStopped ? s->stop_reason : std::string();
+}
+
+RepeatResult RepeatMetricsObserver::result() const {
+  RepeatResult out;
+  eval::RepeatSummary& s = out.summary;
+  s.name = name_;
+  s.completed = completed_;
+  s.outcome = completed_          ? "completed"
+              : !outcome_.empty() ? outcome_
+                                  : "frame limit reached before the end of the route";
+  s.handoffs = handoffs_;
+  eval::summarizeRepeat(samples_, s);
+  out.gt = gt_;
+  out.faults = faults_;
+  out.track = passTrack(name_, gt_);
+  for (const eval::RepeatSample& sample : samples_) {
+    out.track.lateral.push_back(sample.lateral_true);
+    out.track.heading_deg.push_back(sample.heading_true * kDeg);
+    out.track.localized.push_back(sample.localized);
+  }
+  const double n = double(std::max<std::size_t>(1, samples_.size()));
+  out.track.stage_mean_ms = {{"extract", stage_sums_[0] / n},
+                             {"odometry", stage_sums_[1] / n},
+                             {"localize", stage_sums_[2] / n},
+                             {"control", stage_sums_[3] / n}};
+  return out;
+}
+
+RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
+                                     const std::vector<io::StampedPose>& teach_gt)
+    : file_(file), csv_(file), track_(groundTrack(teach_gt)), projector_(track_) {
+  if (!csv_)
+    throw std::runtime_error("cannot write log " + file.string() + ": " + std::strerror(errno));
+  csv_ << "frame,t,submap,localized,matches,inliers,quality,est_x,est_y,est_theta,est_lateral,"
+          "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
+          "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
+          "render_ms,experience_inliers,experiences_selected,carried,reason\n";
+}
+
+void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
+  if (!s->frame || !s->repeat || !s->truth) return;
+  const runtime::RepeatState& r = *s->repeat;
+  const FrameTruth truth = projector_.project(s->truth->T_w_v);
+  const geometry::Vec3 p = s->truth->T_w_v.translation();
+  const runtime::StageTimes& t = s->times;
+  const std::string why =
+      s->frame_fault.empty() ? r.localization_reason : "frame skipped: " + s->frame_fault;
+  const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
+  char line[1024];
+  std::snprintf(line, sizeof(line),
+                "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
+                "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\"\n",
+                frames_++, s->stamp, static_cast<long long>(r.submap), r.localized, r.matches,
+                r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
+                r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
+                truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
+                std::string(navigation::toString(r.route_state)).c_str(), r.handoff,
+                r.handoff_waited, t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms,
+                t.pipeline_ms, t.source_ms, r.experience_inliers, r.experiences_selected, r.carried,
+                reason.c_str());
+  csv_ << line;
+  if (!csv_) throw std::runtime_error("cannot write log " + file_.string() + " (disk full?)");
+}
+
+}  // namespace vtr::observers

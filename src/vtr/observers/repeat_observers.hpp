@@ -1,0 +1,78 @@
+#pragma once
+// passes::Observers of a closed-loop repeat whose frames carry ground truth (the simulator): the
+// repeat metrics of design.md section 7 (eval::summarizeRepeat) with the track for the report,
+// and the per-frame CSV log. Both measure against the teach pass's true track.
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vtr/eval/repeat_metrics.hpp"
+#include "vtr/observers/truth_track.hpp"
+#include "vtr/runtime/observer.hpp"
+
+namespace vtr::observers {
+
+/// The truth of one repeat frame against the teach track.
+struct FrameTruth {
+  eval::GroundTrack::Projection projection;
+  double yaw = 0.0;
+  double heading_error = 0.0;  ///< rad, yaw minus the track heading
+};
+
+/// Projects successive true poses onto the teach track (with a moving search hint).
+class TruthProjector {
+ public:
+  explicit TruthProjector(const eval::GroundTrack& track) : track_(track) {}
+  FrameTruth project(const geometry::Transform& T_w_v);
+
+ private:
+  const eval::GroundTrack& track_;
+  std::optional<std::size_t> hint_;
+};
+
+struct RepeatResult {
+  eval::RepeatSummary summary;
+  eval::PassTrack track;
+  std::vector<io::StampedPose> gt;    ///< true T_w_v per frame
+  runtime::SensorFaultCounts faults;  ///< frames the runtime skipped or refused
+};
+
+class RepeatMetricsObserver final : public runtime::Observer {
+ public:
+  RepeatMetricsObserver(std::string name, const std::vector<io::StampedPose>& teach_gt);
+  void onSnapshot(const runtime::SnapshotPtr& snapshot) override;
+  /// The summary and track so far (outcome from the last snapshot seen).
+  RepeatResult result() const;
+
+ private:
+  std::string name_;
+  eval::GroundTrack track_;
+  TruthProjector projector_;
+  std::vector<eval::RepeatSample> samples_;
+  std::vector<io::StampedPose> gt_;
+  double driven_ = 0.0;
+  double stage_sums_[4] = {0, 0, 0, 0};  // extract, odometry, localize, control
+  std::size_t handoffs_ = 0;
+  bool completed_ = false;
+  std::string outcome_;
+  runtime::SensorFaultCounts faults_;
+};
+
+class RepeatLogObserver final : public runtime::Observer {
+ public:
+  /// Throws std::runtime_error naming the file when it cannot be written.
+  RepeatLogObserver(const std::filesystem::path& file,
+                    const std::vector<io::StampedPose>& teach_gt);
+  void onSnapshot(const runtime::SnapshotPtr& snapshot) override;
+
+ private:
+  std::filesystem::path file_;
+  std::ofstream csv_;
+  eval::GroundTrack track_;
+  TruthProjector projector_;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace vtr::observers
