@@ -47,7 +47,7 @@ vtr::vision::StereoFrame extract(vtr::sim::Simulator& sim, const vtr::camera::St
   const vtr::sim::StepResult r = sim.render();
   T_w_c = r.T_w_c;
   vtr::vision::StereoExtractor extractor(rig, g_extractor);
-  return extractor.extract(r.left, r.right, r.t);
+  return extractor.extract(r.pair.left, r.pair.right, r.pair.stamp);
 }
 
 void compare(const vtr::vision::StereoFrame& a, const vtr::vision::StereoFrame& b,

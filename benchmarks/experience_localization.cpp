@@ -117,7 +117,7 @@ int main(int argc, char** argv) try {
     const geometry::Vec3 x = T_w_v.linear().col(0);
     simulator.place(T_w_v.translation().x(), T_w_v.translation().y(), std::atan2(x.y(), x.x()));
     const sim::StepResult r = simulator.render();
-    const vision::StereoFrame frame = extractor.extract(r.left, r.right, r.t);
+    const vision::StereoFrame frame = extractor.extract(r.pair.left, r.pair.right, r.pair.stamp);
     const geometry::Transform prior = teach->T_m_v(0) * T_v_c;
     // Two rounds, the first unmeasured: the renderer's threads may still be busy after
     // render() returns, which made whichever K ran first look slow.

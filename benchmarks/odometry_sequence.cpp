@@ -44,7 +44,7 @@ void printStage(const char* name, const std::vector<double>& ms) {
 
 void benchmark(const std::filesystem::path& dir) {
   const auto dataset = vtr::io::openDataset(dir);
-  std::vector<vtr::io::StereoImages> images;
+  std::vector<vtr::camera::StereoPair> images;
   for (std::size_t i = 0; i < dataset->size(); ++i) images.push_back(dataset->load(i));
   vtr::vision::StereoExtractor extractor(dataset->rig());
   vtr::odometry::VisualOdometry vo(dataset->rig());
@@ -55,7 +55,7 @@ void benchmark(const std::filesystem::path& dir) {
   for (const auto& im : images) {
     const auto t0 = Clock::now();
     vtr::vision::ExtractionTimes et;
-    const auto frame = extractor.extract(im.left, im.right, im.timestamp, &et);
+    const auto frame = extractor.extract(im.left, im.right, im.stamp, &et);
     const auto est = vo.process(frame);
     total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     detect.push_back(et.detect_ms);

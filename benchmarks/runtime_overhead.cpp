@@ -55,9 +55,9 @@ runtime::RuntimeSetup setup(const std::filesystem::path& dir, runtime::FrameDeli
 
 runtime::StereoInput frame(const cv::Mat& left, const cv::Mat& right, double t) {
   runtime::StereoInput in;
-  in.left = left;  // shared, as a camera driver hands over its buffers
-  in.right = right;
-  in.stamp = t;
+  in.pair.left = left;  // shared, as a camera driver hands over its buffers
+  in.pair.right = right;
+  in.pair.stamp = t;
   return in;
 }
 

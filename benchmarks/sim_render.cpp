@@ -77,7 +77,7 @@ Figures run(const std::string& world, std::size_t max_frames, double skip_metres
       f.metres = s;
     }
     if (done) break;
-    if (r.left.empty()) return f;
+    if (r.pair.left.empty()) return f;
   }
   std::vector<double> sorted = ms;
   std::sort(sorted.begin(), sorted.end());

@@ -27,9 +27,9 @@ struct Motors : runtime::CommandSink {
 // One camera frame into the runtime; every frame is processed (a deterministic source).
 void push(runtime::Runtime& rt, const sim::StepResult& r) {
   runtime::StereoInput in;
-  in.left = r.left;
-  in.right = r.right;
-  in.stamp = r.t;
+  in.pair.left = r.pair.left;
+  in.pair.right = r.pair.right;
+  in.pair.stamp = r.pair.stamp;
   rt.push(std::move(in));
   rt.flush();
 }

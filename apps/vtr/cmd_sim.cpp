@@ -95,8 +95,9 @@ void record(const SimOptions& opt) {
   std::size_t written = 0;
   const sources::PilotDriveSummary driven =
       sources::driveTeachPilot(sim, pilot, limits, [&](sim::StepResult& r, double) {
-        if (to_raw) to_raw->apply(r.left.clone(), r.right.clone(), &r.left, &r.right);
-        writer.add(r.left, r.right, r.t, r.T_w_c, r.T_w_v);
+        if (to_raw)
+          to_raw->apply(r.pair.left.clone(), r.pair.right.clone(), &r.pair.left, &r.pair.right);
+        writer.add(r.pair.left, r.pair.right, r.pair.stamp, r.T_w_c, r.T_w_v);
         char extra[96];
         std::snprintf(extra, sizeof(extra), "%.1f / %.1f m", pilot.progress(),
                       sim.route().length());
@@ -127,7 +128,7 @@ void preview(const SimOptions& opt) {
     sim.placeAtStart({s, 0.0, 0.0});
     const sim::StepResult r = sim.render();
     cv::Mat pair;
-    cv::hconcat(r.left, r.right, pair);
+    cv::hconcat(r.pair.left, r.pair.right, pair);
     char name[64];
     std::snprintf(name, sizeof(name), "/sample_%02d_s%03d.png", i, static_cast<int>(s));
     cv::imwrite(opt.out + name, pair);

@@ -31,9 +31,8 @@ std::vector<geometry::Transform> odometry(const io::StereoDataset& dataset) {
   odometry::VisualOdometry vo(dataset.rig());
   std::vector<geometry::Transform> poses;
   for (std::size_t i = 0; i < dataset.size(); ++i) {
-    const io::StereoImages images = dataset.load(i);
-    poses.push_back(
-        vo.process(extractor.extract(images.left, images.right, images.timestamp)).T_o_c);
+    const camera::StereoPair images = dataset.load(i);
+    poses.push_back(vo.process(extractor.extract(images.left, images.right, images.stamp)).T_o_c);
   }
   return poses;
 }
@@ -67,10 +66,10 @@ void recordBoth(const fs::path& rectified_dir, const fs::path& raw_dir, double m
   constexpr double kDt = 0.1;
   for (bool done = false; !done;) {
     const sim::StepResult r = sim.render();
-    rectified.add(r.left, r.right, r.t, r.T_w_c);
+    rectified.add(r.pair.left, r.pair.right, r.pair.stamp, r.T_w_c);
     cv::Mat left, right;
-    to_raw.apply(r.left, r.right, &left, &right);
-    raw.add(left, right, r.t, r.T_w_c);
+    to_raw.apply(r.pair.left, r.pair.right, &left, &right);
+    raw.add(left, right, r.pair.stamp, r.T_w_c);
     for (int k = 0; k < 5 && !done; ++k) {
       const sim::PilotCommand c = pilot.command(sim.state(), kDt / 5);
       done = c.done || pilot.progress() >= metres;

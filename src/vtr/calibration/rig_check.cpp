@@ -50,9 +50,8 @@ RigCheckReport checkRig(const io::StereoDataset& dataset, const RigCheckConfig& 
   vision::StereoExtractor extractor(r.rig);
   std::vector<double> dy, abs_dy, u, disparities, points;
   for (std::size_t index : spreadIndices(dataset.size(), config.frames)) {
-    const io::StereoImages images = dataset.load(index);
-    const vision::StereoFrame frame =
-        extractor.extract(images.left, images.right, images.timestamp);
+    const camera::StereoPair images = dataset.load(index);
+    const vision::StereoFrame frame = extractor.extract(images.left, images.right, images.stamp);
     const std::vector<RowMatch> matches =
         matchAcrossRows(images.left, images.right, config.matching);
     FrameCheck f{index, frame.size(), matches.size(), medianAbsRowOffset(matches)};

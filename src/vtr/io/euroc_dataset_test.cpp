@@ -71,7 +71,7 @@ TEST(EurocDataset, OpensRectifiedRig) {
 TEST(EurocDataset, RectifiedMatchesLieOnTheSameRow) {
   const auto ds = openDataset(kEuroc);
   for (std::size_t i : {0u, 60u}) {
-    const StereoImages images = ds->load(i);
+    const camera::StereoPair images = ds->load(i);
     ASSERT_EQ(images.left.size(), cv::Size(752, 480));
     ASSERT_EQ(images.left.type(), CV_8UC1);
     std::size_t count = 0;

@@ -40,10 +40,10 @@ double FileStereoDataset::timestamp(std::size_t i) const {
   return c_.timestamps[i];
 }
 
-StereoImages FileStereoDataset::load(std::size_t i) const {
+camera::StereoPair FileStereoDataset::load(std::size_t i) const {
   checkIndex(i);
   const cv::Size size = c_.rectify ? c_.rectify->in_size : cv::Size(c_.rig.width, c_.rig.height);
-  StereoImages out;
+  camera::StereoPair out;
   if (c_.side_by_side) {
     const cv::Mat both = readGrayImage(c_.left_files[i], {2 * size.width, size.height});
     out.left = both.colRange(0, size.width).clone();
@@ -52,7 +52,7 @@ StereoImages FileStereoDataset::load(std::size_t i) const {
     out.left = readGrayImage(c_.left_files[i], size);
     out.right = readGrayImage(c_.right_files[i], size);
   }
-  out.timestamp = c_.timestamps[i];
+  out.stamp = c_.timestamps[i];
   if (c_.rectify) {
     cv::Mat left, right;
     c_.rectify->apply(out.left, out.right, &left, &right);

@@ -43,7 +43,7 @@ class FileStereoDataset : public StereoDataset {
   std::optional<geometry::Transform> T_v_c() const override { return c_.T_v_c; }
   std::size_t size() const override { return c_.left_files.size(); }
   double timestamp(std::size_t i) const override;
-  StereoImages load(std::size_t i) const override;
+  camera::StereoPair load(std::size_t i) const override;
   std::optional<GroundTruth> groundTruth() const override { return c_.ground_truth; }
 
  private:

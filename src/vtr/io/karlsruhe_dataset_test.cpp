@@ -23,7 +23,7 @@ TEST(KarlsruheDataset, OpensWithRigImagesAndTimes) {
   EXPECT_NEAR(ds->rig().baseline, 0.5707, 1e-3);
   EXPECT_EQ(ds->rig().width, 1344);
   EXPECT_EQ(ds->rig().height, 372);
-  const StereoImages images = ds->load(111);
+  const camera::StereoPair images = ds->load(111);
   EXPECT_EQ(images.left.cols, 1344);
   EXPECT_EQ(images.left.rows, 372);
   EXPECT_EQ(images.right.size(), images.left.size());

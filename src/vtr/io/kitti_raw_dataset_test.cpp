@@ -30,14 +30,14 @@ TEST(KittiRawDataset, OpensOuterFolderWithRigAndImages) {
   EXPECT_NEAR(ds->rig().cx, 609.5593, 1e-3);
   EXPECT_NEAR(ds->rig().cy, 172.854, 1e-3);
   EXPECT_NEAR(ds->rig().baseline, 0.5372, 1e-3);
-  const StereoImages images = ds->load(107);
+  const camera::StereoPair images = ds->load(107);
   EXPECT_EQ(images.left.cols, 1242);
   EXPECT_EQ(images.left.rows, 375);
   EXPECT_EQ(images.right.size(), images.left.size());
   EXPECT_EQ(images.left.type(), CV_8UC1);
   // ~10 Hz: the 107 frame intervals of timestamps.txt span 11.04 s.
   EXPECT_NEAR(ds->timestamp(107) - ds->timestamp(0), 11.037, 0.01);
-  EXPECT_DOUBLE_EQ(images.timestamp, ds->timestamp(107));
+  EXPECT_DOUBLE_EQ(images.stamp, ds->timestamp(107));
 }
 
 TEST(KittiRawDataset, OpensSyncFolderToo) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "vtr/camera/stereo_pair.hpp"
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
 
@@ -25,12 +26,6 @@ namespace vtr::io {
 class DatasetError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-struct StereoImages {
-  cv::Mat left;            ///< CV_8UC1, rectified
-  cv::Mat right;           ///< CV_8UC1, rectified
-  double timestamp = 0.0;  ///< seconds
 };
 
 /// A GNSS/INS fix: latitude and longitude (degrees), altitude (m), roll, pitch, yaw (rad).
@@ -78,7 +73,7 @@ class StereoDataset {
   /// Timestamp of frame i in seconds.
   virtual double timestamp(std::size_t i) const = 0;
   /// Loads frame i; throws DatasetError naming the file and the problem.
-  virtual StereoImages load(std::size_t i) const = 0;
+  virtual camera::StereoPair load(std::size_t i) const = 0;
   virtual std::optional<GroundTruth> groundTruth() const = 0;
 };
 

@@ -60,7 +60,7 @@ TEST(VtrDataset, WriterAndReaderRoundTrip) {
   EXPECT_TRUE(camera::sameRig(ds->rig(), kRig, 1e-12));
   EXPECT_NEAR(ds->T_v_c()->translation().x(), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(ds->timestamp(2), 0.2);
-  const StereoImages images = ds->load(1);
+  const camera::StereoPair images = ds->load(1);
   EXPECT_EQ(cv::norm(images.left, pattern(1), cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(images.right, pattern(8), cv::NORM_INF), 0.0);
   const auto gt = ds->groundTruth();
@@ -231,7 +231,7 @@ TEST(VtrDataset, RawRecordingIsRectifiedOnReading) {
   writer.finish();
   const auto ds = openDataset(dir.path());
   EXPECT_TRUE(camera::sameRig(ds->rig(), rig_file.rig, 1e-12));
-  const StereoImages back = ds->load(0);
+  const camera::StereoPair back = ds->load(0);
   EXPECT_NE(cv::norm(raw_left, left, cv::NORM_L1), 0.0);
   // Distorted and rectified again: the same images up to two interpolations.
   EXPECT_LT(meanDifference(back.left, left, 12), 2.0);
@@ -249,7 +249,7 @@ TEST(VtrDataset, SideBySideFramesAreSplit) {
   EXPECT_FALSE(fs::exists(dir.path() / "left"));
   const auto ds = openDataset(dir.path());
   ASSERT_EQ(ds->size(), 2u);
-  const StereoImages images = ds->load(1);
+  const camera::StereoPair images = ds->load(1);
   EXPECT_EQ(cv::norm(images.left, pattern(1), cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(images.right, pattern(8), cv::NORM_INF), 0.0);
   cv::imwrite((dir.path() / "stereo/000001.png").string(), pattern(1));

@@ -24,9 +24,9 @@ TEST(KittiRegression, SegmentErrorWithinBound) {
   std::vector<geometry::Transform> poses;
   int predicted = 0;
   for (std::size_t i = 0; i < dataset->size(); ++i) {
-    const io::StereoImages images = dataset->load(i);
+    const camera::StereoPair images = dataset->load(i);
     const FrameEstimate est =
-        vo.process(extractor.extract(images.left, images.right, images.timestamp));
+        vo.process(extractor.extract(images.left, images.right, images.stamp));
     predicted += est.status == TrackingStatus::kPredicted;
     poses.push_back(est.T_o_c);
   }

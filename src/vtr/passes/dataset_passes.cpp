@@ -42,11 +42,11 @@ std::size_t framesAfter(const io::StereoDataset& data, std::size_t first, std::s
   return (size - first + every - 1) / every;
 }
 
-runtime::StereoInput inputOf(io::StereoImages images) {
+runtime::StereoInput inputOf(camera::StereoPair images) {
   runtime::StereoInput in;
-  in.left = std::move(images.left);
-  in.right = std::move(images.right);
-  in.stamp = images.timestamp;
+  in.pair.left = std::move(images.left);
+  in.pair.right = std::move(images.right);
+  in.pair.stamp = images.stamp;
   return in;
 }
 
@@ -110,8 +110,8 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
   for (std::size_t k = 0; k < n; ++k) {
     stopIfRequested(rt, o.stop);
     const std::size_t index = o.first + o.every * k;
-    io::StereoImages images = dataset->load(index);
-    pacer.wait(images.timestamp);
+    camera::StereoPair images = dataset->load(index);
+    pacer.wait(images.stamp);
     stopIfRequested(rt, o.stop);
     pushOrThrow(rt, inputOf(std::move(images)), index);
     if (rt.mode() == runtime::Mode::kStopped) break;
@@ -166,15 +166,15 @@ LocalizeResult localizeDataset(const LocalizeOptions& o) {
   for (std::size_t k = 0; k < n && rt.mode() == runtime::Mode::kRepeating; ++k) {
     stopIfRequested(rt, o.stop);
     const std::size_t index = o.first + o.every * k;
-    io::StereoImages images = data->load(index);
-    pacer.wait(images.timestamp);
+    camera::StereoPair images = data->load(index);
+    pacer.wait(images.stamp);
     stopIfRequested(rt, o.stop);
     if (o.gain != 1.0) {
       images.left.convertTo(images.left, -1, o.gain);  // saturating, like a shorter exposure
       images.right.convertTo(images.right, -1, o.gain);
     }
     runtime::StereoInput input = inputOf(std::move(images));
-    if (const auto T_w_c = repeat_truth.at(input.stamp))
+    if (const auto T_w_c = repeat_truth.at(input.pair.stamp))
       input.truth = runtime::GroundTruth{*T_w_c * metadata.T_v_c.inverse(), *T_w_c};
     pushOrThrow(rt, std::move(input), index);
   }

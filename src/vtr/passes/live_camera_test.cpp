@@ -64,9 +64,9 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
     for (int frame = 0; frame < 1200 && rt.mode() == runtime::Mode::kRepeating; ++frame) {
       const sim::StepResult r = sim.render();
       runtime::StereoInput in;
-      in.left = r.left;
-      in.right = r.right;
-      in.stamp = r.t;
+      in.pair.left = r.pair.left;
+      in.pair.right = r.pair.right;
+      in.pair.stamp = r.pair.stamp;
       in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c};
       replaced += rt.push(std::move(in)) == runtime::PushResult::kReplacedWaiting;
       next += kFramePeriod;

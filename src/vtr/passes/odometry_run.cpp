@@ -28,12 +28,12 @@ OdometryRun runOdometry(const io::StereoDataset& dataset, std::size_t max_frames
   observers::ProgressLine progress("odometry", n);
   OdometryRun run;
   for (std::size_t i = 0; i < n; ++i) {
-    const io::StereoImages images = dataset.load(i);
+    const camera::StereoPair images = dataset.load(i);
     vision::ExtractionTimes times;
     const vision::StereoFrame frame =
-        extractor.extract(images.left, images.right, images.timestamp, &times);
+        extractor.extract(images.left, images.right, images.stamp, &times);
     odometry::FrameEstimate est = vo.process(frame);
-    run.poses.push_back({images.timestamp, est.T_o_c});
+    run.poses.push_back({images.stamp, est.T_o_c});
     run.detect_ms.push_back(times.detect_ms);
     run.stereo_ms.push_back(times.stereo_ms);
     run.odometry_ms.push_back(est.times.total_ms);

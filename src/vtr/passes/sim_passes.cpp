@@ -47,9 +47,9 @@ runtime::RuntimeSetup simSetup(const sim::Simulator& sim, const std::filesystem:
 
 runtime::StereoInput frameOf(const sim::StepResult& r, double render_ms) {
   runtime::StereoInput in;
-  in.left = r.left;
-  in.right = r.right;
-  in.stamp = r.t;
+  in.pair.left = r.pair.left;
+  in.pair.right = r.pair.right;
+  in.pair.stamp = r.pair.stamp;
   in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c};
   in.source_ms = render_ms;
   return in;

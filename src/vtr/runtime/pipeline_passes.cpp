@@ -21,7 +21,8 @@ class TeachPass final : public Pass {
       : front_(metadata.rig, config.front_end), teach_(store, metadata, config.teach, replace) {}
 
   PassFrame process(const StereoInput& input, double) override {
-    const navigation::TrackedFrame tracked = front_.process(input.left, input.right, input.stamp);
+    const navigation::TrackedFrame tracked =
+        front_.process(input.pair.left, input.pair.right, input.pair.stamp);
     PassFrame out;
     out.times.extract_ms = tracked.extract_ms;
     out.times.odometry_ms = tracked.odometry_ms;
@@ -117,7 +118,8 @@ class RepeatPass final : public Pass {
   }
 
   PassFrame process(const StereoInput& input, double dt) override {
-    const navigation::TrackedFrame tracked = front_.process(input.left, input.right, input.stamp);
+    const navigation::TrackedFrame tracked =
+        front_.process(input.pair.left, input.pair.right, input.pair.stamp);
     const navigation::RepeatFrame f = repeat_.process(tracked, dt);
     PassFrame out;
     out.sends_command = true;

@@ -89,13 +89,14 @@ PushResult Runtime::Impl::push(StereoInput input) {
   if (quit_) return PushResult::kShutDown;
   ++counters_.received;
   last_arrival_ = Clock::now();
-  if (!std::isfinite(input.stamp) || (last_pushed_stamp_ && !(input.stamp > *last_pushed_stamp_))) {
+  if (!std::isfinite(input.pair.stamp) ||
+      (last_pushed_stamp_ && !(input.pair.stamp > *last_pushed_stamp_))) {
     ++counters_.rejected_stamps;
     const Mode mode = mode_seen_.load();
     const bool in_pass =
         mode == Mode::kTeaching || mode == Mode::kRepeating || mode == Mode::kPaused;
     if (in_pass)
-      if (const auto why = stamps_.refused(input.stamp, last_pushed_stamp_.value_or(NAN))) {
+      if (const auto why = stamps_.refused(input.pair.stamp, last_pushed_stamp_.value_or(NAN))) {
         queueStop(*why);
         lock.unlock();
         wake_.notify_all();
@@ -109,7 +110,7 @@ PushResult Runtime::Impl::push(StereoInput input) {
     if (quit_) return PushResult::kShutDown;
     if (!taken) return PushResult::kTimedOut;
   }
-  last_pushed_stamp_ = input.stamp;
+  last_pushed_stamp_ = input.pair.stamp;
   PushResult result = PushResult::kAccepted;
   if (slot_) {
     ++counters_.dropped;

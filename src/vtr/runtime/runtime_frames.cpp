@@ -65,7 +65,7 @@ bool Runtime::Impl::checkFrame(const StereoInput& input, std::string* fault) {
   if (d.stop) {
     stopWith(*d.stop);
   } else if (passKind() == Mode::kRepeating) {  // the last command held while it lasts
-    send(mode_ == Mode::kPaused ? control::VelocityCommand{} : last_sent_, input.stamp);
+    send(mode_ == Mode::kPaused ? control::VelocityCommand{} : last_sent_, input.pair.stamp);
   }
   return false;
 }
@@ -77,29 +77,29 @@ void Runtime::Impl::processFrame(StereoInput& input, Clock::time_point pushed) {
   const bool used = !passRunning() || checkFrame(input, &frame_fault_);
   if (passRunning() && used) {
     try {
-      frame = pass_->process(input, frameDt(input.stamp));
+      frame = pass_->process(input, frameDt(input.pair.stamp));
     } catch (const navigation::RepeatRefused& e) {
       stopWith(e.what());
     } catch (const std::exception& e) {
       char at[64];
-      std::snprintf(at, sizeof at, "frame at t = %.3f s: ", input.stamp);
+      std::snprintf(at, sizeof at, "frame at t = %.3f s: ", input.pair.stamp);
       stopWith(std::string(at) + e.what());
     }
   }
-  if (used) last_stamp_ = input.stamp;
+  if (used) last_stamp_ = input.pair.stamp;
   const auto processed = Clock::now();
-  if (passRunning() && used) finishFrame(frame, input.stamp);
+  if (passRunning() && used) finishFrame(frame, input.pair.stamp);
   if (frame.repeat) last_repeat_ = frame.repeat;
   if (frame.teach) last_teach_ = frame.teach;
   last_times_ = frame.times;
   last_times_.handover_ms = msBetween(pushed, start);
   last_times_.runtime_ms = last_runtime_ms_;
   last_times_.source_ms = input.source_ms;
-  auto snapshot = std::const_pointer_cast<Snapshot>(makeSnapshot(true, input.stamp));
+  auto snapshot = std::const_pointer_cast<Snapshot>(makeSnapshot(true, input.pair.stamp));
   snapshot->truth = input.truth;
   if (wants_images_) {
     auto view = std::make_shared<FrameView>();
-    view->left = input.left;
+    view->left = input.pair.left;
     view->features = std::move(frame.features);
     snapshot->view = std::move(view);
   }

@@ -39,11 +39,11 @@ class RuntimeTest : public ::testing::Test {
   /// A textured pair, new noise every frame (so the sensor checks pass it).
   static StereoInput frame(double t) {
     StereoInput in;
-    in.left = cv::Mat(4, 4, CV_8U);
-    in.right = cv::Mat(4, 4, CV_8U);
-    cv::randu(in.left, 0, 256);
-    cv::randu(in.right, 0, 256);
-    in.stamp = t;
+    in.pair.left = cv::Mat(4, 4, CV_8U);
+    in.pair.right = cv::Mat(4, 4, CV_8U);
+    cv::randu(in.pair.left, 0, 256);
+    cv::randu(in.pair.right, 0, 256);
+    in.pair.stamp = t;
     return in;
   }
 
@@ -282,8 +282,8 @@ TEST_F(RuntimeTest, SkipsAFaultyFrameHoldingTheCommandThenStopsAfterTooMany) {
   ASSERT_TRUE(rt.startRepeat(repeat("r")));
   for (int i = 1; i <= 5; ++i) rt.push(frame(0.1 * i));
   StereoInput black = frame(0.6);
-  black.left.setTo(0);
-  black.right.setTo(0);
+  black.pair.left.setTo(0);
+  black.pair.right.setTo(0);
   rt.push(black);  // one black frame: skipped, the command held
   ASSERT_TRUE(rt.flush());
   EXPECT_EQ(rt.mode(), Mode::kRepeating);
@@ -295,7 +295,8 @@ TEST_F(RuntimeTest, SkipsAFaultyFrameHoldingTheCommandThenStopsAfterTooMany) {
   StereoInput frozen = frame(0.8);
   rt.push(frozen);
   for (int i = 9; i <= 12; ++i) {  // frames 9-12 repeat frame 8
-    StereoInput again{frozen.left.clone(), frozen.right.clone(), 0.1 * i, std::nullopt, 0.0};
+    StereoInput again{
+        {frozen.pair.left.clone(), frozen.pair.right.clone(), 0.1 * i, {}}, std::nullopt, 0.0};
     rt.push(again);
   }
   ASSERT_TRUE(rt.flush());

@@ -87,14 +87,15 @@ std::optional<std::string> validationError(const SensorFaultConfig& c) {
 
 FrameVerdict classifyFrame(const StereoInput& in, const StereoInput* previous,
                            const SensorFaultConfig& c) {
-  if (in.left.empty() || in.right.empty()) {
-    FrameVerdict v = pairFault(FrameFault::kLeftMissing, in.left.empty(), in.right.empty(), 0.0);
+  if (in.pair.left.empty() || in.pair.right.empty()) {
+    FrameVerdict v =
+        pairFault(FrameFault::kLeftMissing, in.pair.left.empty(), in.pair.right.empty(), 0.0);
     v.fault = v.left && v.right ? FrameFault::kBothMissing
               : v.left          ? FrameFault::kLeftMissing
                                 : FrameFault::kRightMissing;
     return v;
   }
-  const double left = meanGrey(in.left), right = meanGrey(in.right);
+  const double left = meanGrey(in.pair.left), right = meanGrey(in.pair.right);
   if (left < c.black_mean || right < c.black_mean)
     return pairFault(FrameFault::kBlack, left < c.black_mean, right < c.black_mean,
                      std::min(left, right));
@@ -102,8 +103,8 @@ FrameVerdict classifyFrame(const StereoInput& in, const StereoInput* previous,
     return pairFault(FrameFault::kSaturated, left > c.saturated_mean, right > c.saturated_mean,
                      std::max(left, right));
   if (c.detect_frozen && previous)
-    return pairFault(FrameFault::kFrozen, identical(in.left, previous->left),
-                     identical(in.right, previous->right), 0.0);
+    return pairFault(FrameFault::kFrozen, identical(in.pair.left, previous->pair.left),
+                     identical(in.pair.right, previous->pair.right), 0.0);
   return {};
 }
 
@@ -151,21 +152,21 @@ FrameDecision SensorHealth::check(const StereoInput& input) {
   FrameDecision d;
   if (!config_.enabled) return d;
   d.verdict = classifyFrame(input, previous_ ? &*previous_ : nullptr, config_);
-  previous_ = StereoInput{input.left, input.right, input.stamp, std::nullopt, 0.0};
+  previous_ = StereoInput{input.pair, std::nullopt, 0.0};
   if (!d.verdict) {
     run_ = {};
-    last_good_stamp_ = input.stamp;
+    last_good_stamp_ = input.pair.stamp;
     return d;
   }
   d.use = false;
   if (run_.skipped() == 0) {
     run_first_ = frames_;
-    run_first_stamp_ = input.stamp;
+    run_first_stamp_ = input.pair.stamp;
   }
   ++countOf(run_, d.verdict.fault);
   ++countOf(counts_, d.verdict.fault);
   counts_.longest_run = std::max(counts_.longest_run, run_.skipped());
-  d.stop = stopReason(d.verdict, input.stamp);
+  d.stop = stopReason(d.verdict, input.pair.stamp);
   return d;
 }
 

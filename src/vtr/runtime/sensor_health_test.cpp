@@ -15,18 +15,18 @@ bool has(const std::string& text, const std::string& part) {
 StereoInput pair(double stamp, int seed) {
   StereoInput in;
   cv::RNG rng(seed);
-  in.left = cv::Mat(24, 32, CV_8U);
-  in.right = cv::Mat(24, 32, CV_8U);
-  rng.fill(in.left, cv::RNG::UNIFORM, 0, 256);
-  rng.fill(in.right, cv::RNG::UNIFORM, 0, 256);
-  in.stamp = stamp;
+  in.pair.left = cv::Mat(24, 32, CV_8U);
+  in.pair.right = cv::Mat(24, 32, CV_8U);
+  rng.fill(in.pair.left, cv::RNG::UNIFORM, 0, 256);
+  rng.fill(in.pair.right, cv::RNG::UNIFORM, 0, 256);
+  in.pair.stamp = stamp;
   return in;
 }
 
 StereoInput filled(double stamp, int grey) {
   StereoInput in = pair(stamp, 1);
-  in.left.setTo(grey);
-  in.right.setTo(grey);
+  in.pair.left.setTo(grey);
+  in.pair.right.setTo(grey);
   return in;
 }
 
@@ -37,10 +37,10 @@ TEST(ClassifyFrame, NamesEachFaultAndTheCamera) {
   EXPECT_FALSE(classifyFrame(pair(0.1, 2), &good, c)) << "a new pair is not frozen";
 
   StereoInput no_right = pair(0.1, 2);
-  no_right.right = cv::Mat();
+  no_right.pair.right = cv::Mat();
   EXPECT_EQ(describe(classifyFrame(no_right, &good, c)), "right camera missing");
   StereoInput no_left = pair(0.1, 2);
-  no_left.left = cv::Mat();
+  no_left.pair.left = cv::Mat();
   EXPECT_EQ(classifyFrame(no_left, &good, c).fault, FrameFault::kLeftMissing);
   StereoInput none;
   EXPECT_EQ(describe(classifyFrame(none, &good, c)), "both cameras missing");
@@ -49,11 +49,11 @@ TEST(ClassifyFrame, NamesEachFaultAndTheCamera) {
   EXPECT_EQ(describe(black), "images black");
   EXPECT_DOUBLE_EQ(black.mean, 0.0);
   StereoInput dark_left = pair(0.1, 2);
-  dark_left.left.setTo(5);  // mean 5 < 8
+  dark_left.pair.left.setTo(5);  // mean 5 < 8
   EXPECT_EQ(describe(classifyFrame(dark_left, &good, c)), "left image black");
   StereoInput dim = pair(0.1, 2);
-  dim.left.setTo(9);  // mean 9: dark, not black
-  dim.right.setTo(9);
+  dim.pair.left.setTo(9);  // mean 9: dark, not black
+  dim.pair.right.setTo(9);
   EXPECT_FALSE(classifyFrame(dim, &good, c));
 
   const FrameVerdict white = classifyFrame(filled(0.1, 255), &good, c);
@@ -62,14 +62,14 @@ TEST(ClassifyFrame, NamesEachFaultAndTheCamera) {
 
   StereoInput same = good;  // shared buffers
   EXPECT_EQ(describe(classifyFrame(same, &good, c)), "camera frozen");
-  StereoInput copy{good.left.clone(), good.right.clone(), 0.1, std::nullopt, 0.0};
+  StereoInput copy{{good.pair.left.clone(), good.pair.right.clone(), 0.1, {}}, std::nullopt, 0.0};
   EXPECT_EQ(describe(classifyFrame(copy, &good, c)), "camera frozen") << "byte-identical copy";
   StereoInput right_frozen = pair(0.1, 3);
-  right_frozen.right = good.right.clone();
+  right_frozen.pair.right = good.pair.right.clone();
   EXPECT_EQ(describe(classifyFrame(right_frozen, &good, c)), "right camera frozen");
   StereoInput one_pixel = copy;
-  one_pixel.left.at<std::uint8_t>(23, 31) ^= 1;
-  one_pixel.right.at<std::uint8_t>(0, 0) ^= 1;
+  one_pixel.pair.left.at<std::uint8_t>(23, 31) ^= 1;
+  one_pixel.pair.right.at<std::uint8_t>(0, 0) ^= 1;
   EXPECT_FALSE(classifyFrame(one_pixel, &good, c)) << "one grey level in one pixel differs";
   SensorFaultConfig no_frozen;
   no_frozen.detect_frozen = false;
@@ -107,13 +107,13 @@ TEST(SensorHealth, StopsOnTheFrameAfterMaxBadFrames) {
   const StereoInput frozen = pair(1.0, 10);  // frame 10 repeated from frame 11 on
   for (int i = 11; i <= 13; ++i) {
     StereoInput again = frozen;
-    again.stamp = 0.1 * i;
+    again.pair.stamp = 0.1 * i;
     const FrameDecision d = health.check(again);
     EXPECT_FALSE(d.use);
     EXPECT_FALSE(d.stop) << "frame " << i;
   }
   StereoInput again = frozen;
-  again.stamp = 1.4;
+  again.pair.stamp = 1.4;
   const FrameDecision d = health.check(again);
   ASSERT_TRUE(d.stop);
   EXPECT_EQ(*d.stop, "camera frozen for 0.4 s (frames 11-14 identical to the one before)");
@@ -126,9 +126,9 @@ TEST(SensorHealth, StopsOnceBadFramesLastMaxBadSeconds) {
   SensorHealth health(c);
   ASSERT_TRUE(health.check(pair(1.0, 1)).use);
   StereoInput no_right = pair(1.3, 2);
-  no_right.right = cv::Mat();
+  no_right.pair.right = cv::Mat();
   EXPECT_FALSE(health.check(no_right).stop) << "0.3 s";
-  no_right.stamp = 1.6;
+  no_right.pair.stamp = 1.6;
   const FrameDecision d = health.check(no_right);
   ASSERT_TRUE(d.stop) << "0.6 s since the last good frame";
   EXPECT_EQ(*d.stop, "right camera missing for 0.6 s (frames 2-3 without a right image)");

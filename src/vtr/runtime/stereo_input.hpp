@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
+#include "vtr/camera/stereo_pair.hpp"
 #include "vtr/geometry/se3.hpp"
 
 namespace vtr::runtime {
@@ -18,8 +19,7 @@ struct GroundTruth {
 };
 
 struct StereoInput {
-  cv::Mat left, right;  ///< rectified, 8-bit grayscale, the rig's size
-  double stamp = 0.0;   ///< seconds; strictly increasing from one frame to the next
+  camera::StereoPair pair;  ///< rectified, 8-bit grayscale, the rig's size; stamps increasing
   std::optional<GroundTruth> truth;
   double source_ms = 0.0;  ///< time the source took to produce the frame (for cost figures)
 };

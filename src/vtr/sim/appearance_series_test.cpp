@@ -148,7 +148,7 @@ TEST(AppearanceSeries, ImagesDriftAwayFromTheTeachAndDarken) {
     config.appearance = appearance;
     Simulator sim(world, config);
     sim.placeAtStart({74.0, 0.0, 0.0});  // outdoors: gravel, objects, sunlight
-    return sim.render().left;
+    return sim.render().pair.left;
   };
   const cv::Mat teach = render(AppearanceConfig{});
   const cv::Mat pass0 = render(series[0]);

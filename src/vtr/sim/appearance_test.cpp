@@ -86,7 +86,7 @@ TEST(Appearance, LightingGravelAndBlurChangeTheImages) {
     Simulator sim(loadWorld("paper-route"), config);
     sim.placeAtStart({74.0, 0.0, 0.0});                     // outdoors, gravel region, in sunlight
     for (int i = 0; i < 15; ++i) sim.advance(v, 0.0, 0.1);  // up to speed
-    return sim.step(v, 0.0, 0.1).left;
+    return sim.step(v, 0.0, 0.1).pair.left;
   };
   const cv::Mat base = render("none", 0.0);
   EXPECT_EQ(cv::norm(base, render("none", 0.0), cv::NORM_INF), 0.0);

@@ -250,8 +250,9 @@ cv::Mat Renderer::render(const camera::StereoRig& rig, const geometry::Transform
   return impl_->readBack(rig.width, rig.height);
 }
 
-StereoImages Renderer::renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
-                                    const Lighting& lighting, const FrameEffects& effects) {
+camera::StereoPair Renderer::renderStereo(const camera::StereoRig& rig,
+                                          const geometry::Transform& T_w_c,
+                                          const Lighting& lighting, const FrameEffects& effects) {
   impl_->checkSize(rig);
   const geometry::Transform T_w_r = rightCameraPose(rig, T_w_c);
   impl_->prepareShadows(rig, {T_w_c, T_w_r}, lighting, effects);  // one sun view for both

@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "vtr/camera/stereo_pair.hpp"
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/geometry/se3.hpp"
 #include "vtr/sim/mesh.hpp"
@@ -50,10 +51,6 @@ struct FrameEffects {
   /// Rover pose: the rover (RendererConfig::shadow.rover) casts its shadow from here;
   /// none: no rover in the scene.
   std::optional<geometry::Transform> T_w_v;
-};
-
-struct StereoImages {
-  cv::Mat left, right;  ///< CV_8UC1
 };
 
 struct RendererConfig {
@@ -95,8 +92,8 @@ class Renderer {
   /// Renders the left camera at T_w_c and the right one `baseline` along its
   /// +x in one pass (side by side in one framebuffer; faster than two calls).
   /// The right image's noise uses effects.noise_seed + 1.
-  StereoImages renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
-                            const Lighting& lighting, const FrameEffects& effects);
+  camera::StereoPair renderStereo(const camera::StereoRig& rig, const geometry::Transform& T_w_c,
+                                  const Lighting& lighting, const FrameEffects& effects);
 
   /// Triangles submitted by the last render (after culling).
   std::size_t lastTriangleCount() const;

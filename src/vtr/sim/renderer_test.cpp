@@ -80,7 +80,7 @@ TEST(Renderer, MarkerRendersAtItsProjectedPixelInBothCameras) {
     mesh.origin_w = T_w_c * p_c + Vec3(0.4, 0.2, 0.0);
     appendMarkerDisc(mesh, T_w_c * p_c, T_w_c.linear().col(2), 0.15);
     const auto handle = renderer.upload(mesh);
-    const StereoImages pair = renderer.renderStereo(rig, T_w_c, flatLight(), noNoise());
+    const camera::StereoPair pair = renderer.renderStereo(rig, T_w_c, flatLight(), noNoise());
     const cv::Mat& left = pair.left;
     const cv::Mat& right = pair.right;
     renderer.release(handle);
@@ -130,7 +130,7 @@ TEST(Renderer, DisparityOfAFrontoParallelWallIsFbOverZ) {
   const auto handle = renderer.upload(mesh);
   Lighting light = flatLight();
   light.exposure = 1.4;
-  const StereoImages pair = renderer.renderStereo(rig, T_w_c, light, noNoise());
+  const camera::StereoPair pair = renderer.renderStereo(rig, T_w_c, light, noNoise());
   const cv::Mat& left = pair.left;
   const cv::Mat& right = pair.right;
   renderer.release(handle);
@@ -198,7 +198,7 @@ TEST(Renderer, OnePassStereoEqualsTwoSingleRenders) {
             {Material::kWall, 1.0, false});
   const auto handle = renderer.upload(mesh);
   const Transform T_w_c = testCameraPose();
-  const StereoImages pair = renderer.renderStereo(rig, T_w_c, Lighting{}, noNoise());
+  const camera::StereoPair pair = renderer.renderStereo(rig, T_w_c, Lighting{}, noNoise());
   const cv::Mat left = renderer.render(rig, T_w_c, Lighting{}, noNoise());
   const cv::Mat right = renderer.render(rig, rightCameraPose(rig, T_w_c), Lighting{}, noNoise());
   renderer.release(handle);

@@ -312,7 +312,7 @@ TEST(Shadows, IndoorsNothingChanges) {
     config.camera.noise_sigma = 0.0;
     Simulator sim(spec, config);
     sim.placeAtStart({6.0, 0.0, 0.0});
-    return sim.render().left;
+    return sim.render().pair.left;
   };
   const cv::Mat on = render(true);
   save(on, "shadow_indoors.png");

@@ -59,7 +59,7 @@ geometry::Transform Simulator::interpolatedPose(double fraction) const {
                         yaw, config_.rover.wheelbase, config_.rover.track);
 }
 
-StereoImages Simulator::renderPair(const geometry::Transform& T_w_v, std::uint32_t seed) {
+camera::StereoPair Simulator::renderPair(const geometry::Transform& T_w_v, std::uint32_t seed) {
   effects_.noise_seed = seed;
   effects_.T_w_v.reset();
   if (config_.rover_shadow) effects_.T_w_v = T_w_v;
@@ -69,7 +69,7 @@ StereoImages Simulator::renderPair(const geometry::Transform& T_w_v, std::uint32
 
 StepResult Simulator::render() {
   StepResult r;
-  r.t = t_;
+  r.pair.stamp = t_;
   r.T_w_v = rover_->pose();
   r.T_w_c = r.T_w_v * config_.camera.T_v_c;
   streamer_->update(r.T_w_c.translation());
@@ -80,9 +80,9 @@ StepResult Simulator::render() {
   if (config_.camera.exposure_time <= 0.0 || since_last <= 0.0 || n < 2) {
     previous_ = rover_->state();
     previous_t_ = t_;
-    StereoImages pair = renderPair(r.T_w_v, seed);
-    r.left = std::move(pair.left);
-    r.right = std::move(pair.right);
+    camera::StereoPair pair = renderPair(r.T_w_v, seed);
+    r.pair.left = std::move(pair.left);
+    r.pair.right = std::move(pair.right);
     return r;
   }
   // Motion blur: average sub-frames spread over the exposure before now,
@@ -92,12 +92,12 @@ StepResult Simulator::render() {
   cv::Mat acc_r = acc_l.clone();
   for (int k = 0; k < n; ++k) {
     const double fraction = 1.0 - span * k / (n - 1);
-    const StereoImages pair = renderPair(interpolatedPose(fraction), seed + 7919u * k);
+    const camera::StereoPair pair = renderPair(interpolatedPose(fraction), seed + 7919u * k);
     cv::accumulate(pair.left, acc_l);
     cv::accumulate(pair.right, acc_r);
   }
-  acc_l.convertTo(r.left, CV_8U, 1.0 / n);
-  acc_r.convertTo(r.right, CV_8U, 1.0 / n);
+  acc_l.convertTo(r.pair.left, CV_8U, 1.0 / n);
+  acc_r.convertTo(r.pair.right, CV_8U, 1.0 / n);
   previous_ = rover_->state();
   previous_t_ = t_;
   return r;

@@ -6,7 +6,7 @@
 //
 //   Simulator sim(loadWorld("paper-route"), {});
 //   sim.placeAtStart({.lateral = 0.3, .heading = 5 deg});
-//   StepResult r = sim.step(0.5, 0.0, 0.1);   // r.left, r.right, r.T_w_c, r.t
+//   StepResult r = sim.step(0.5, 0.0, 0.1);   // r.pair (left, right, stamp), r.T_w_c
 #include <memory>
 #include <opencv2/core.hpp>
 
@@ -30,11 +30,11 @@ struct SimulatorConfig {
                              ///< placed at the camera mount)
 };
 
+/// A rendered frame: the stereo pair (stamped with the simulated time, s) and its truth.
 struct StepResult {
-  cv::Mat left, right;        ///< CV_8UC1, rectified
+  camera::StereoPair pair;    ///< CV_8UC1, rectified
   geometry::Transform T_w_v;  ///< vehicle pose
   geometry::Transform T_w_c;  ///< left camera pose
-  double t = 0.0;             ///< seconds of simulated time
 };
 
 /// Where to put the rover relative to the route: `along` metres from its
@@ -69,7 +69,7 @@ class Simulator {
   Renderer& renderer() { return *renderer_; }
 
  private:
-  StereoImages renderPair(const geometry::Transform& T_w_v, std::uint32_t seed);
+  camera::StereoPair renderPair(const geometry::Transform& T_w_v, std::uint32_t seed);
   geometry::Transform interpolatedPose(double fraction) const;
 
   SimulatorConfig config_;

@@ -59,7 +59,7 @@ TEST(Simulator, ImagesHavePlentyOfWellSpreadOrbCorners) {
   for (double s : {1.0, 10.0, 25.0, 38.0, 56.0, 75.0, 92.0, 104.0, 115.0}) {
     sim.placeAtStart({s, 0.0, 0.0});
     const StepResult r = sim.render();
-    for (const cv::Mat& image : {r.left, r.right}) {
+    for (const cv::Mat& image : {r.pair.left, r.pair.right}) {
       std::vector<cv::KeyPoint> keypoints;
       orb->detect(image, keypoints);
       int quadrants[4] = {0, 0, 0, 0};
@@ -68,7 +68,8 @@ TEST(Simulator, ImagesHavePlentyOfWellSpreadOrbCorners) {
       EXPECT_GT(keypoints.size(), 500u) << "at s = " << s;
       EXPECT_GT(*std::min_element(quadrants + 2, quadrants + 4), 50) << "at s = " << s;
     }
-    if (out) cv::imwrite(std::string(out) + "/frame_" + std::to_string(int(s)) + ".png", r.left);
+    if (out)
+      cv::imwrite(std::string(out) + "/frame_" + std::to_string(int(s)) + ".png", r.pair.left);
   }
 }
 
@@ -91,9 +92,9 @@ TEST(Simulator, StartOffsetIsAppliedAndRunsRepeat) {
   const StepResult b = run(9);
   const StepResult c = run(10);
   EXPECT_TRUE((a.T_w_c.matrix() - b.T_w_c.matrix()).isZero(0.0));
-  EXPECT_EQ(cv::norm(a.left, b.left, cv::NORM_INF), 0.0);
-  EXPECT_EQ(cv::norm(a.right, b.right, cv::NORM_INF), 0.0);
-  EXPECT_NEAR(a.t, 0.2, 1e-12);
+  EXPECT_EQ(cv::norm(a.pair.left, b.pair.left, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.pair.right, b.pair.right, cv::NORM_INF), 0.0);
+  EXPECT_NEAR(a.pair.stamp, 0.2, 1e-12);
   EXPECT_GT((a.T_w_c.translation() - c.T_w_c.translation()).norm(), 0.0);  // slip is seeded
   EXPECT_LT((a.T_w_c.translation() - c.T_w_c.translation()).norm(), 0.01);
 }

@@ -16,30 +16,30 @@ runtime::StereoInput FaultInjector::apply(runtime::StereoInput in, std::size_t i
     ++injected_;
     switch (*fault) {
       case InjectedFault::kBlack:
-        in.left = cv::Mat::zeros(in.left.size(), in.left.type());
-        in.right = cv::Mat::zeros(in.right.size(), in.right.type());
+        in.pair.left = cv::Mat::zeros(in.pair.left.size(), in.pair.left.type());
+        in.pair.right = cv::Mat::zeros(in.pair.right.size(), in.pair.right.type());
         break;
       case InjectedFault::kSaturated:
-        in.left = cv::Mat(in.left.size(), in.left.type(), cv::Scalar::all(255));
-        in.right = cv::Mat(in.right.size(), in.right.type(), cv::Scalar::all(255));
+        in.pair.left = cv::Mat(in.pair.left.size(), in.pair.left.type(), cv::Scalar::all(255));
+        in.pair.right = cv::Mat(in.pair.right.size(), in.pair.right.type(), cv::Scalar::all(255));
         break;
       case InjectedFault::kFrozen:
         if (last_) {
-          in.left = last_->left.clone();
-          in.right = last_->right.clone();
+          in.pair.left = last_->pair.left.clone();
+          in.pair.right = last_->pair.right.clone();
         }
         break;
       case InjectedFault::kLeftMissing:
-        in.left = cv::Mat();
+        in.pair.left = cv::Mat();
         break;
       case InjectedFault::kRightMissing:
-        in.right = cv::Mat();
+        in.pair.right = cv::Mat();
         break;
       case InjectedFault::kStampBack:
-        if (last_) in.stamp = last_->stamp - 1.0;
+        if (last_) in.pair.stamp = last_->pair.stamp - 1.0;
         break;
       case InjectedFault::kStampRepeat:
-        if (last_) in.stamp = last_->stamp;
+        if (last_) in.pair.stamp = last_->pair.stamp;
         break;
     }
   }

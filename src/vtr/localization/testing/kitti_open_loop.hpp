@@ -25,8 +25,8 @@ namespace vtr::localization::testing {
 
 using Submaps = std::vector<std::shared_ptr<const map::Submap>>;
 
-inline io::StereoImages loadScaled(const io::StereoDataset& data, std::size_t i, double gain) {
-  io::StereoImages images = data.load(i);
+inline camera::StereoPair loadScaled(const io::StereoDataset& data, std::size_t i, double gain) {
+  camera::StereoPair images = data.load(i);
   if (gain != 1.0) {
     images.left.convertTo(images.left, -1, gain);
     images.right.convertTo(images.right, -1, gain);
@@ -42,9 +42,8 @@ inline Submaps teachEveryOther(const io::StereoDataset& data, std::size_t first 
   map::SubmapBuilder builder(data.T_v_c().value_or(geometry::Transform::Identity()).inverse());
   Submaps submaps;
   for (std::size_t i = first; i < data.size(); i += step) {
-    const io::StereoImages images = data.load(i);
-    const vision::StereoFrame frame =
-        extractor.extract(images.left, images.right, images.timestamp);
+    const camera::StereoPair images = data.load(i);
+    const vision::StereoFrame frame = extractor.extract(images.left, images.right, images.stamp);
     odometry::FrameEstimate estimate = vo.process(frame);
     if (auto submap = builder.add(frame, estimate))
       submaps.push_back(std::make_shared<map::Submap>(std::move(*submap)));
@@ -96,9 +95,8 @@ inline std::vector<RepeatFrame> repeatOpenLoop(const io::StereoDataset& data,
   bool relocalizing = true;
   for (std::size_t i = options.first; i < data.size(); i += options.step) {
     const bool black = i >= options.blackout_begin && i < options.blackout_end;
-    const io::StereoImages images = loadScaled(data, i, black ? 0.0 : options.gain);
-    const vision::StereoFrame frame =
-        extractor.extract(images.left, images.right, images.timestamp);
+    const camera::StereoPair images = loadScaled(data, i, black ? 0.0 : options.gain);
+    const vision::StereoFrame frame = extractor.extract(images.left, images.right, images.stamp);
     T_o_c = T_o_c * vo.process(frame).T_prev_c;
     RepeatFrame rf{i, nearestSubmap(submaps, T_o_c.translation()), {}, {}};
     const map::Submap& submap = *submaps[rf.submap];
