@@ -102,29 +102,29 @@ map::MapStore openRepeatStore(const std::filesystem::path& file, bool for_experi
 
 RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig,
                                control::Direction direction, RepeatConfig config, RepeatStart start,
-                               std::unique_ptr<MapLocalizer> localizer)
-    : store_(std::move(store)),
+                               std::unique_ptr<MapLocalizer> localizer, Executor preload)
+    : store_(std::make_shared<map::MapStore>(std::move(store))),
       rig_(rig),
       direction_(direction),
       config_(std::move(config)),
       localizer_(localizer ? std::move(localizer) : makeLocalizer(rig, config_)),
-      chain_(checked(routeChain(store_), store_, rig)),
-      geometry_(store_, chain_, direction),
-      start_place_(startPlace(geometry_, start, direction, store_.file().string())),
+      chain_(checked(routeChain(*store_), *store_, rig)),
+      geometry_(*store_, chain_, direction),
+      start_place_(startPlace(geometry_, start, direction, store_->file().string())),
       route_(routeIds(chain_), direction, config_.route),
       tracker_(config_.tracker),
-      T_c_v_(store_.metadata().T_v_c.inverse()),
+      T_c_v_(store_->metadata().T_v_c.inverse()),
       selector_(config_.experiences),
       close_guard_(config_.localization),
-      gate_refusals_(config_.localization, config_.relocalize_after_refusals) {
-  report_.recording = config_.experiences.record && store_.writable();
-  if (config_.experiences.record && !store_.writable())
-    report_.errors.push_back("experiences not stored: map " + store_.file().string() +
+      gate_refusals_(config_.localization, config_.relocalize_after_refusals),
+      preload_(std::move(preload)) {
+  report_.recording = config_.experiences.record && store_->writable();
+  if (config_.experiences.record && !store_->writable())
+    report_.errors.push_back("experiences not stored: map " + store_->file().string() +
                              " is opened read-only");
 }
 
 RepeatPipeline::~RepeatPipeline() {
-  if (next_.valid()) next_.wait();
   try {
     closePass("the repeat ended before its route did");
   } catch (...) {  // a destructor must not throw; the pass stays "running" in the store
@@ -141,13 +141,18 @@ void RepeatPipeline::stop(const std::string& why) {
   closePass(why);
 }
 
-RepeatPipeline::Loaded RepeatPipeline::load(map::SubmapId id) const {
+RepeatPipeline::Loaded RepeatPipeline::load(const map::MapStore& store, map::SubmapId id,
+                                            bool experiences) {
   Loaded out;
-  out.submap = std::make_shared<const map::Submap>(store_.loadSubmap(id));
-  if (config_.experiences.select > 0)
-    for (map::SubmapExperience& e : store_.loadExperiences(id))
+  out.submap = std::make_shared<const map::Submap>(store.loadSubmap(id));
+  if (experiences)
+    for (map::SubmapExperience& e : store.loadExperiences(id))
       out.experiences.push_back(std::make_shared<const map::SubmapExperience>(std::move(e)));
   return out;
+}
+
+RepeatPipeline::Loaded RepeatPipeline::load(map::SubmapId id) const {
+  return load(*store_, id, config_.experiences.select > 0);
 }
 
 void RepeatPipeline::enterSubmap(Loaded loaded) {
@@ -168,7 +173,7 @@ void RepeatPipeline::beginPass() {
   info.direction = direction_ == control::Direction::kForward ? map::PassDirection::kForward
                                                               : map::PassDirection::kReverse;
   try {
-    pass_ = store_.beginPass(info);
+    pass_ = store_->beginPass(info);
     report_.pass = pass_->value;
   } catch (const std::exception& e) {
     report_.recording = false;
@@ -183,7 +188,7 @@ void RepeatPipeline::recordExperience(const TrackedFrame& tracked,
   if (!recorder_)
     recorder_.emplace(config_.experiences, tracked.frame.descriptors.cols > 0
                                                ? tracked.frame.descriptors.cols
-                                               : store_.metadata().descriptor_bytes);
+                                               : store_->metadata().descriptor_bytes);
   ExperienceFrame f;
   f.submap = submap;
   f.index = static_cast<std::int64_t>(frames_);
@@ -204,7 +209,7 @@ void RepeatPipeline::storeFinished(std::vector<map::SubmapExperience> experience
   for (map::SubmapExperience& e : experiences) {
     e.pass = *pass_;
     try {
-      report_.dropped += store_.appendExperience(e).size();
+      report_.dropped += store_->appendExperience(e).size();
       ++report_.stored;
     } catch (const std::exception& ex) {
       report_.errors.push_back("storing the experience of submap " +
@@ -218,7 +223,7 @@ void RepeatPipeline::storeUses() {
   const std::vector<map::ExperienceUse> uses = selector_.takeUses();
   if (uses.empty() || !pass_) return;
   try {
-    store_.recordUse(uses);
+    store_->recordUse(uses);
   } catch (const std::exception& e) {
     report_.errors.push_back(std::string("counting experience uses failed: ") + e.what());
   }
@@ -230,11 +235,11 @@ void RepeatPipeline::closePass(const std::string& why) {
   const std::vector<map::ExperienceUse> uses = selector_.takeUses(true);
   report_.localized_fraction = report_.length_m > 0.0 ? localized_m_ / report_.length_m : 0.0;
   try {
-    if (!uses.empty()) store_.recordUse(uses);
+    if (!uses.empty()) store_->recordUse(uses);
     if (route_.status().state == RouteState::kComplete)
-      store_.finishPass(*pass_, {report_.length_m, report_.localized_fraction});
+      store_->finishPass(*pass_, {report_.length_m, report_.localized_fraction});
     else
-      store_.abortPass(*pass_, why);
+      store_->abortPass(*pass_, why);
   } catch (const std::exception& e) {
     report_.errors.push_back(std::string("closing the pass failed: ") + e.what());
   }
@@ -251,13 +256,23 @@ std::size_t RepeatPipeline::chainIndex(map::SubmapId id) const {
 
 void RepeatPipeline::preloadNext() {
   next_id_.reset();
+  next_ = {};
   const std::size_t index = chainIndex(current_->id);
   if (direction_ == control::Direction::kForward && index + 1 < chain_.size())
     next_id_ = chain_[index + 1];
   if (direction_ == control::Direction::kReverse && index > 0) next_id_ = chain_[index - 1];
   if (!next_id_) return;
-  const map::SubmapId id = *next_id_;
-  next_ = std::async(std::launch::async, [this, id] { return load(id); });
+  // The job owns what it reads (the store, a promise), never the pipeline.
+  auto loaded = std::make_shared<std::promise<Loaded>>();
+  next_ = loaded->get_future().share();
+  runOn(preload_,
+        [loaded, store = store_, id = *next_id_, experiences = config_.experiences.select > 0] {
+          try {
+            loaded->set_value(load(*store, id, experiences));
+          } catch (...) {
+            loaded->set_exception(std::current_exception());
+          }
+        });
 }
 
 std::optional<bool> RepeatPipeline::tryHandoff() {
@@ -268,6 +283,13 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
   // Loaded on entering the current submap, so normally ready; if not, wait for it here
   // rather than drive on with the old submap or skip the frame.
   const bool waited = next_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+  if (waited && next_.wait_for(std::chrono::duration<double>(config_.preload_timeout_s)) !=
+                    std::future_status::ready) {
+    route_.stop("submap " + std::to_string(next_id_->value) + " of the route did not load within " +
+                    std::to_string(config_.preload_timeout_s) + " s; the pass stops before it",
+                StopReason::kMapUnusable);
+    return std::nullopt;
+  }
   Loaded next;
   try {
     next = next_.get();
@@ -336,9 +358,9 @@ std::vector<StartCandidate> RepeatPipeline::startCandidates(std::size_t start_in
 
 RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
   const map::SubmapId first = chain_.at(start_place_.index);
-  const vision::FeatureType taught = store_.metadata().feature_type;
+  const vision::FeatureType taught = store_->metadata().feature_type;
   if (tracked.frame.feature_type != taught)
-    throw RepeatRefused("map " + store_.file().string() + " was taught with '" +
+    throw RepeatRefused("map " + store_->file().string() + " was taught with '" +
                         vision::toString(taught) + "' features, the front end makes '" +
                         vision::toString(tracked.frame.feature_type) +
                         "' (set front_end.extractor.feature_type to repeat it)");
@@ -360,7 +382,7 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
   enterSubmap(std::move(start_loaded_));
   if (outcome.state == StartOutcome::State::kRefused)
     throw RepeatRefused("start refused: no localization against submap " +
-                        std::to_string(first.value) + " of " + store_.file().string() + " (" +
+                        std::to_string(first.value) + " of " + store_->file().string() + " (" +
                         outcome.reason + "); is the vehicle at the start of the route?");
   record.localized = true;
   T_m_c_ = outcome.T_ms_c;
@@ -455,6 +477,8 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.timestamp = tracked.frame.timestamp;
   record.submap = current_->id;
   record.route_index = chainIndex(current_->id);
+  record.route_submaps = chain_.size();
+  record.reverse = direction_ == control::Direction::kReverse;
   times.localize_ms = msSince(clock);
   if (!record.starting) {
     last_localized_ = record.localized;
@@ -482,6 +506,10 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.state = s.state;
   record.stop_reason = s.stop_reason;
   record.message = s.message;
+  record.handoffs = handoffs_;
+  record.experiences_stored = report_.stored;
+  if (!current_->reference.empty())
+    record.submap_origin_stamp = current_->reference.front().timestamp;
   return record;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The repeat pass (design.md section 4, paper section III-B): one submap in memory (the
-// next one loading on a std::async as soon as the current one is entered), and per frame
+// next one loading on the caller's Executor as soon as the current one is entered), and per
+// frame
 //
 //   TrackedFrame (features + VO increment T_prev_c) ──> prior T_m_c = T_m_c_prev * T_prev_c
 //     ──> localize against the current submap (gated) or dead-reckon on VO alone
@@ -11,8 +12,9 @@
 // the landmarks, the reference path and T_m_p, and the camera pose is carried across the
 // explicit edge between the two submaps, T_mnew_c = T_mnew_mold * T_mold_c, never
 // through a global frame. The handoff happens on the frame it falls due: if the next
-// submap were still loading, that frame waits for it (counted as a handoff wait), so no
-// frame is ever skipped or processed against the wrong submap.
+// submap were still loading, that frame waits for it (counted as a handoff wait; at most
+// config.preload_timeout_s, then a stop, the map unusable), so no frame is ever skipped or
+// processed against the wrong submap.
 //
 // Bad starts are refused with RepeatRefused before any command: a missing or corrupt
 // map (openRepeatStore), a map taught with another rig, a start that the start search
@@ -28,8 +30,10 @@
 // is finished when the route completes or stops (aborted with the reason if the pipeline is
 // destroyed first). A failed experience write is reported and the pass carries on.
 //
-// Threads: one caller thread drives process(); the only other thread is the preload of
-// the next submap, which alone reads the store while it runs.
+// Threads: one caller thread drives process(). The preload of the next submap runs on the
+// Executor given (the runtime's worker thread; none: at once, on the caller's thread); it
+// holds its own reference to the store (which serialises its connection, map_store.hpp), so
+// a pipeline destroyed while a load runs leaves the worker nothing dangling.
 #include <filesystem>
 #include <future>
 #include <memory>
@@ -41,6 +45,7 @@
 #include "vtr/control/path_tracker.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/navigation/close_fit_guard.hpp"
+#include "vtr/navigation/executor.hpp"
 #include "vtr/navigation/experience_recorder.hpp"
 #include "vtr/navigation/experience_selector.hpp"
 #include "vtr/navigation/front_end.hpp"
@@ -70,9 +75,10 @@ class RepeatPipeline {
  public:
   /// Checks the store against `rig` and the start against the route. Throws RepeatRefused
   /// naming the file and the problem. localizer: nullptr = localization::SubmapLocalizer.
+  /// preload: where the next submap is loaded (empty: at once, on the caller's thread).
   RepeatPipeline(map::MapStore store, const camera::StereoRig& rig, control::Direction direction,
                  RepeatConfig config = {}, RepeatStart start = {},
-                 std::unique_ptr<MapLocalizer> localizer = nullptr);
+                 std::unique_ptr<MapLocalizer> localizer = nullptr, Executor preload = {});
   ~RepeatPipeline();
 
   /// One frame through the front end. dt: seconds since the last frame (> 0). The first
@@ -91,8 +97,8 @@ class RepeatPipeline {
 
   bool finished() const { return route_.finished(); }
   const RouteStatus& status() const { return route_.status(); }
-  const map::MapMetadata& metadata() const { return store_.metadata(); }
-  const map::MapStore& store() const { return store_; }
+  const map::MapMetadata& metadata() const { return store_->metadata(); }
+  const map::MapStore& store() const { return *store_; }
   const std::vector<map::SubmapId>& route() const { return chain_; }
   const RouteGeometry& geometry() const { return geometry_; }
   std::size_t handoffs() const { return handoffs_; }
@@ -106,6 +112,7 @@ class RepeatPipeline {
     std::shared_ptr<const map::Submap> submap;
     std::vector<std::shared_ptr<const map::SubmapExperience>> experiences;
   };
+  static Loaded load(const map::MapStore& store, map::SubmapId id, bool experiences);
   Loaded load(map::SubmapId id) const;
   void enterSubmap(Loaded loaded);
   void beginPass();
@@ -132,7 +139,7 @@ class RepeatPipeline {
   std::size_t chainIndex(map::SubmapId id) const;
   static RepeatFrame recordOf(const localization::LocalizationResult& loc);
 
-  map::MapStore store_;
+  std::shared_ptr<map::MapStore> store_;  ///< shared with a preload still running
   camera::StereoRig rig_;
   control::Direction direction_;
   RepeatConfig config_;
@@ -146,12 +153,13 @@ class RepeatPipeline {
   geometry::Transform T_m_c_ = geometry::Transform::Identity();
   std::shared_ptr<const map::Submap> current_;
   std::optional<map::SubmapId> next_id_;
-  std::future<Loaded> next_;
+  std::shared_future<Loaded> next_;  ///< the preload of *next_id_
   std::vector<std::shared_ptr<const map::SubmapExperience>> current_experiences_;
   ExperienceSelector selector_;
   TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
   CloseFitGuard close_guard_;       ///< close-tier fits stay near VO since the last full fit
   GateRefusals gate_refusals_;      ///< a wrong prior, refused fit after fit
+  Executor preload_;                ///< where the next submap loads
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;
   std::string pass_label_, pass_changes_;

@@ -41,6 +41,9 @@ struct RepeatConfig {
   /// What the pass stores of what it saw, and how many stored experiences it localizes
   /// against (experience_recorder.hpp, experience_selector.hpp).
   ExperienceConfig experiences;
+  /// Longest a handoff waits for the next submap's preload (s); then the pass stops, the map
+  /// unusable (a store that hangs: a network disk gone, a lock held elsewhere).
+  double preload_timeout_s = 20.0;
 };
 
 /// What a repeat pass did with experiences, for its summary.
@@ -73,14 +76,17 @@ struct RepeatStageTimes {
   double total_ms = 0.0;
 };
 
-/// What the repeat pipeline knows and did on one frame (the per-frame log record; the
-/// caller adds ground truth).
+/// What the repeat pipeline knows and did on one frame: the per-frame log record, and the
+/// repeat state the runtime's snapshot carries as it is (the caller adds ground truth).
 struct RepeatFrame {
   std::size_t index = 0;
   double timestamp = 0.0;
-  map::SubmapId submap;         ///< frame of T_m_v and pose_p (after any handoff this frame)
-  std::size_t route_index = 0;  ///< position of that submap in the route (teach order)
-  bool starting = false;        ///< still localizing the start: command zero, not driving yet
+  map::SubmapId submap;              ///< frame of T_m_v and pose_p (after any handoff this frame)
+  double submap_origin_stamp = 0.0;  ///< teach timestamp of its first reference pose (frame m)
+  std::size_t route_index = 0;       ///< position of that submap in the route (teach order)
+  std::size_t route_submaps = 0;     ///< submaps in the route
+  bool reverse = false;              ///< driving the route from its end
+  bool starting = false;             ///< still localizing the start: command zero, not driving yet
   bool localized = false;
   int candidates = 0;  ///< landmarks predicted in view
   int matches = 0;
@@ -92,16 +98,18 @@ struct RepeatFrame {
   std::string localization_reason;                     ///< why not localized
   std::vector<localization::MatchedFeature> features;  ///< matched to the map, with inlier flags
   geometry::Transform T_m_v = geometry::Transform::Identity();
-  control::Pose2D pose_p;             ///< estimated 2D pose in the submap's p frame
-  double lateral_error = 0.0;         ///< m, estimated (route manager, current path)
-  double heading_error = 0.0;         ///< rad, estimated
-  double distance_step = 0.0;         ///< m driven since the last frame (VO)
-  double unlocalized_distance = 0.0;  ///< m driven on VO alone since the last localized frame
-  double route_distance = 0.0;        ///< m along the route from its start (driving direction)
-  double route_to_go = 0.0;           ///< m left to the end of the route
-  bool handoff = false;               ///< a handoff happened this frame
-  bool handoff_waited = false;        ///< the handoff waited for the next submap's load to finish
-  control::VelocityCommand command;   ///< as sent (gated)
+  control::Pose2D pose_p;              ///< estimated 2D pose in the submap's p frame
+  double lateral_error = 0.0;          ///< m, estimated (route manager, current path)
+  double heading_error = 0.0;          ///< rad, estimated
+  double distance_step = 0.0;          ///< m driven since the last frame (VO)
+  double unlocalized_distance = 0.0;   ///< m driven on VO alone since the last localized frame
+  double route_distance = 0.0;         ///< m along the route from its start (driving direction)
+  double route_to_go = 0.0;            ///< m left to the end of the route
+  bool handoff = false;                ///< a handoff happened this frame
+  bool handoff_waited = false;         ///< the handoff waited for the next submap's load to finish
+  std::size_t handoffs = 0;            ///< handoffs so far in the pass
+  std::size_t experiences_stored = 0;  ///< submap experiences this pass has stored so far
+  control::VelocityCommand command;    ///< as sent (gated)
   RouteState state = RouteState::kFollowing;
   StopReason stop_reason = StopReason::kNone;
   std::string message;
