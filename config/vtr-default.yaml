@@ -266,6 +266,8 @@ repeat:
   relocalize_after_m: 5.0
   # frames in a row whose well-supported fit was refused only by the tracking gate, with the same correction, before the next relocalizes (the prior is wrong); 0 = never; >= 0
   relocalize_after_refusals: 3
+  # longest a handoff waits for the next submap's preload (s); then a stop, map unusable; > 0
+  preload_timeout_s: 20.0
   # the start search while the vehicle stands still
   start:
     # frames standing still before a refusal; >= 1
@@ -329,8 +331,10 @@ runtime:
   default_frame_dt_s: 0.1
   # longer gaps are clamped to this (s); > 0
   max_frame_dt_s: 1.0
-  # longest a command waits for the processing thread (s); > 0
+  # longest a command waits for the processing thread (s); then refused, never run; > 0
   command_timeout_s: 10.0
+  # longest the shutdown waits for the processing thread (s); observers get 0.4 s more; > 0
+  shutdown_timeout_s: 1.0
   # camera faults: black, saturated, frozen, missing, bad stamps
   sensor_faults:
     # check every frame before a pass sees it

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
       sum2 += s->repeat->lateral_error * s->repeat->lateral_error;
       if (++frames % 50 == 0)
         std::printf("%6.1f m along, submap %lld, lateral error %+.3f m, %s\n",
-                    s->repeat->route_distance, static_cast<long long>(s->repeat->submap),
+                    s->repeat->route_distance, static_cast<long long>(s->repeat->submap.value),
                     s->repeat->lateral_error, s->repeat->localized ? "localized" : "VO only");
     }
     std::lock_guard lock(motors->mutex);

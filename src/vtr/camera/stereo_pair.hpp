@@ -13,8 +13,8 @@
 namespace vtr::camera {
 
 struct StereoPair {
-  cv::Mat left, right;  ///< rectified, CV_8UC1, the rig's size
-  double stamp = 0.0;   ///< seconds; a source's stamps increase strictly
+  cv::Mat left, right;                ///< rectified, CV_8UC1, the rig's size
+  double stamp = 0.0;                 ///< seconds; a source's stamps increase strictly
   std::shared_ptr<const void> owner;  ///< keeps borrowed pixel buffers alive; may be null
 };
 

@@ -320,6 +320,9 @@ void fields(V& v, navigation::RepeatConfig& c) {
           "frames in a row whose well-supported fit was refused only by the tracking gate, "
           "with the same correction, before the next relocalizes (the prior is wrong); 0 = "
           "never");
+  v.field("preload_timeout_s", c.preload_timeout_s, positive(),
+          "longest a handoff waits for the next submap's preload (s); then a stop, map "
+          "unusable");
   v.section("start", "the start search while the vehicle stands still",
             [&] { fields(v, c.start); });
   v.section("experiences", "experiences: what a pass stores and what it localizes against",
@@ -355,7 +358,9 @@ void fields(V& v, runtime::RuntimeConfig& c) {
           "tracker dt for the first frame after a start or resume (s)");
   v.field("max_frame_dt_s", c.max_frame_dt_s, positive(), "longer gaps are clamped to this (s)");
   v.field("command_timeout_s", c.command_timeout_s, positive(),
-          "longest a command waits for the processing thread (s)");
+          "longest a command waits for the processing thread (s); then refused, never run");
+  v.field("shutdown_timeout_s", c.shutdown_timeout_s, positive(),
+          "longest the shutdown waits for the processing thread (s); observers get 0.4 s more");
   v.section("sensor_faults", "camera faults: black, saturated, frozen, missing, bad stamps",
             [&] { fields(v, c.sensor_faults); });
 }

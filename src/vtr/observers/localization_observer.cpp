@@ -21,7 +21,7 @@ LocalizationObserver::LocalizationObserver(const geometry::Transform& T_c_v,
 
 void LocalizationObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   if (!s->frame || !s->repeat) return;
-  const runtime::RepeatState& r = *s->repeat;
+  const navigation::RepeatFrame& r = *s->repeat;
   handoffs_ = r.handoffs;
   const geometry::Transform T_m_c = r.T_m_v * T_c_v_.inverse();
   eval::LocalizationSample sample{r.localized, std::nullopt, s->times.pipeline_ms};
@@ -36,7 +36,7 @@ void LocalizationObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   if (!log_.is_open()) return;
   char line[512];
   std::snprintf(line, sizeof line, "%zu,%zu,%.6f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.4f,", k,
-                first_ + k * every_, s->stamp, static_cast<long long>(r.submap),
+                first_ + k * every_, s->stamp, static_cast<long long>(r.submap.value),
                 r.localized ? 1 : 0, r.matches, r.inliers, r.quality, T_m_c.translation().x(),
                 T_m_c.translation().y(), T_m_c.translation().z());
   log_ << line << (sample.error_m ? std::to_string(*sample.error_m) : "") << ","

@@ -15,10 +15,10 @@ void ProgressObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   char extra[160];
   double metres = 0.0;
   if (s->repeat) {
-    const runtime::RepeatState& r = *s->repeat;
+    const navigation::RepeatFrame& r = *s->repeat;
     metres = r.route_distance;
     std::snprintf(extra, sizeof extra, "submap %lld, lat %+.2f m, %s",
-                  static_cast<long long>(r.submap), r.lateral_error,
+                  static_cast<long long>(r.submap.value), r.lateral_error,
                   r.starting    ? "starting"
                   : r.localized ? "localized"
                                 : "VO only");

@@ -32,7 +32,7 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   faults_ = s->faults;
   if (s->mode == runtime::Mode::kStopped) outcome_ = s->stop_reason;  // also between frames
   if (!s->frame || !s->repeat || !s->truth) return;
-  const runtime::RepeatState& r = *s->repeat;
+  const navigation::RepeatFrame& r = *s->repeat;
   const FrameTruth truth = projector_.project(s->truth->T_w_v);
   const geometry::Vec3 p = s->truth->T_w_v.translation();
   if (!gt_.empty()) driven_ += (p - gt_.back().T.translation()).norm();
@@ -44,7 +44,7 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   stage_sums_[2] += s->times.localize_ms;
   stage_sums_[3] += s->times.control_ms;
   handoffs_ = r.handoffs;
-  completed_ = r.route_state == navigation::RouteState::kComplete;
+  completed_ = r.state == navigation::RouteState::kComplete;
   outcome_ = s->mode == runtime::Mode::kStopped ? s->stop_reason : std::string();
 }
 
@@ -87,7 +87,7 @@ RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
 
 void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   if (!s->frame || !s->repeat || !s->truth) return;
-  const runtime::RepeatState& r = *s->repeat;
+  const navigation::RepeatFrame& r = *s->repeat;
   const FrameTruth truth = projector_.project(s->truth->T_w_v);
   const geometry::Vec3 p = s->truth->T_w_v.translation();
   const runtime::StageTimes& t = s->times;
@@ -98,13 +98,13 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   std::snprintf(line, sizeof(line),
                 "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
                 "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\"\n",
-                frames_++, s->stamp, static_cast<long long>(r.submap), r.localized, r.matches,
+                frames_++, s->stamp, static_cast<long long>(r.submap.value), r.localized, r.matches,
                 r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
                 r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
                 truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
-                std::string(navigation::toString(r.route_state)).c_str(), r.handoff,
-                r.handoff_waited, t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms,
-                t.pipeline_ms, t.source_ms, r.experience_inliers, r.experiences_selected, r.carried,
+                std::string(navigation::toString(r.state)).c_str(), r.handoff, r.handoff_waited,
+                t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms, t.pipeline_ms,
+                t.source_ms, r.experience_inliers, r.experiences_selected, r.carried,
                 reason.c_str());
   csv_ << line;
   if (!csv_) throw std::runtime_error("cannot write log " + file_.string() + " (disk full?)");

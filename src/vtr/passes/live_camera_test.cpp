@@ -51,7 +51,7 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
   auto metrics = std::make_shared<observers::RepeatMetricsObserver>("live", taught.gt);
   rt.addObserver(metrics);
   runtime::RepeatRequest request;
-  request.route = map.string();
+  request.route = map.stem().string();  // a route is a name in the map folder
 
   std::atomic<std::size_t> replaced{0};
   runtime::CommandResult started;

@@ -27,8 +27,7 @@ constexpr double kGravelTeachLength = 22.0;  // over the first hill (gravel from
 class LateHandoffs final : public runtime::Observer {
  public:
   void onSnapshot(const runtime::SnapshotPtr& s) override {
-    if (s->frame && s->repeat && s->repeat->route_state == navigation::RouteState::kHandoffDue)
-      ++late;
+    if (s->frame && s->repeat && s->repeat->state == navigation::RouteState::kHandoffDue) ++late;
   }
   std::size_t late = 0;
 };

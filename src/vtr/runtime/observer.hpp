@@ -8,9 +8,14 @@
 //   kLatest  on a thread of its own that the runtime starts: it gets the newest snapshot
 //            when it is ready for one and skips those that came meanwhile (counted), so a
 //            slow observer (a network link, a viewer) never slows navigation.
+// Either way it is told of every pass's end (onOutcome), once and in order with its
+// snapshots: outcomes are never skipped. An observer is removed with the id addObserver gave;
+// one that throws is not called again.
 #include <cstdint>
 
 #include "vtr/control/velocity_command.hpp"
+#include "vtr/core/strong_id.hpp"
+#include "vtr/runtime/pass_outcome.hpp"
 #include "vtr/runtime/snapshot.hpp"
 
 namespace vtr::runtime {
@@ -21,10 +26,16 @@ class Observer {
  public:
   virtual ~Observer() = default;
   virtual void onSnapshot(const SnapshotPtr& snapshot) = 0;
+  /// A pass ended (completed, stopped with a code, cancelled).
+  virtual void onOutcome(const PassOutcome& /*outcome*/) {}
   virtual ObserverDelivery delivery() const { return ObserverDelivery::kInline; }
-  /// Whether snapshots should carry the left image and the matched features.
+  /// Whether snapshots should carry the left image (Snapshot::view).
   virtual bool wantsImages() const { return false; }
 };
+
+/// Names an added observer, to remove it (Runtime::removeObserver).
+struct ObserverIdTag {};
+using ObserverId = StrongId<ObserverIdTag, std::uint64_t>;
 
 /// Where velocity commands go (a rover driver, the simulator, a ROS cmd_vel publisher).
 /// Called on the processing thread: once per processed repeat frame, and with zero on every

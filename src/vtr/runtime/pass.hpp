@@ -8,40 +8,28 @@
 #include <string>
 
 #include "vtr/camera/stereo_rig.hpp"
+#include "vtr/navigation/executor.hpp"
 #include "vtr/navigation/repeat_types.hpp"
+#include "vtr/navigation/teach_frame.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
+#include "vtr/runtime/command.hpp"
 #include "vtr/runtime/runtime_config.hpp"
 #include "vtr/runtime/snapshot.hpp"
 
 namespace vtr::runtime {
 
-struct TeachRequest {
-  std::string route;     ///< name in the map folder, or a path to a .vtrmap file
-  bool replace = false;  ///< overwrite an existing route
-  std::string source;    ///< free text stored in the map (e.g. "dataset kitti 0001")
-};
-
-struct RepeatRequest {
-  std::string route;
-  bool reverse = false;
-  navigation::RepeatStart start;  ///< default: the start of the route in the driving direction
-  /// Store this pass's experiences (when the config's repeat.experiences.record is also on).
-  bool record_experience = true;
-  std::string label;    ///< stored with the pass ("repeat 3"); may be empty
-  std::string changes;  ///< appearance changes known to the caller ("gravel,lighting")
-};
-
 /// What a pass says about one frame.
 struct PassFrame {
-  std::optional<RepeatState> repeat;
-  std::optional<TeachState> teach;
+  /// The pass's record of the frame, handed on to the snapshot as it is.
+  std::shared_ptr<const navigation::RepeatFrame> repeat;
+  std::shared_ptr<const navigation::TeachFrame> teach;
   bool sends_command = false;        ///< repeat passes command the vehicle; teach passes do not
   control::VelocityCommand command;  ///< to send (zero while starting, held or stopped)
   StageTimes times;                  ///< pipeline stages only
-  std::vector<localization::MatchedFeature> features;
   enum class End { kRunning, kComplete, kStopped };
   End end = End::kRunning;
-  std::string stop_reason;  ///< when kStopped
+  StopCode stop_code = StopCode::kNone;  ///< when kStopped
+  std::string stop_reason;               ///< when kStopped
 };
 
 class Pass {
@@ -71,9 +59,11 @@ class PassFactory {
                                            const std::filesystem::path& store) = 0;
 };
 
-/// The real passes: navigation::TeachPipeline / RepeatPipeline behind a FrontEnd.
+/// The real passes: navigation::TeachPipeline / RepeatPipeline behind a FrontEnd. The repeat
+/// preloads its next submap on `preload` (the runtime's worker; empty: at once).
 std::unique_ptr<PassFactory> makePipelineFactory(const camera::StereoRig& rig,
                                                  const geometry::Transform& T_v_c,
-                                                 const Config& config);
+                                                 const Config& config,
+                                                 navigation::Executor preload = {});
 
 }  // namespace vtr::runtime

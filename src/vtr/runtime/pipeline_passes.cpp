@@ -1,5 +1,7 @@
 // The teach and repeat passes of pass.hpp on the navigation pipelines.
 #include <chrono>
+#include <cstdint>
+#include <unordered_set>
 
 #include "vtr/navigation/front_end.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
@@ -14,11 +16,36 @@ double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+/// Which of a frame's features continue a VO track of the frame before: the teach view's
+/// matched features.
+class TrackContinuity {
+ public:
+  std::vector<localization::MatchedFeature> features(const navigation::TrackedFrame& t) {
+    const auto& ids = t.estimate.track_ids;
+    std::vector<localization::MatchedFeature> out;
+    std::unordered_set<std::uint64_t> now;
+    out.reserve(t.frame.features.size());
+    for (std::size_t i = 0; i < t.frame.features.size(); ++i) {
+      const camera::StereoObservation& obs = t.frame.features[i].obs;
+      const bool tracked = i < ids.size() && previous_.contains(ids[i].value);
+      out.push_back({static_cast<float>(obs.u), static_cast<float>(obs.v), tracked});
+      if (i < ids.size()) now.insert(ids[i].value);
+    }
+    previous_ = std::move(now);
+    return out;
+  }
+
+ private:
+  std::unordered_set<std::uint64_t> previous_;
+};
+
 class TeachPass final : public Pass {
  public:
   TeachPass(const std::filesystem::path& store, map::MapMetadata metadata, const Config& config,
             bool replace)
-      : front_(metadata.rig, config.front_end), teach_(store, metadata, config.teach, replace) {}
+      : front_(metadata.rig, config.front_end),
+        T_c_v_(metadata.T_v_c.inverse()),
+        teach_(store, metadata, config.teach, replace) {}
 
   PassFrame process(const StereoInput& input, double) override {
     const navigation::TrackedFrame tracked =
@@ -26,16 +53,21 @@ class TeachPass final : public Pass {
     PassFrame out;
     out.times.extract_ms = tracked.extract_ms;
     out.times.odometry_ms = tracked.odometry_ms;
+    auto frame = std::make_shared<navigation::TeachFrame>();
     const auto start = Clock::now();
-    if (!hold_) teach_.process(tracked);
+    if (!hold_) frame->submap_written = teach_.process(tracked);
     out.times.teach_ms = msSince(start);
     out.times.pipeline_ms = out.times.extract_ms + out.times.odometry_ms + out.times.teach_ms;
-    TeachState state;
-    state.submaps_written = teach_.submapsWritten();
-    state.length_m = teach_.lengthM();
-    state.tracked = tracked.estimate.status != odometry::TrackingStatus::kPredicted;
-    state.vo_inliers = tracked.estimate.inliers;
-    out.teach = state;
+    frame->index = frames_++;
+    frame->timestamp = input.pair.stamp;
+    frame->submaps_written = teach_.submapsWritten();
+    frame->length_m = teach_.lengthM();
+    frame->tracked = tracked.estimate.status != odometry::TrackingStatus::kPredicted;
+    frame->vo_matches = tracked.estimate.matches;
+    frame->vo_inliers = tracked.estimate.inliers;
+    frame->T_o_v = tracked.estimate.T_o_c * T_c_v_;
+    frame->features = tracks_.features(tracked);
+    out.teach = std::move(frame);
     return out;
   }
   void setHold(bool hold) override { hold_ = hold; }
@@ -57,43 +89,12 @@ class TeachPass final : public Pass {
 
  private:
   navigation::FrontEnd front_;
+  geometry::Transform T_c_v_;
   navigation::TeachPipeline teach_;
+  TrackContinuity tracks_;
+  std::size_t frames_ = 0;
   bool hold_ = false;
 };
-
-RepeatState repeatState(const navigation::RepeatFrame& f, const navigation::RepeatPipeline& p,
-                        bool reverse) {
-  RepeatState s;
-  s.submap = f.submap.value;
-  s.route_index = f.route_index;
-  s.route_submaps = p.route().size();
-  s.reverse = reverse;
-  s.starting = f.starting;
-  s.T_m_v = f.T_m_v;
-  s.pose_p = f.pose_p;
-  s.lateral_error = f.lateral_error;
-  s.heading_error = f.heading_error;
-  s.localized = f.localized;
-  s.candidates = f.candidates;
-  s.matches = f.matches;
-  s.inliers = f.inliers;
-  s.experience_inliers = f.experience_inliers;
-  s.experiences_selected = f.experiences_selected;
-  s.carried = f.carried;
-  s.experiences_stored = p.experienceReport().stored;
-  s.quality = f.quality;
-  s.localization_reason = f.localization_reason;
-  s.unlocalized_distance = f.unlocalized_distance;
-  s.route_distance = f.route_distance;
-  s.route_to_go = f.route_to_go;
-  s.handoff = f.handoff;
-  s.handoff_waited = f.handoff_waited;
-  s.handoffs = p.handoffs();
-  s.route_state = f.state;
-  if (const auto submap = p.currentSubmap(); submap && !submap->reference.empty())
-    s.submap_origin_stamp = submap->reference.front().timestamp;
-  return s;
-}
 
 bool recording(const RepeatRequest& request, const Config& config) {
   return request.record_experience && config.repeat.experiences.record;
@@ -107,35 +108,35 @@ navigation::RepeatConfig withRecording(navigation::RepeatConfig config, bool rec
 class RepeatPass final : public Pass {
  public:
   RepeatPass(const std::filesystem::path& store, const camera::StereoRig& rig,
-             const RepeatRequest& request, const Config& config)
+             const RepeatRequest& request, const Config& config, navigation::Executor preload)
       : front_(rig, config.front_end),
-        reverse_(request.reverse),
         repeat_(navigation::openRepeatStore(store, recording(request, config),
                                             {config.repeat.experiences.max_per_submap}),
                 rig, request.reverse ? control::Direction::kReverse : control::Direction::kForward,
-                withRecording(config.repeat, recording(request, config)), request.start) {
+                withRecording(config.repeat, recording(request, config)), request.start, nullptr,
+                std::move(preload)) {
     repeat_.describePass(request.label, request.changes);
   }
 
   PassFrame process(const StereoInput& input, double dt) override {
     const navigation::TrackedFrame tracked =
         front_.process(input.pair.left, input.pair.right, input.pair.stamp);
-    const navigation::RepeatFrame f = repeat_.process(tracked, dt);
+    auto f = std::make_shared<navigation::RepeatFrame>(repeat_.process(tracked, dt));
     PassFrame out;
     out.sends_command = true;
-    out.command = f.command;
-    out.times.extract_ms = f.times.extract_ms;
-    out.times.odometry_ms = f.times.odometry_ms;
-    out.times.localize_ms = f.times.localize_ms;
-    out.times.control_ms = f.times.control_ms;
-    out.times.pipeline_ms = f.times.total_ms;
-    out.repeat = repeatState(f, repeat_, reverse_);
-    out.features = f.features;
-    if (f.state == navigation::RouteState::kComplete) out.end = PassFrame::End::kComplete;
-    if (f.state == navigation::RouteState::kStopped) {
+    out.command = f->command;
+    out.times.extract_ms = f->times.extract_ms;
+    out.times.odometry_ms = f->times.odometry_ms;
+    out.times.localize_ms = f->times.localize_ms;
+    out.times.control_ms = f->times.control_ms;
+    out.times.pipeline_ms = f->times.total_ms;
+    if (f->state == navigation::RouteState::kComplete) out.end = PassFrame::End::kComplete;
+    if (f->state == navigation::RouteState::kStopped) {
       out.end = PassFrame::End::kStopped;
-      out.stop_reason = std::string(navigation::toString(f.stop_reason)) + ": " + f.message;
+      out.stop_code = stopCodeOf(f->stop_reason);
+      out.stop_reason = std::string(navigation::toString(f->stop_reason)) + ": " + f->message;
     }
+    out.repeat = std::move(f);
     return out;
   }
   void setHold(bool hold) override { repeat_.setHold(hold); }
@@ -145,15 +146,14 @@ class RepeatPass final : public Pass {
 
  private:
   navigation::FrontEnd front_;
-  bool reverse_;
   navigation::RepeatPipeline repeat_;
 };
 
 class PipelineFactory final : public PassFactory {
  public:
   PipelineFactory(const camera::StereoRig& rig, const geometry::Transform& T_v_c,
-                  const Config& config)
-      : rig_(rig), T_v_c_(T_v_c), config_(config) {}
+                  const Config& config, navigation::Executor preload)
+      : rig_(rig), T_v_c_(T_v_c), config_(config), preload_(std::move(preload)) {}
 
   std::unique_ptr<Pass> makeTeach(const TeachRequest& request,
                                   const std::filesystem::path& store) override {
@@ -166,21 +166,23 @@ class PipelineFactory final : public PassFactory {
   }
   std::unique_ptr<Pass> makeRepeat(const RepeatRequest& request,
                                    const std::filesystem::path& store) override {
-    return std::make_unique<RepeatPass>(store, rig_, request, config_);
+    return std::make_unique<RepeatPass>(store, rig_, request, config_, preload_);
   }
 
  private:
   camera::StereoRig rig_;
   geometry::Transform T_v_c_;
   Config config_;
+  navigation::Executor preload_;
 };
 
 }  // namespace
 
 std::unique_ptr<PassFactory> makePipelineFactory(const camera::StereoRig& rig,
                                                  const geometry::Transform& T_v_c,
-                                                 const Config& config) {
-  return std::make_unique<PipelineFactory>(rig, T_v_c, config);
+                                                 const Config& config,
+                                                 navigation::Executor preload) {
+  return std::make_unique<PipelineFactory>(rig, T_v_c, config, std::move(preload));
 }
 
 }  // namespace vtr::runtime

@@ -1,94 +1,117 @@
 // The runtime's commands (runtime.hpp), executed on its processing thread between frames:
-// each checks that it fits the mode and refuses with a reason when it does not.
+// each checks that it fits the mode and refuses with a code and a reason when it does not.
 #include <algorithm>
 
+#include "vtr/navigation/repeat_pipeline.hpp"
+#include "vtr/runtime/route_name.hpp"
 #include "vtr/runtime/runtime_impl.hpp"
 
 namespace vtr::runtime {
 namespace {
 
-CommandResult refused(std::string why) { return {false, std::move(why), std::nullopt}; }
-CommandResult accepted(std::string what) { return {true, std::move(what), std::nullopt}; }
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
 
-bool validRouteName(const std::string& name) {
-  return !name.empty() && name.size() <= 200 &&
-         std::all_of(name.begin(), name.end(),
-                     [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
-                              c == '.';
-                     }) &&
-         name != "." && name != "..";
-}
+std::string modeText(Mode mode) { return " (mode " + std::string(toString(mode)) + ")"; }
 
 }  // namespace
 
-std::filesystem::path Runtime::Impl::routeFile(const std::string& route) const {
-  const std::filesystem::path as_path(route);
-  if (as_path.extension() == ".vtrmap" || as_path.has_parent_path()) return as_path;
-  return setup.maps / (route + ".vtrmap");
+CommandResult Runtime::Impl::dispatch(const Command& command) {
+  CommandResult r =
+      std::visit(Overloaded{[this](const TeachRequest& c) { return doStartTeach(c); },
+                            [this](const EndTeach&) { return doEndTeach(); },
+                            [this](const CancelTeach& c) { return doCancelTeach(c.discard); },
+                            [this](const RepeatRequest& c) { return doStartRepeat(c); },
+                            [this](const Pause&) { return doPause(); },
+                            [this](const Resume&) { return doResume(); },
+                            [this](const Stop& c) { return doStop(c); }},
+                 command);
+  if (!r.accepted)
+    last_refusal_ = RefusalRecord{std::string(commandName(command)), r.code, r.reason};
+  return r;
 }
 
 std::vector<std::string> Runtime::Impl::routes() const {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(setup.maps, ec))
-    if (entry.path().extension() == ".vtrmap") names.push_back(entry.path().stem().string());
+  for (const auto& entry : std::filesystem::directory_iterator(setup.maps, ec)) {
+    const std::string name = entry.path().stem().string();
+    if (entry.path().extension() == ".vtrmap" && !routeNameError(name)) names.push_back(name);
+  }
   std::sort(names.begin(), names.end());
   return names;
 }
 
 std::string Runtime::Impl::busyReason() const {
-  const std::string on = " route " + route_;
+  const std::string on = " route " + route_ + " (pass " + std::to_string(pass_id_.value) + ")";
   if (mode_ == Mode::kTeaching) return "teaching" + on + ": end or cancel the teach first";
   if (mode_ == Mode::kRepeating) return "repeating" + on + ": stop the repeat first";
   return "a pass on" + on + " is paused: stop it first";
 }
 
-CommandResult Runtime::Impl::doStartTeach(const TeachRequest& request) {
-  if (passRunning()) return refused(busyReason());
-  const std::filesystem::path as_path(request.route);
-  if (!as_path.has_parent_path() && as_path.extension() != ".vtrmap" &&
-      !validRouteName(request.route))
-    return refused("route name '" + request.route +
-                   "' is not valid (letters, digits, '-', '_', '.')");
-  const std::filesystem::path file = routeFile(request.route);
-  if (!file.parent_path().empty() && !std::filesystem::is_directory(file.parent_path()))
-    return refused("map folder " + file.parent_path().string() + " does not exist");
-  try {
-    pass_ = factory->makeTeach(request, file);
-  } catch (const std::exception& e) {
-    return refused(e.what());
-  }
-  mode_ = Mode::kTeaching;
-  startPassChecks();
-  route_ = request.route;
+PassId Runtime::Impl::beginPass(PassKind kind, const std::string& route) {
+  pass_id_ = PassId{++passes_started_};
+  pass_kind_ = kind;
+  tally_ = PassTally(kind);
+  route_ = route;
+  repeat_frame_.reset();
+  teach_frame_.reset();
   stop_reason_.clear();
-  last_repeat_.reset();
-  last_teach_.reset();
+  stop_code_ = StopCode::kNone;
   restart_dt_ = true;
+  startPassChecks();
+  return pass_id_;
+}
+
+CommandResult Runtime::Impl::doStartTeach(const TeachRequest& request) {
+  if (passRunning()) return refusedResult(Refusal::kBusy, busyReason());
+  if (const auto error = routeNameError(request.route))
+    return refusedResult(Refusal::kInvalidName, *error);
+  if (!std::filesystem::is_directory(setup.maps))
+    return refusedResult(Refusal::kMapUnusable,
+                         "the map folder " + setup.maps.string() + " does not exist");
+  const std::filesystem::path file = routeFileIn(setup.maps, request.route);
+  if (!request.replace && std::filesystem::exists(file))
+    return refusedResult(Refusal::kRouteExists, "route '" + request.route + "' exists (" +
+                                                    file.string() +
+                                                    "): teach with replace to overwrite it");
+  std::unique_ptr<Pass> pass;
+  try {
+    pass = factory->makeTeach(request, file);
+  } catch (const std::exception& e) {
+    return refusedResult(Refusal::kMapUnusable, e.what());
+  }
+  pass_ = std::move(pass);
+  mode_ = Mode::kTeaching;
+  const PassId id = beginPass(PassKind::kTeach, request.route);
   last_event_ = "teaching route " + route_ + " into " + file.string();
-  return accepted(last_event_);
+  return acceptedResult(last_event_, id);
 }
 
 CommandResult Runtime::Impl::doEndTeach() {
   if (passKind() != Mode::kTeaching)
-    return refused("not teaching (mode " + std::string(toString(mode_)) + ")");
-  CommandResult r{true, {}, std::nullopt};
+    return refusedResult(Refusal::kNotTeaching, "not teaching" + modeText(mode_));
+  const PassId id = pass_id_;
+  CommandResult r = acceptedResult({}, id);
   try {
     r.reason = pass_->finish(r.teach);
   } catch (const std::exception& e) {
-    stopWith(std::string("saving the route failed: ") + e.what());
-    return refused(stop_reason_);
+    stopWith(StopCode::kError, std::string("saving the route failed: ") + e.what());
+    return refusedResult(Refusal::kSaveFailed, stop_reason_);
   }
   pass_.reset();
   mode_ = Mode::kIdle;
   last_event_ = "teach of route " + route_ + ": " + r.reason;
+  endPass(OutcomeKind::kCompleted, StopCode::kNone, last_event_);
   return r;
 }
 
 CommandResult Runtime::Impl::doCancelTeach(bool discard) {
   if (passKind() != Mode::kTeaching)
-    return refused("not teaching (mode " + std::string(toString(mode_)) + ")");
+    return refusedResult(Refusal::kNotTeaching, "not teaching" + modeText(mode_));
+  const PassId id = pass_id_;
   std::string what;
   try {
     what = pass_->abandon(discard);
@@ -98,64 +121,66 @@ CommandResult Runtime::Impl::doCancelTeach(bool discard) {
   pass_.reset();
   mode_ = Mode::kIdle;
   last_event_ = "route " + route_ + ": " + what;
-  return accepted(last_event_);
+  endPass(OutcomeKind::kCancelled, StopCode::kNone, last_event_);
+  return acceptedResult(last_event_, id);
 }
 
 CommandResult Runtime::Impl::doStartRepeat(const RepeatRequest& request) {
-  if (passRunning()) return refused(busyReason());
-  const std::filesystem::path file = routeFile(request.route);
+  if (passRunning()) return refusedResult(Refusal::kBusy, busyReason());
+  if (const auto error = routeNameError(request.route))
+    return refusedResult(Refusal::kInvalidName, *error);
+  const std::filesystem::path file = routeFileIn(setup.maps, request.route);
   if (!std::filesystem::exists(file)) {
     std::string known;
     for (const std::string& r : routes()) known += (known.empty() ? "" : ", ") + r;
-    return refused("no route '" + request.route + "' (" + file.string() + " does not exist" +
-                   (known.empty() ? "" : "; routes: " + known) + ")");
+    return refusedResult(Refusal::kNoSuchRoute,
+                         "no route '" + request.route + "' (" + file.string() + " does not exist" +
+                             (known.empty() ? "" : "; routes: " + known) + ")");
   }
+  std::unique_ptr<Pass> pass;
   try {
-    pass_ = factory->makeRepeat(request, file);
+    pass = factory->makeRepeat(request, file);
   } catch (const std::exception& e) {
-    return refused(e.what());
+    return refusedResult(Refusal::kMapUnusable, e.what());
   }
+  pass_ = std::move(pass);
   mode_ = Mode::kRepeating;
-  startPassChecks();
-  route_ = request.route;
-  stop_reason_.clear();
-  last_repeat_.reset();
-  last_teach_.reset();
-  restart_dt_ = true;
+  const PassId id = beginPass(PassKind::kRepeat, request.route);
   resetArrival();
   sendZero();
-  last_event_ = std::string(request.reverse ? "repeating route " : "repeating route ") + route_ +
-                (request.reverse ? " in reverse" : "");
-  return accepted(last_event_);
+  last_event_ = "repeating route " + route_ + (request.reverse ? " in reverse" : "");
+  return acceptedResult(last_event_, id);
 }
 
 CommandResult Runtime::Impl::doPause() {
-  if (mode_ == Mode::kPaused) return refused("already paused");
+  if (mode_ == Mode::kPaused) return refusedResult(Refusal::kAlreadyPaused, "already paused");
   if (!passRunning())
-    return refused("nothing to pause (mode " + std::string(toString(mode_)) + ")");
+    return refusedResult(Refusal::kNothingToPause, "nothing to pause" + modeText(mode_));
   pass_->setHold(true);
   paused_from_ = mode_;
   mode_ = Mode::kPaused;
   if (paused_from_ == Mode::kRepeating) sendZero();
   last_event_ = "paused";
-  return accepted(last_event_);
+  return acceptedResult(last_event_, pass_id_);
 }
 
 CommandResult Runtime::Impl::doResume() {
   if (mode_ != Mode::kPaused)
-    return refused("not paused (mode " + std::string(toString(mode_)) + ")");
+    return refusedResult(Refusal::kNotPaused, "not paused" + modeText(mode_));
   pass_->setHold(false);
   mode_ = paused_from_;
   restart_dt_ = true;
   resetArrival();
   last_event_ = "resumed";
-  return accepted(last_event_);
+  return acceptedResult(last_event_, pass_id_);
 }
 
-CommandResult Runtime::Impl::doStop(const std::string& why) {
-  if (!passRunning()) return refused("nothing to stop (mode " + std::string(toString(mode_)) + ")");
-  stopWith(why);
-  return accepted(last_event_);
+CommandResult Runtime::Impl::doStop(const Stop& stop) {
+  if (!passRunning())
+    return refusedResult(Refusal::kNothingToStop, "nothing to stop" + modeText(mode_));
+  const PassId id = pass_id_;
+  stopWith(stop.code, stop.why);
+  return acceptedResult(last_event_, id);
 }
 
 }  // namespace vtr::runtime

@@ -30,8 +30,12 @@ struct RuntimeConfig {
   double default_frame_dt_s = 0.1;
   /// Longest gap between frames given to the tracker as dt (s); a longer one is clamped.
   double max_frame_dt_s = 1.0;
-  /// Longest a command (start, pause, ...) waits for the processing thread (s).
+  /// Longest a command (start, pause, ...) waits for the processing thread (s); a command it
+  /// has not begun by then is refused and never runs (stop and pause: they run when it can).
   double command_timeout_s = 10.0;
+  /// Longest the shutdown waits for the processing thread to stop its pass (s); observer
+  /// threads get 0.4 s more. A thread still busy then is left to end on its own.
+  double shutdown_timeout_s = 1.0;
   /// Frames checked before a pass sees them (sensor_health.hpp): skipped, then a stop.
   SensorFaultConfig sensor_faults;
 };

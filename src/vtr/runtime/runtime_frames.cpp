@@ -33,9 +33,10 @@ void Runtime::Impl::send(control::VelocityCommand command, double stamp) {
   if (setup.sink) setup.sink->send(command, stamp);
 }
 
-void Runtime::Impl::stopWith(const std::string& why) {
+void Runtime::Impl::stopWith(StopCode code, const std::string& why) {
   const bool commanding = passKind() == Mode::kRepeating;
   stop_reason_ = why;
+  stop_code_ = code;
   if (pass_) {
     try {
       pass_->stop(why);
@@ -48,6 +49,24 @@ void Runtime::Impl::stopWith(const std::string& why) {
   mode_seen_ = mode_;
   if (commanding) sendZero();
   last_event_ = "stopped: " + why;
+  endPass(OutcomeKind::kStopped, code, stop_reason_);
+}
+
+void Runtime::Impl::endPass(OutcomeKind outcome, StopCode code, const std::string& reason) {
+  if (pass_id_.value == 0) return;
+  PassOutcome o;
+  o.pass = pass_id_;
+  o.kind = pass_kind_;
+  o.route = route_;
+  o.outcome = outcome;
+  o.code = code;
+  o.reason = reason;
+  o.summary = tally_.summary();
+  last_outcome_ = std::make_shared<const PassOutcome>(o);
+  outcome_to_tell_ = std::move(o);
+  pass_id_ = {};
+  repeat_frame_.reset();
+  teach_frame_.reset();
 }
 
 void Runtime::Impl::startPassChecks() {
@@ -63,7 +82,7 @@ bool Runtime::Impl::checkFrame(const StereoInput& input, std::string* fault) {
   *fault = describe(d.verdict);
   ++skipped_since_used_;
   if (d.stop) {
-    stopWith(*d.stop);
+    stopWith(StopCode::kSensorFault, *d.stop);
   } else if (passKind() == Mode::kRepeating) {  // the last command held while it lasts
     send(mode_ == Mode::kPaused ? control::VelocityCommand{} : last_sent_, input.pair.stamp);
   }
@@ -72,38 +91,35 @@ bool Runtime::Impl::checkFrame(const StereoInput& input, std::string* fault) {
 
 void Runtime::Impl::processFrame(StereoInput& input, Clock::time_point pushed) {
   const auto start = Clock::now();
+  const double stamp = input.pair.stamp;
   PassFrame frame;
   frame_fault_.clear();
   const bool used = !passRunning() || checkFrame(input, &frame_fault_);
-  if (passRunning() && used) {
+  const bool ran = passRunning() && used;
+  if (ran) {
     try {
-      frame = pass_->process(input, frameDt(input.pair.stamp));
+      frame = pass_->process(input, frameDt(stamp));
     } catch (const navigation::RepeatRefused& e) {
-      stopWith(e.what());
+      stopWith(StopCode::kStartFailed, e.what());
     } catch (const std::exception& e) {
       char at[64];
-      std::snprintf(at, sizeof at, "frame at t = %.3f s: ", input.pair.stamp);
-      stopWith(std::string(at) + e.what());
+      std::snprintf(at, sizeof at, "frame at t = %.3f s: ", stamp);
+      stopWith(StopCode::kError, std::string(at) + e.what());
     }
   }
-  if (used) last_stamp_ = input.pair.stamp;
+  if (used) last_stamp_ = stamp;
   const auto processed = Clock::now();
-  if (passRunning() && used) finishFrame(frame, input.pair.stamp);
-  if (frame.repeat) last_repeat_ = frame.repeat;
-  if (frame.teach) last_teach_ = frame.teach;
+  if (passRunning() && used) {
+    if (frame.repeat) repeat_frame_ = frame.repeat;
+    if (frame.teach) teach_frame_ = frame.teach;
+    tally_.add(frame, stamp);
+    finishFrame(frame, stamp);
+  }
   last_times_ = frame.times;
   last_times_.handover_ms = msBetween(pushed, start);
   last_times_.runtime_ms = last_runtime_ms_;
   last_times_.source_ms = input.source_ms;
-  auto snapshot = std::const_pointer_cast<Snapshot>(makeSnapshot(true, input.pair.stamp));
-  snapshot->truth = input.truth;
-  if (wants_images_) {
-    auto view = std::make_shared<FrameView>();
-    view->left = input.pair.left;
-    view->features = std::move(frame.features);
-    snapshot->view = std::move(view);
-  }
-  publish(snapshot);
+  publish(makeSnapshot(true, stamp, &input, ran ? &frame : nullptr));
   last_runtime_ms_ = msBetween(processed, Clock::now());
 }
 
@@ -116,8 +132,9 @@ void Runtime::Impl::finishFrame(const PassFrame& frame, double stamp) {
     mode_ = Mode::kIdle;
     mode_seen_ = mode_;
     sendZero();
+    endPass(OutcomeKind::kCompleted, StopCode::kNone, last_event_);
   } else if (frame.end == PassFrame::End::kStopped) {
-    stopWith(frame.stop_reason);
+    stopWith(frame.stop_code, frame.stop_reason);
   }
 }
 
@@ -138,69 +155,8 @@ void Runtime::Impl::checkWatchdog() {
   char why[128];
   std::snprintf(why, sizeof why, "watchdog: no camera frame for %.2f s (limit %.2f s)", idle_s,
                 limit);
-  stopWith(why);
+  stopWith(StopCode::kWatchdog, why);
   publishEvent();
-}
-
-SnapshotPtr Runtime::Impl::makeSnapshot(bool frame, double stamp) const {
-  auto s = std::make_shared<Snapshot>();
-  s->sequence = sequence_;
-  s->stamp = stamp;
-  s->frame = frame;
-  s->mode = mode_;
-  s->paused_from = mode_ == Mode::kPaused ? paused_from_ : Mode::kIdle;
-  s->route = route_;
-  s->repeat = last_repeat_;
-  s->teach = last_teach_;
-  s->command = last_sent_;
-  s->times = last_times_;
-  s->last_refusal = last_refusal_;
-  s->stop_reason = mode_ == Mode::kStopped ? stop_reason_ : std::string();
-  s->last_event = last_event_;
-  s->faults = health_.counts();
-  s->frame_fault = frame ? frame_fault_ : std::string();
-  return s;
-}
-
-void Runtime::Impl::publishEvent() {
-  auto s = std::const_pointer_cast<Snapshot>(makeSnapshot(false, last_stamp_.value_or(0.0)));
-  publish(s);
-}
-
-void Runtime::Impl::publish(const SnapshotPtr& snapshot) {
-  auto s = std::const_pointer_cast<Snapshot>(snapshot);
-  s->sequence = ++sequence_;
-  {
-    const std::lock_guard lock(mutex_);
-    s->counters = counters_;
-    s->faults.stamps = stamps_.refusedCount();
-  }
-  mode_seen_ = mode_;
-  {
-    const std::lock_guard lock(latest_mutex_);
-    latest_ = s;
-  }
-  // Called without the lock held: an observer may add observers or send commands.
-  std::vector<std::shared_ptr<Observer>> observers;
-  {
-    const std::lock_guard lock(observers_mutex_);
-    observers = inline_observers_;
-    for (const auto& t : observer_threads_) t->offer(s);
-  }
-  std::string failure;
-  for (const auto& o : observers) {
-    try {
-      o->onSnapshot(s);
-    } catch (const std::exception& e) {
-      failure = e.what();
-      const std::lock_guard lock(observers_mutex_);  // it will not be called again
-      std::erase(inline_observers_, o);
-    }
-  }
-  if (!failure.empty() && passRunning()) {
-    stopWith("an observer failed: " + failure);
-    publishEvent();
-  }
 }
 
 }  // namespace vtr::runtime

@@ -1,96 +1,49 @@
 #include "vtr/runtime/runtime.hpp"
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <thread>
 
-#include "vtr/runtime/testing/fake_passes.hpp"
+#include "vtr/runtime/testing/runtime_fixture.hpp"
 
 namespace vtr::runtime {
 namespace {
 
-namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using testing::CountingObserver;
 using testing::FakeBehaviour;
-using testing::FakeFactory;
-using testing::RecordingSink;
-
-class RuntimeTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("vtr_runtime_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  RuntimeSetup setup(FakeBehaviour b = {}, FrameDelivery d = FrameDelivery::kEveryFrame) {
-    RuntimeSetup s;
-    s.maps = dir_;
-    s.config.runtime.delivery = d;
-    s.config.runtime.watchdog_s = 0.0;
-    s.sink = sink_;
-    s.factory = std::make_shared<FakeFactory>(b);
-    return s;
-  }
-  /// A textured pair, new noise every frame (so the sensor checks pass it).
-  static StereoInput frame(double t) {
-    StereoInput in;
-    in.pair.left = cv::Mat(4, 4, CV_8U);
-    in.pair.right = cv::Mat(4, 4, CV_8U);
-    cv::randu(in.pair.left, 0, 256);
-    cv::randu(in.pair.right, 0, 256);
-    in.pair.stamp = t;
-    return in;
-  }
-
-  fs::path dir_;
-  std::shared_ptr<RecordingSink> sink_ = std::make_shared<RecordingSink>();
-};
-
-TeachRequest teach(const std::string& route) {
-  TeachRequest r;
-  r.route = route;
-  return r;
-}
-
-RepeatRequest repeat(const std::string& route) {
-  RepeatRequest r;
-  r.route = route;
-  return r;
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using testing::RuntimeTest;
 
 TEST_F(RuntimeTest, RefusesEveryCommandThatDoesNotFitTheMode) {
   Runtime rt(setup());
   EXPECT_EQ(rt.mode(), Mode::kIdle);
   // Idle: nothing to end, cancel, pause, resume or stop; no such route to repeat.
-  EXPECT_TRUE(has(rt.endTeach().reason, "not teaching"));
-  EXPECT_TRUE(has(rt.cancelTeach().reason, "not teaching"));
-  EXPECT_TRUE(has(rt.pause().reason, "nothing to pause"));
-  EXPECT_TRUE(has(rt.resume().reason, "not paused"));
-  EXPECT_TRUE(has(rt.stop().reason, "nothing to stop"));
-  const CommandResult missing = rt.startRepeat(repeat("nowhere"));
-  EXPECT_FALSE(missing);
-  EXPECT_TRUE(has(missing.reason, "no route 'nowhere'")) << missing.reason;
-  EXPECT_TRUE(has(rt.startTeach(teach("bad/../name?")).reason, "does not exist")) << "folder";
-  EXPECT_TRUE(has(rt.startTeach(teach("bad name")).reason, "not valid"));
-  EXPECT_TRUE(has(rt.latest()->last_refusal, "start teach refused"));
+  const auto refused = [](const CommandResult& r, Refusal code, const std::string& text) {
+    EXPECT_FALSE(r.accepted);
+    EXPECT_EQ(r.code, code) << toString(r.code) << ": " << r.reason;
+    EXPECT_TRUE(has(r.reason, text)) << r.reason;
+  };
+  refused(rt.endTeach(), Refusal::kNotTeaching, "not teaching");
+  refused(rt.cancelTeach(), Refusal::kNotTeaching, "not teaching");
+  refused(rt.pause(), Refusal::kNothingToPause, "nothing to pause");
+  refused(rt.resume(), Refusal::kNotPaused, "not paused");
+  refused(rt.stop(), Refusal::kNothingToStop, "nothing to stop");
+  refused(rt.startRepeat(repeat("nowhere")), Refusal::kNoSuchRoute, "no route 'nowhere'");
+  refused(rt.startTeach(teach("bad/../name?")), Refusal::kInvalidName, "not valid");
+  refused(rt.startTeach(teach("bad name")), Refusal::kInvalidName, "not valid");
+  ASSERT_TRUE(rt.latest()->last_refusal);
+  EXPECT_EQ(rt.latest()->last_refusal->command, "start teach");
+  EXPECT_EQ(rt.latest()->last_refusal->code, Refusal::kInvalidName);
   // Teaching: no second pass, no resume; pause twice refused.
-  ASSERT_TRUE(rt.startTeach(teach("r1"))) << rt.latest()->last_refusal;
+  const CommandResult started = rt.startTeach(teach("r1"));
+  ASSERT_TRUE(started) << started.reason;
+  EXPECT_EQ(started.pass, PassId{1});
   EXPECT_EQ(rt.mode(), Mode::kTeaching);
-  EXPECT_TRUE(has(rt.startTeach(teach("r2")).reason, "teaching route r1"));
-  EXPECT_TRUE(has(rt.startRepeat(repeat("r1")).reason, "teaching route r1"));
-  EXPECT_TRUE(has(rt.resume().reason, "not paused"));
+  refused(rt.startTeach(teach("r2")), Refusal::kBusy, "teaching route r1");
+  refused(rt.startRepeat(repeat("r1")), Refusal::kBusy, "teaching route r1");
+  refused(rt.resume(), Refusal::kNotPaused, "not paused");
   ASSERT_TRUE(rt.pause());
-  EXPECT_TRUE(has(rt.pause().reason, "already paused"));
-  EXPECT_TRUE(has(rt.startRepeat(repeat("r1")).reason, "paused"));
+  refused(rt.pause(), Refusal::kAlreadyPaused, "already paused");
+  refused(rt.startRepeat(repeat("r1")), Refusal::kBusy, "paused");
   ASSERT_TRUE(rt.resume());
   EXPECT_EQ(rt.mode(), Mode::kTeaching);
   const CommandResult ended = rt.endTeach();
@@ -98,15 +51,17 @@ TEST_F(RuntimeTest, RefusesEveryCommandThatDoesNotFitTheMode) {
   EXPECT_TRUE(ended.teach.has_value());
   EXPECT_EQ(rt.mode(), Mode::kIdle);
   EXPECT_EQ(rt.routes(), std::vector<std::string>{"r1"});
+  refused(rt.startTeach(teach("r1")), Refusal::kRouteExists, "teach with replace");
   // Repeating: no teach, no end or cancel of a teach.
   ASSERT_TRUE(rt.startRepeat(repeat("r1")));
-  EXPECT_TRUE(has(rt.startTeach(teach("r2")).reason, "repeating route r1"));
-  EXPECT_TRUE(has(rt.endTeach().reason, "not teaching"));
-  EXPECT_TRUE(has(rt.cancelTeach(false).reason, "not teaching"));
+  refused(rt.startTeach(teach("r2")), Refusal::kBusy, "repeating route r1");
+  refused(rt.endTeach(), Refusal::kNotTeaching, "not teaching");
+  refused(rt.cancelTeach(false), Refusal::kNotTeaching, "not teaching");
   ASSERT_TRUE(rt.stop("test stop"));
   EXPECT_EQ(rt.mode(), Mode::kStopped);
   EXPECT_EQ(rt.latest()->stop_reason, "test stop");
-  EXPECT_TRUE(has(rt.stop().reason, "nothing to stop"));
+  EXPECT_EQ(rt.latest()->stop_code, StopCode::kOperator);
+  refused(rt.stop(), Refusal::kNothingToStop, "nothing to stop");
   // Stopped: a new pass may start.
   EXPECT_TRUE(rt.startRepeat(repeat("r1")));
 }

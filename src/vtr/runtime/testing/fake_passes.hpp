@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -30,14 +31,20 @@ class FakePass final : public Pass {
     ++frames_;
     PassFrame f;
     if (!repeat_) {
-      f.teach = TeachState{frames_ / 10, 0.05 * double(frames_), true, 100};
+      auto teach = std::make_shared<navigation::TeachFrame>();
+      teach->submaps_written = frames_ / 10;
+      teach->length_m = 0.05 * double(frames_);
+      teach->vo_inliers = 100;
+      f.teach = std::move(teach);
       return f;
     }
     f.sends_command = true;
     f.command = hold_ ? control::VelocityCommand{} : b_.command;
     if (frames_ == b_.nan_at_frame) f.command.v = std::nan("");
-    f.repeat = RepeatState{};
-    f.repeat->localized = true;
+    auto repeat = std::make_shared<navigation::RepeatFrame>();
+    repeat->localized = true;
+    repeat->distance_step = 0.05;
+    f.repeat = std::move(repeat);
     if (frames_ >= b_.repeat_frames) f.end = PassFrame::End::kComplete;
     return f;
   }
@@ -57,17 +64,21 @@ class FakePass final : public Pass {
   bool hold_ = false;
 };
 
-/// Makes fake passes; a repeat needs its store file to exist, as the real one does.
+/// Makes fake passes, counting them; a repeat needs its store file to exist, as the real one
+/// does.
 class FakeFactory final : public PassFactory {
  public:
   explicit FakeFactory(FakeBehaviour b = {}) : b_(b) {}
   std::unique_ptr<Pass> makeTeach(const TeachRequest&, const std::filesystem::path& f) override {
+    ++teaches;
     std::ofstream(f) << "fake";
     return std::make_unique<FakePass>(false, b_);
   }
   std::unique_ptr<Pass> makeRepeat(const RepeatRequest&, const std::filesystem::path&) override {
+    ++repeats;
     return std::make_unique<FakePass>(true, b_);
   }
+  std::atomic<int> teaches{0}, repeats{0};  ///< passes made
 
  private:
   FakeBehaviour b_;
@@ -119,6 +130,61 @@ class CountingObserver final : public Observer {
   mutable std::mutex mutex_;
   std::size_t frames_ = 0;
   SnapshotPtr last_;
+};
+
+/// Keeps every pass outcome, in order; optionally on its own thread and slow.
+class OutcomeLog final : public Observer {
+ public:
+  explicit OutcomeLog(ObserverDelivery d = ObserverDelivery::kInline,
+                      std::chrono::milliseconds work = {})
+      : delivery_(d), work_(work) {}
+  void onSnapshot(const SnapshotPtr&) override { std::this_thread::sleep_for(work_); }
+  void onOutcome(const PassOutcome& o) override {
+    const std::lock_guard lock(mutex_);
+    outcomes_.push_back(o);
+  }
+  ObserverDelivery delivery() const override { return delivery_; }
+  std::vector<PassOutcome> outcomes() const {
+    const std::lock_guard lock(mutex_);
+    return outcomes_;
+  }
+
+ private:
+  ObserverDelivery delivery_;
+  std::chrono::milliseconds work_;
+  mutable std::mutex mutex_;
+  std::vector<PassOutcome> outcomes_;
+};
+
+/// Blocks in onSnapshot of a frame until released: an observer stuck on a socket that never
+/// drains.
+class BlockingObserver final : public Observer {
+ public:
+  explicit BlockingObserver(ObserverDelivery d) : delivery_(d) {}
+  void onSnapshot(const SnapshotPtr& s) override {
+    if (!s->frame) return;
+    std::unique_lock lock(mutex_);
+    entered_ = true;
+    entered_cv_.notify_all();
+    release_cv_.wait(lock, [this] { return released_; });
+  }
+  ObserverDelivery delivery() const override { return delivery_; }
+  /// Waits until a call is blocked in it (at most `timeout`).
+  bool waitEntered(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    return entered_cv_.wait_for(lock, timeout, [this] { return entered_; });
+  }
+  void release() {
+    const std::lock_guard lock(mutex_);
+    released_ = true;
+    release_cv_.notify_all();
+  }
+
+ private:
+  ObserverDelivery delivery_;
+  std::mutex mutex_;
+  std::condition_variable entered_cv_, release_cv_;
+  bool entered_ = false, released_ = false;
 };
 
 }  // namespace vtr::runtime::testing
