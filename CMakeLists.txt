@@ -41,8 +41,8 @@ endif()
 
 # Modules, bottom of the dependency graph first. Each folder holds one
 # namespace (vtr::<module>) and declares itself with vtr_add_module().
-set(VTR_MODULES core geometry camera vision odometry io calibration plot eval map report localization control
-    navigation sim runtime sources observers passes config)
+set(VTR_MODULES core geometry camera vision odometry io calibration plot eval map localization control
+    navigation sim runtime session serialize report sources observers passes config)
 foreach(module IN LISTS VTR_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/vtr/${module}/CMakeLists.txt)
     add_subdirectory(src/vtr/${module})

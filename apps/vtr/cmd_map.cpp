@@ -8,46 +8,42 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 
 #include "commands.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/map/route_catalog.hpp"
 #include "vtr/report/map_figures.hpp"
 
 namespace vtr::cli {
 namespace {
 
-/// A number after "key": in the stored config text, or `fallback`.
-double configNumber(const std::string& text, const std::string& key, double fallback) {
-  const auto at = text.find("\"" + key + "\"");
-  if (at == std::string::npos) return fallback;
-  const auto colon = text.find(':', at);
-  if (colon == std::string::npos) return fallback;
-  try {
-    return std::stod(text.substr(colon + 1));
-  } catch (const std::exception&) {
-    return fallback;
-  }
+/// A number of the stored builder config (JSON, `plane.sigma_m` for a nested key), or
+/// `fallback` when the text is not JSON or has no such number.
+double configNumber(const std::string& text, const std::string& section, const std::string& key,
+                    double fallback) {
+  const nlohmann::json config = nlohmann::json::parse(text, nullptr, false);
+  if (config.is_discarded() || !config.is_object()) return fallback;
+  const nlohmann::json& in = section.empty() ? config : config.value(section, nlohmann::json());
+  if (!in.is_object() || !in.contains(key) || !in[key].is_number()) return fallback;
+  return in[key].get<double>();
 }
 
-void printPasses(const map::MapStore& store) {
-  const std::vector<map::PassInfo> passes = store.listPasses();
-  std::map<std::int64_t, int> stored;  // experiences per pass
-  for (const map::ExperienceInfo& e : store.listExperiences()) ++stored[e.pass.value];
-  std::printf("passes     %zu\n", passes.size());
+void printPasses(const map::RouteInfo& route) {
+  std::printf("passes     %zu\n", route.passes.size());
   std::printf(
       "  pass  kind    state     started               direction  length m  localized  "
       "experiences  label\n");
-  for (const map::PassInfo& p : passes) {
+  for (const map::RoutePass& rp : route.passes) {
+    const map::PassInfo& p = rp.info;
     std::string text = p.label.empty() ? "-" : p.label;
     if (!p.changes.empty()) text += "  changes: " + p.changes;
     if (!p.note.empty()) text += "  note: " + p.note;
     const std::string count =
-        p.kind == map::PassKind::kTeach
-            ? std::string("(submaps)")
-            : std::to_string(stored.contains(p.id.value) ? stored[p.id.value] : 0);
+        p.kind == map::PassKind::kTeach ? std::string("(submaps)") : std::to_string(rp.experiences);
     std::printf("  %4lld  %-6s  %-8s  %-20s  %-9s  %8.1f  %7.1f %%  %11s  %s\n",
                 static_cast<long long>(p.id.value), map::toString(p.kind), map::toString(p.state),
                 p.started_utc.c_str(), map::toString(p.direction), p.length_m,
@@ -55,7 +51,7 @@ void printPasses(const map::MapStore& store) {
   }
 }
 
-void printMetadata(const map::MapStore& store) {
+void printMetadata(const map::MapStore& store, const map::RouteInfo& route) {
   const map::MapMetadata& m = store.metadata();
   const camera::StereoRig& r = m.rig;
   const geometry::YawPitchRoll ypr = geometry::toYawPitchRoll(m.T_v_c.linear());
@@ -71,7 +67,7 @@ void printMetadata(const map::MapStore& store) {
                   ? ""
                   : ": teach interrupted or still running, holds the submaps finished so far");
   std::printf("source     %s\n", m.source.c_str());
-  printPasses(store);
+  printPasses(route);
   std::printf("rig        fx %.3f fy %.3f cx %.3f cy %.3f baseline %.4f m, %dx%d\n", r.fx, r.fy,
               r.cx, r.cy, r.baseline, r.width, r.height);
   std::printf("mount      T_v_c: r = (%.3f %.3f %.3f) m, yaw %.2f pitch %.2f roll %.2f deg\n",
@@ -171,8 +167,8 @@ void showFigures(const std::string& route, const std::string& out, long long sub
   const map::SubmapId id{submap >= 0 ? submap : static_cast<long long>(n / 2)};
   std::filesystem::create_directories(out);
   map::GroundPlaneConfig plane;
-  plane.sigma_m = configNumber(store.metadata().config, "sigma_m", plane.sigma_m);
-  plane.tau_m = configNumber(store.metadata().config, "tau_m", plane.tau_m);
+  plane.sigma_m = configNumber(store.metadata().config, "plane", "sigma_m", plane.sigma_m);
+  plane.tau_m = configNumber(store.metadata().config, "plane", "tau_m", plane.tau_m);
   const map::Submap one = store.loadSubmap(id);
   const auto fig4 = std::filesystem::path(out) / ("submap_" + std::to_string(id.value) + ".png");
   report::drawSubmapFigure(one, store.metadata(), plane, fig4);
@@ -194,7 +190,7 @@ void addMapCommand(CLI::App& app) {
   info->add_option("route", *route, "Map store file of the route")->required();
   info->callback([route] {
     const map::MapStore store = map::MapStore::open(*route);
-    printMetadata(store);
+    printMetadata(store, map::describeRoute(*route));
     printSubmaps(store);
   });
   struct ShowOptions {

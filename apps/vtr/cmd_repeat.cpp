@@ -25,8 +25,10 @@
 #include "stopped_line.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/map/map_store.hpp"
+#include "vtr/map/route_catalog.hpp"
 #include "vtr/passes/dataset_passes.hpp"
 #include "vtr/passes/sim_passes.hpp"
+#include "vtr/serialize/json.hpp"
 #include "vtr/sim/appearance_series.hpp"
 #include "vtr/sim/world.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -81,17 +83,13 @@ std::string logFile(const RepeatOptions& opt, const char* extension) {
 /// What the pass left in the map: its experiences, or why none.
 std::string experienceLine(const std::filesystem::path& file, const runtime::Config& config) {
   if (!config.repeat.experiences.record) return "experiences: not stored (--no-experience)\n";
-  const map::MapStore store = map::MapStore::open(file);
-  const map::PassInfo pass = store.listPasses().back();
-  if (pass.kind != map::PassKind::kRepeat) return "experiences: not stored (map read-only)\n";
-  std::size_t mine = 0, all = 0;
-  for (const map::ExperienceInfo& e : store.listExperiences()) {
-    ++all;
-    mine += e.pass == pass.id;
-  }
-  return "experiences: pass " + std::to_string(pass.id.value) + " (" + map::toString(pass.state) +
-         ") stored " + std::to_string(mine) + " submap experiences; the map holds " +
-         std::to_string(all) + "\n";
+  const map::RouteInfo route = map::describeRoute(file);
+  if (!route.error.empty()) throw std::runtime_error(route.error);
+  const map::RoutePass& last = route.passes.back();
+  if (last.info.kind != map::PassKind::kRepeat) return "experiences: not stored (map read-only)\n";
+  return "experiences: pass " + std::to_string(last.info.id.value) + " (" +
+         map::toString(last.info.state) + ") stored " + std::to_string(last.experiences) +
+         " submap experiences; the map holds " + std::to_string(route.experiences) + "\n";
 }
 
 /// What to say of a map whose teach was interrupted (empty for a complete one, or one that
@@ -150,7 +148,7 @@ void repeatSim(const RepeatOptions& opt) {
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) {
     std::ofstream out(opt.summary);
-    out << eval::summaryJson({r.summary}, r.summary.wall_s);
+    out << serialize::summaryJson({r.summary}, r.summary.wall_s);
     if (!out)
       throw std::runtime_error("cannot write summary " + opt.summary + ": " + std::strerror(errno));
   }
@@ -180,13 +178,7 @@ void printLocalization(const passes::LocalizeOptions& o, const passes::LocalizeR
 void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write summary " + file + ": " + std::strerror(errno));
-  out << "{\"frames\": " << s.frames << ", \"localized_pct\": " << s.localized_percent
-      << ", \"longest_dropout_frames\": " << s.longest_dropout_frames
-      << ", \"median_ms\": " << s.median_ms;
-  if (s.errors > 0)
-    out << ", \"error_median_m\": " << s.error_median_m << ", \"error_p95_m\": " << s.error_p95_m
-        << ", \"error_max_m\": " << s.error_max_m;
-  out << "}\n";
+  out << serialize::toJson(s).dump(2) << "\n";
   if (!out) throw std::runtime_error("cannot write summary " + file);
 }
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "vtr/eval/repeat_summary_text.hpp"
-#include "vtr/map/map_store.hpp"
+#include "vtr/map/route_catalog.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/report/repeat_report.hpp"
 #include "vtr/sim/appearance_series.hpp"
@@ -119,11 +119,11 @@ std::vector<ExperienceDemoRow> runExperienceDemo(const sim::WorldSpec& world,
     row.without = runPass(world, teach, without_map, without_dir, name,
                           series[static_cast<std::size_t>(k)], without_config, opt, without_report);
     {
-      const map::MapStore store = map::MapStore::open(with_map);
-      row.map_bytes = store.fileBytes();
-      row.experiences = store.listExperiences().size();
-      for (const map::ExperienceInfo& e : store.listExperiences())
-        row.stored += e.pass.value == static_cast<std::int64_t>(store.listPasses().back().id.value);
+      const map::RouteInfo route = map::describeRoute(with_map);
+      if (!route.error.empty()) throw std::runtime_error(route.error);
+      row.map_bytes = route.bytes;
+      row.experiences = route.experiences;
+      row.stored = route.passes.back().experiences;
     }
     rows.push_back(row);
     std::cout << eval::summaryTable({row.with, row.without})

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "vtr/map/map_store.hpp"
+#include "vtr/map/route_catalog.hpp"
 
 namespace vtr::cli {
 
@@ -22,20 +23,15 @@ std::string stoppedTeachLine(const std::string& why, const std::string& map, boo
 
 std::string stoppedRepeatLine(const std::string& why, const std::string& map, bool recording) {
   if (!recording) return why + "; repeat of map " + map + " aborted, nothing stored in the map";
-  try {
-    const map::MapStore store = map::MapStore::open(map);
-    const std::vector<map::PassInfo> passes = store.listPasses();
-    if (passes.empty() || passes.back().kind != map::PassKind::kRepeat)
-      return why + "; repeat of map " + map + " aborted before its pass began, nothing stored";
-    const map::PassInfo& pass = passes.back();
-    std::size_t kept = 0;
-    for (const map::ExperienceInfo& e : store.listExperiences()) kept += e.pass == pass.id;
-    return why + "; map " + map + ": repeat pass " + std::to_string(pass.id.value) + " " +
-           map::toString(pass.state) + (pass.note.empty() ? "" : " ('" + pass.note + "')") + ", " +
-           std::to_string(kept) + " submap experience" + (kept == 1 ? "" : "s") + " kept";
-  } catch (const std::exception& e) {
-    return why + "; map " + map + " does not open: " + e.what();
-  }
+  const map::RouteInfo route = map::describeRoute(map);
+  if (!route.error.empty()) return why + "; map " + map + " does not open: " + route.error;
+  if (route.passes.empty() || route.passes.back().info.kind != map::PassKind::kRepeat)
+    return why + "; repeat of map " + map + " aborted before its pass began, nothing stored";
+  const map::PassInfo& pass = route.passes.back().info;
+  const std::size_t kept = route.passes.back().experiences;
+  return why + "; map " + map + ": repeat pass " + std::to_string(pass.id.value) + " " +
+         map::toString(pass.state) + (pass.note.empty() ? "" : " ('" + pass.note + "')") + ", " +
+         std::to_string(kept) + " submap experience" + (kept == 1 ? "" : "s") + " kept";
 }
 
 }  // namespace vtr::cli

@@ -1,7 +1,7 @@
 #pragma once
-// The repeat summary table as text: JSON (summary.json of `vtr demo`, `vtr repeat
-// --summary`) and fixed-width lines for the terminal. No drawing here; the figures and
-// the HTML page are in vtr/report/repeat_report.hpp.
+// The repeat summary table as fixed-width lines for the terminal. No drawing here; the
+// figures and the HTML page are in vtr/report/repeat_report.hpp, summary.json is written by
+// vtr/serialize/json.hpp.
 #include <string>
 #include <vector>
 
@@ -9,8 +9,6 @@
 
 namespace vtr::eval {
 
-/// The summary table as JSON (also used by `vtr repeat`).
-std::string summaryJson(const std::vector<RepeatSummary>& summaries, double wall_s);
 /// The summary table as fixed-width text lines.
 std::string summaryTable(const std::vector<RepeatSummary>& summaries);
 

@@ -1,4 +1,4 @@
-// Unit tests of the repeat summary as text: the fixed-width table and the JSON rows.
+// Unit tests of the repeat summary as text: the fixed-width table.
 #include "vtr/eval/repeat_summary_text.hpp"
 
 #include <gtest/gtest.h>
@@ -39,25 +39,6 @@ TEST(SummaryText, TableAddsTheStopReasonOfAStoppedRepeat) {
   const std::string table = summaryTable({summary("r2", false)});
   EXPECT_NE(table.find("\nr2                     STOPPED       42.2"), std::string::npos) << table;
   EXPECT_NE(table.find("    stop: lost: \"no match\"\nafter 3 m\n"), std::string::npos) << table;
-}
-
-TEST(SummaryText, JsonHoldsTheNumbersAndEscapesTheText) {
-  const std::string json = summaryJson({summary("a", true), summary("b", false)}, 12.5);
-  EXPECT_EQ(json.rfind("{\n  \"wall_s\": 12.500000,\n  \"repeats\": [\n", 0), 0u) << json;
-  for (const char* field :
-       {"\"name\": \"a\", \"completed\": true, \"outcome\": \"completed\", \"frames\": 120",
-        "\"distance_m\": 42.250, \"lateral_rms_m\": 0.0312, \"lateral_p95_m\": 0.0671",
-        "\"lateral_max_m\": 0.0934, \"heading_rms_deg\": 1.234, \"heading_max_deg\": 3.750",
-        "\"localized_percent\": 97.50, \"longest_dropout_m\": 1.250",
-        "\"median_ms_per_frame\": 31.50, \"p95_ms_per_frame\": 44.25, \"handoffs\": 7",
-        "\"handoff_waits\": 2, \"wall_s\": 18.0},\n",
-        "\"completed\": false, \"outcome\": \"lost: \\\"no match\\\"\\nafter 3 m\"",
-        "\"wall_s\": 18.0}\n  ]\n}\n"})
-    EXPECT_NE(json.find(field), std::string::npos) << field << "\n" << json;
-}
-
-TEST(SummaryText, EmptyListGivesAnEmptyArray) {
-  EXPECT_EQ(summaryJson({}, 0.0), "{\n  \"wall_s\": 0.000000,\n  \"repeats\": [\n  ]\n}\n");
 }
 
 }  // namespace

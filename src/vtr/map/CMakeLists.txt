@@ -1,5 +1,6 @@
+find_package(nlohmann_json 3 REQUIRED)
 vtr_add_module(map DEPS vtr::core vtr::geometry vtr::vision vtr::odometry SQLite::SQLite3
-               Eigen3::Eigen
+               Eigen3::Eigen nlohmann_json::nlohmann_json
                TEST_DEPS vtr_map_testing)
 
 # Test helpers (testing/): synthetic routes and submaps for the tests and benchmarks of map,

@@ -1,6 +1,7 @@
 #include "vtr/map/submap_builder_config.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace vtr::map {
@@ -34,16 +35,18 @@ std::optional<std::string> validationError(const SubmapBuilderConfig& c) {
 }
 
 std::string toJson(const SubmapBuilderConfig& c) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "{\"min_spacing_m\": " << c.min_spacing_m << ", \"path_length_m\": " << c.path_length_m
-      << ", \"overlap\": " << c.overlap << ", \"min_track_frames\": " << c.min_track_frames
-      << ", \"max_landmarks\": " << c.max_landmarks
-      << ", \"plane\": {\"sigma_m\": " << c.plane.sigma_m << ", \"tau_m\": " << c.plane.tau_m
-      << ", \"min_weighted_landmarks\": " << c.plane.min_weighted_landmarks
-      << ", \"min_spread_ratio\": " << c.plane.min_spread_ratio
-      << ", \"max_normal_tilt_deg\": " << c.plane.max_normal_tilt_deg << "}}";
-  return out.str();
+  const nlohmann::ordered_json plane = {{"sigma_m", c.plane.sigma_m},
+                                        {"tau_m", c.plane.tau_m},
+                                        {"min_weighted_landmarks", c.plane.min_weighted_landmarks},
+                                        {"min_spread_ratio", c.plane.min_spread_ratio},
+                                        {"max_normal_tilt_deg", c.plane.max_normal_tilt_deg}};
+  const nlohmann::ordered_json j = {{"min_spacing_m", c.min_spacing_m},
+                                    {"path_length_m", c.path_length_m},
+                                    {"overlap", c.overlap},
+                                    {"min_track_frames", c.min_track_frames},
+                                    {"max_landmarks", c.max_landmarks},
+                                    {"plane", plane}};
+  return j.dump();
 }
 
 }  // namespace vtr::map

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "vtr/map/testing/synthetic_route.hpp"
 
 namespace vtr::navigation {
@@ -64,7 +66,10 @@ TEST_F(TeachPipelineTest, WritesEverySubmapAsItIsFinishedAndSumsUp) {
   const map::MapStore store = map::MapStore::open(file);
   EXPECT_EQ(store.submapCount(), summary.submaps);
   EXPECT_EQ(store.metadata().state, "complete");
-  EXPECT_NE(store.metadata().config.find("\"path_length_m\": 5"), std::string::npos);
+  const auto config = nlohmann::json::parse(store.metadata().config);  // the builder's, as JSON
+  EXPECT_DOUBLE_EQ(config.at("path_length_m").get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(config.at("plane").at("sigma_m").get<double>(),
+                   map::SubmapBuilderConfig{}.plane.sigma_m);
   EXPECT_EQ(summary.bytes, static_cast<std::int64_t>(fs::file_size(file)));
   EXPECT_NEAR(summary.mb_per_km, summary.bytes / 1e6 / (summary.length_m / 1000.0), 1e-9);
   ASSERT_EQ(summary.stages.size(), 3u);

@@ -7,6 +7,7 @@
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/plot/axes.hpp"
 #include "vtr/plot/page.hpp"
+#include "vtr/serialize/json.hpp"
 
 namespace vtr::report {
 namespace {
@@ -161,7 +162,7 @@ void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& r) 
   pitchRollFigure(dir / "pitch_roll.png", r.teach);
   errorFigure(dir / "errors.png", r);
   costFigure(dir / "cost.png", r);
-  writeText(dir / "summary.json", eval::summaryJson(r.summaries, r.wall_s));
+  writeText(dir / "summary.json", serialize::summaryJson(r.summaries, r.wall_s));
   std::string html =
       "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" + r.title +
       "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"

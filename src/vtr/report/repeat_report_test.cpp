@@ -1,5 +1,5 @@
 // Unit tests of writeRepeatReport(): the four figures at their page sizes, summary.json as
-// eval::summaryJson() writes it, one HTML table row per repeat, and a clear error when the
+// serialize::summaryJson() writes it, one HTML table row per repeat, and a clear error when the
 // folder cannot be written.
 #include "vtr/report/repeat_report.hpp"
 
@@ -13,6 +13,7 @@
 
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/io/test_folder.hpp"
+#include "vtr/serialize/json.hpp"
 
 namespace vtr::report {
 namespace {
@@ -89,7 +90,7 @@ TEST(RepeatReport, WritesTheSummaryJsonAndOneTableRowPerRepeat) {
   const io::testing::TestFolder dir("report");
   const RepeatReport r = report();
   writeRepeatReport(dir.path(), r);
-  EXPECT_EQ(readText(dir.path() / "summary.json"), eval::summaryJson(r.summaries, 3.5));
+  EXPECT_EQ(readText(dir.path() / "summary.json"), serialize::summaryJson(r.summaries, 3.5));
   const std::string html = readText(dir.path() / "index.html");
   EXPECT_EQ(count(html, "<tr>"), 3u);  // header + 2 repeats
   EXPECT_EQ(count(html, "class=\"ok\""), 1u);
