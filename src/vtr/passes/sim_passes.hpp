@@ -1,10 +1,10 @@
 #pragma once
-// Teach and repeat passes in the simulator through the runtime, for `vtr teach --sim`,
-// `vtr repeat --sim`, `vtr demo`, the tests and the benchmarks: the one place a simulated
-// pass is driven. The simulator is a frame source (rendered pairs with their ground truth,
-// pushed with FrameDelivery::kEveryFrame so the passes are deterministic) and, in the
-// repeat, the command sink's reader: each frame's command drives the rover before the next
-// frame is rendered.
+// Teach and repeat passes in the simulator, for `vtr teach --sim`, `vtr repeat --sim`,
+// `vtr demo`, the tests and the benchmarks: a session (session/session.hpp) on the simulator
+// robot (sources/sim_robot.hpp) for the length of one pass, the same session `vtr console`
+// runs for as long as it lives. The robot renders each frame, the runtime processes it
+// (lockstep, FrameDelivery::kEveryFrame: the passes are deterministic), and the rover drives
+// by the result before the next frame is rendered.
 //
 //   teach:  TeachPilot ──> rover ──> render ──> Runtime (teach) ──> map store
 //   repeat: render ──> Runtime (repeat) ──> (v, omega) ──> rover ──> render ...
