@@ -10,6 +10,8 @@ PACKAGES=(
   libspdlog-dev libfmt-dev libsqlite3-dev sqlite3 libcairo2-dev
   libegl-dev libegl1-mesa-dev libgles-dev libgl-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev valgrind clang-format
+  # the console (vtr console) and the one JSON serializer
+  nlohmann-json3-dev libcpp-httplib-dev
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes, llvm-symbolizer
   clang clang-14 libclang-rt-14-dev llvm-14
 )
