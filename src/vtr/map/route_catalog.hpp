@@ -26,7 +26,7 @@ struct RouteInfo {
   bool complete = false;  ///< the teach finished and saved the route
   double length_m = 0.0;  ///< along the taught path
   std::size_t submaps = 0;
-  std::size_t landmarks = 0;  ///< summed over submaps
+  std::size_t landmarks = 0;      ///< summed over submaps
   std::vector<RoutePass> passes;  ///< the teach first
   std::size_t experiences = 0;
   std::int64_t bytes = 0;  ///< on disk: the file and any WAL

@@ -11,14 +11,14 @@ struct Overloaded : F... {
 }  // namespace
 
 std::string_view commandName(const Command& command) {
-  return std::visit(Overloaded{[](const TeachRequest&) { return "start teach"; },
-                               [](const EndTeach&) { return "end teach"; },
-                               [](const CancelTeach&) { return "cancel teach"; },
-                               [](const RepeatRequest&) { return "start repeat"; },
-                               [](const Pause&) { return "pause"; },
-                               [](const Resume&) { return "resume"; },
-                               [](const Stop&) { return "stop"; }},
-                    command);
+  return std::visit(
+      Overloaded{[](const TeachRequest&) { return "start teach"; },
+                 [](const EndTeach&) { return "end teach"; },
+                 [](const CancelTeach&) { return "cancel teach"; },
+                 [](const RepeatRequest&) { return "start repeat"; },
+                 [](const Pause&) { return "pause"; }, [](const Resume&) { return "resume"; },
+                 [](const Stop&) { return "stop"; }},
+      command);
 }
 
 std::string_view toString(Refusal code) {

@@ -43,7 +43,8 @@ struct Stop {
   StopCode code = StopCode::kOperator;
 };
 
-using Command = std::variant<TeachRequest, EndTeach, CancelTeach, RepeatRequest, Pause, Resume, Stop>;
+using Command =
+    std::variant<TeachRequest, EndTeach, CancelTeach, RepeatRequest, Pause, Resume, Stop>;
 
 /// "start teach", "end teach", "cancel teach", "start repeat", "pause", "resume", "stop".
 std::string_view commandName(const Command& command);

@@ -51,14 +51,14 @@ StopCode stopCodeOf(navigation::StopReason reason);
 
 /// What a pass did, from what the runtime saw (no ground truth: eval measures that).
 struct PassSummary {
-  std::size_t frames = 0;     ///< frames the pass processed (skipped faulty frames not counted)
-  double first_stamp = 0.0;   ///< of its first and last processed frame (s)
+  std::size_t frames = 0;    ///< frames the pass processed (skipped faulty frames not counted)
+  double first_stamp = 0.0;  ///< of its first and last processed frame (s)
   double last_stamp = 0.0;
-  double wall_s = 0.0;        ///< from the start command to the end
-  double distance_m = 0.0;    ///< teach: taught length (VO); repeat: driven (VO)
+  double wall_s = 0.0;      ///< from the start command to the end
+  double distance_m = 0.0;  ///< teach: taught length (VO); repeat: driven (VO)
   // Repeat only:
-  double localized_fraction = 0.0;  ///< of the distance driven, localized against the map
-  double longest_dropout_m = 0.0;   ///< the longest stretch on visual odometry alone
+  double localized_fraction = 0.0;   ///< of the distance driven, localized against the map
+  double longest_dropout_m = 0.0;    ///< the longest stretch on visual odometry alone
   double max_lateral_error_m = 0.0;  ///< estimated, |lateral error| after the start
   double route_distance_m = 0.0;     ///< along the route when it ended (driving direction)
   double route_length_m = 0.0;

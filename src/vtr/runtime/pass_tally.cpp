@@ -30,8 +30,7 @@ void PassTally::add(const PassFrame& frame, double stamp) {
 
 PassSummary PassTally::summary() const {
   PassSummary out = s_;
-  out.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   if (kind_ == PassKind::kRepeat)
     out.localized_fraction = s_.distance_m > 0.0 ? localized_m_ / s_.distance_m : 0.0;
   return out;

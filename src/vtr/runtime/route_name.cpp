@@ -27,7 +27,8 @@ std::optional<std::string> routeNameError(std::string_view name) {
   if (name.front() == '.') return quoted + " is not valid: it must not start with '.'";
   if (name.find("..") != std::string_view::npos)
     return quoted + " is not valid: it must not contain '..'";
-  if (name.size() >= kExtension.size() && name.substr(name.size() - kExtension.size()) == kExtension)
+  if (name.size() >= kExtension.size() &&
+      name.substr(name.size() - kExtension.size()) == kExtension)
     return quoted + " is not valid: give the route's name without " + std::string(kExtension);
   return std::nullopt;
 }

@@ -136,9 +136,9 @@ TEST_F(RuntimeTest, StopIsNeverLostToABusyThread) {
 
 TEST_F(RuntimeTest, RouteNamesCannotLeaveTheMapFolder) {
   Runtime rt(setup());
-  const std::vector<std::string> bad = {"../x", "/tmp/vtr-abs-x", "a/b", ".x",
-                                        "..", "x.vtrmap", "", "a b",
-                                        "c:\\x", std::string(101, 'a'), "x\n"};
+  const std::vector<std::string> bad = {
+      "../x",  "/tmp/vtr-abs-x",      "a/b", ".x", "..", "x.vtrmap", "", "a b",
+      "c:\\x", std::string(101, 'a'), "x\n"};
   for (const std::string& name : bad) {
     EXPECT_EQ(rt.startTeach(teach(name)).code, Refusal::kInvalidName) << name;
     EXPECT_EQ(rt.startRepeat(repeat(name)).code, Refusal::kInvalidName) << name;

@@ -14,19 +14,19 @@ TaskWorker::TaskWorker(const std::string& name)
 namespace {
 
 void serve(const std::shared_ptr<TaskWorker::Queue>& queue) {
-    for (;;) {
-      std::function<void()> job;
-      {
-        std::unique_lock lock(queue->mutex);
-        queue->wake.wait_for(lock, std::chrono::milliseconds(500),
-                             [&] { return queue->quit || !queue->jobs.empty(); });
-        if (queue->quit) return;
-        if (queue->jobs.empty()) continue;
-        job = std::move(queue->jobs.front());
-        queue->jobs.pop_front();
-      }
-      job();
+  for (;;) {
+    std::function<void()> job;
+    {
+      std::unique_lock lock(queue->mutex);
+      queue->wake.wait_for(lock, std::chrono::milliseconds(500),
+                           [&] { return queue->quit || !queue->jobs.empty(); });
+      if (queue->quit) return;
+      if (queue->jobs.empty()) continue;
+      job = std::move(queue->jobs.front());
+      queue->jobs.pop_front();
     }
+    job();
+  }
 }
 
 }  // namespace

@@ -3,10 +3,9 @@
 // API, the ROS node's status topic and the reports' summary.json say, from the library's own
 // types. docs/console.md lists the fields. Numbers that are measurements are rounded to what
 // they are good for (mm, 0.01 deg, 0.01 ms), so files compare and read well.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "vtr/eval/localization_metrics.hpp"
 #include "vtr/eval/repeat_metrics.hpp"

@@ -44,12 +44,23 @@ TEST(Json, SummaryJsonKeepsItsFieldsAndEscapesAnyText) {
   EXPECT_DOUBLE_EQ(r["longest_dropout_m"].get<double>(), 3.333);
   EXPECT_DOUBLE_EQ(r["median_ms_per_frame"].get<double>(), 20.13);
   EXPECT_EQ(r["handoff_waits"], 1);
-  const std::vector<std::string> fields = {
-      "name",          "completed",         "outcome",           "frames",
-      "distance_m",    "lateral_rms_m",     "lateral_p95_m",     "lateral_max_m",
-      "heading_rms_deg", "heading_max_deg", "localized_percent", "longest_dropout_m",
-      "median_ms_per_frame", "p95_ms_per_frame", "handoffs",    "handoff_waits",
-      "wall_s"};
+  const std::vector<std::string> fields = {"name",
+                                           "completed",
+                                           "outcome",
+                                           "frames",
+                                           "distance_m",
+                                           "lateral_rms_m",
+                                           "lateral_p95_m",
+                                           "lateral_max_m",
+                                           "heading_rms_deg",
+                                           "heading_max_deg",
+                                           "localized_percent",
+                                           "longest_dropout_m",
+                                           "median_ms_per_frame",
+                                           "p95_ms_per_frame",
+                                           "handoffs",
+                                           "handoff_waits",
+                                           "wall_s"};
   ASSERT_EQ(r.size(), fields.size());
   std::size_t i = 0;
   for (const auto& [key, value] : r.items()) EXPECT_EQ(key, fields[i++]) << "in the old order";
@@ -114,7 +125,8 @@ TEST(Json, SnapshotHasTheStateTheConsoleShows) {
 }
 
 TEST(Json, CommandResultsCarryTheirCode) {
-  const Json refused = toJson(runtime::refusedResult(runtime::Refusal::kNoSuchRoute, "no route 'x'"));
+  const Json refused =
+      toJson(runtime::refusedResult(runtime::Refusal::kNoSuchRoute, "no route 'x'"));
   EXPECT_EQ(refused["accepted"], false);
   EXPECT_EQ(refused["code"], "no_such_route");
   const Json ok = toJson(runtime::acceptedResult("repeating route r", runtime::PassId{7}));

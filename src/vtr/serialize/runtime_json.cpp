@@ -32,8 +32,8 @@ Json counters(const runtime::Counters& c) {
 }
 
 Json faults(const runtime::SensorFaultCounts& f) {
-  return {{"missing", f.missing},     {"black", f.black},   {"saturated", f.saturated},
-          {"frozen", f.frozen},       {"stamps", f.stamps}, {"longest_run", f.longest_run},
+  return {{"missing", f.missing},        {"black", f.black},   {"saturated", f.saturated},
+          {"frozen", f.frozen},          {"stamps", f.stamps}, {"longest_run", f.longest_run},
           {"text", runtime::describe(f)}};
 }
 
@@ -115,9 +115,8 @@ Json toJson(const runtime::RefusalRecord& r) {
 }
 
 Json toJson(const runtime::CommandResult& r) {
-  Json j = {{"accepted", r.accepted},
-            {"code", str(runtime::toString(r.code))},
-            {"reason", r.reason}};
+  Json j = {
+      {"accepted", r.accepted}, {"code", str(runtime::toString(r.code))}, {"reason", r.reason}};
   if (r.pass.value != 0) j["pass_id"] = r.pass.value;
   if (r.pending) j["pending"] = true;
   return j;

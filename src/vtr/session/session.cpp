@@ -167,7 +167,9 @@ SourceStatus Session::waitUntilStopped(double stall_s) {
   }
   if (!state_->status.error.empty())
     throw std::runtime_error(state_->source->describe() + ": " + state_->status.error);
-  return state_->status;
+  SourceStatus s = state_->status;
+  s.running = state_->mayRun();
+  return s;
 }
 
 }  // namespace vtr::session

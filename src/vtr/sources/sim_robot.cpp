@@ -137,17 +137,17 @@ void SimRobot::pace(double sim_t) {
     pace_start_ = now;
     pace_t0_ = sim_t;
   }
-  const auto due = *pace_start_ + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>((sim_t - pace_t0_) /
-                                                                    config_.pace));
+  const auto due =
+      *pace_start_ + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>((sim_t - pace_t0_) / config_.pace));
   if (due < now - std::chrono::seconds(1)) pace_start_.reset();  // far behind: start again
   while (Clock::now() < due) {
     {
       const std::lock_guard lock(mutex_);
       if (interrupted_) return;
     }
-    std::this_thread::sleep_for(std::min<Clock::duration>(due - Clock::now(),
-                                                          std::chrono::milliseconds(50)));
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(50)));
   }
 }
 
@@ -163,6 +163,8 @@ std::optional<runtime::StereoInput> SimRobot::next() {
   }
   if (config_.end_when_pilot_done && pilot_done_) return std::nullopt;
   if (config_.max_frames > 0 && frames_ >= config_.max_frames) return std::nullopt;
+  if (!drove_) drive({}, false);  // resumed after a halt: a frame period stood still
+  drove_ = false;
   pace(sim_->time());
   const auto start = Clock::now();
   sim::StepResult r = sim_->render();
@@ -216,6 +218,7 @@ void SimRobot::drive(control::VelocityCommand command, bool pilot) {
     }
     sim_->advance(command.v, command.omega, dt);
   }
+  drove_ = true;
   const std::lock_guard lock(mutex_);
   status_.v = sim_->state().v;
   status_.omega = command.omega;

@@ -108,6 +108,7 @@ class SimRobot final : public session::FrameSource {
   double stamp_offset_ = 0.0;  ///< added to the simulator's time: stamps never go back
   double last_stamp_ = -1.0;
   bool pilot_done_ = false;
+  bool drove_ = true;  ///< time went on since the last render (false: halted before afterFrame)
   std::uint64_t frames_ = 0;
   std::optional<std::chrono::steady_clock::time_point> pace_start_;
   double pace_t0_ = 0.0;

@@ -13,7 +13,7 @@
 namespace vtr::runtime::testing {
 
 class RuntimeTest : public ::testing::Test {
- protected:
+ public:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
