@@ -49,6 +49,7 @@ foreach(module IN LISTS VTR_MODULES)
   endif()
 endforeach()
 
+add_subdirectory(console)
 add_subdirectory(apps/vtr)
 option(VTR_BUILD_EXAMPLES "Build the examples" ON)
 if(VTR_BUILD_EXAMPLES)

@@ -18,5 +18,7 @@ void addDemoCommand(CLI::App& app);
 void addConfigCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addCheckRigCommand(CLI::App& app);
+/// The browser console; ends cleanly on SIGINT / SIGTERM.
+void addConsoleCommand(CLI::App& app, SignalStop& signals);
 
 }  // namespace vtr::cli

@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
   vtr::cli::addConfigCommand(app);
   vtr::cli::addCalibrateCommand(app);
   vtr::cli::addCheckRigCommand(app);
+  vtr::cli::addConsoleCommand(app, signals);
   if (const auto unknown = unknownCommand(app, argc, argv)) {
     std::cerr << *unknown << "\n";
     return 2;

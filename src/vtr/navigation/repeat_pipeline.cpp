@@ -508,6 +508,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.message = s.message;
   record.handoffs = handoffs_;
   record.experiences_stored = report_.stored;
+  record.store_pass = report_.pass;
   if (!current_->reference.empty())
     record.submap_origin_stamp = current_->reference.front().timestamp;
   return record;

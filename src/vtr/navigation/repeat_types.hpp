@@ -109,6 +109,7 @@ struct RepeatFrame {
   bool handoff_waited = false;         ///< the handoff waited for the next submap's load to finish
   std::size_t handoffs = 0;            ///< handoffs so far in the pass
   std::size_t experiences_stored = 0;  ///< submap experiences this pass has stored so far
+  std::int64_t store_pass = 0;         ///< the pass's id in the map store (0: not stored)
   control::VelocityCommand command;    ///< as sent (gated)
   RouteState state = RouteState::kFollowing;
   StopReason stop_reason = StopReason::kNone;

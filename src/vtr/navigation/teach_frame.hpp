@@ -20,8 +20,9 @@ struct TeachFrame {
   double length_m = 0.0;                        ///< vehicle path length from odometry
   bool tracked = true;  ///< visual odometry measured this frame (not predicted)
   int vo_matches = 0, vo_inliers = 0;
-  /// Vehicle pose in the odometry frame o (the teach's first camera), from VO.
-  geometry::Transform T_o_v = geometry::Transform::Identity();
+  /// Vehicle pose in v0, the vehicle at the teach's first frame (x forward, y left, z up), from
+  /// VO: T_v0_v = T_v_c T_o_c T_c_v, o being the first camera.
+  geometry::Transform T_v0_v = geometry::Transform::Identity();
   /// The frame's features; inlier: it continues a VO track from the previous frame.
   std::vector<localization::MatchedFeature> features;
 };

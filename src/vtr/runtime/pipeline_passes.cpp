@@ -44,6 +44,7 @@ class TeachPass final : public Pass {
   TeachPass(const std::filesystem::path& store, map::MapMetadata metadata, const Config& config,
             bool replace)
       : front_(metadata.rig, config.front_end),
+        T_v_c_(metadata.T_v_c),
         T_c_v_(metadata.T_v_c.inverse()),
         teach_(store, metadata, config.teach, replace) {}
 
@@ -65,7 +66,7 @@ class TeachPass final : public Pass {
     frame->tracked = tracked.estimate.status != odometry::TrackingStatus::kPredicted;
     frame->vo_matches = tracked.estimate.matches;
     frame->vo_inliers = tracked.estimate.inliers;
-    frame->T_o_v = tracked.estimate.T_o_c * T_c_v_;
+    frame->T_v0_v = T_v_c_ * tracked.estimate.T_o_c * T_c_v_;
     frame->features = tracks_.features(tracked);
     out.teach = std::move(frame);
     return out;
@@ -89,7 +90,7 @@ class TeachPass final : public Pass {
 
  private:
   navigation::FrontEnd front_;
-  geometry::Transform T_c_v_;
+  geometry::Transform T_v_c_, T_c_v_;
   navigation::TeachPipeline teach_;
   TrackContinuity tracks_;
   std::size_t frames_ = 0;

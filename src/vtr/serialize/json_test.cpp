@@ -121,7 +121,7 @@ TEST(Json, SnapshotHasTheStateTheConsoleShows) {
   EXPECT_EQ(j["last_outcome"]["pass_kind"], "teach");
   EXPECT_EQ(j["last_refusal"]["code"], "busy");
   EXPECT_EQ(j["last_refusal"]["command"], "start teach");
-  EXPECT_NO_THROW((void)Json::parse(j.dump()));
+  EXPECT_EQ(Json::parse(j.dump())["mode"], "repeating") << "what it writes parses back";
 }
 
 TEST(Json, CommandResultsCarryTheirCode) {

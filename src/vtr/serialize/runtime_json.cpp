@@ -76,14 +76,14 @@ Json toJson(const navigation::RepeatFrame& r) {
 }
 
 Json toJson(const navigation::TeachFrame& t) {
-  const double yaw = geometry::toYawPitchRoll(t.T_o_v.rotation()).yaw;
+  const double yaw = geometry::toYawPitchRoll(t.T_v0_v.rotation()).yaw;
   return {{"length_m", rounded(t.length_m, 3)},
           {"submaps", t.submaps_written},
           {"tracked", t.tracked},
           {"vo_matches", t.vo_matches},
           {"vo_inliers", t.vo_inliers},
           {"frames", t.index + 1},
-          {"pose", pose2d(t.T_o_v.translation().x(), t.T_o_v.translation().y(), yaw)}};
+          {"pose", pose2d(t.T_v0_v.translation().x(), t.T_v0_v.translation().y(), yaw)}};
 }
 
 Json toJson(const runtime::PassSummary& s) {

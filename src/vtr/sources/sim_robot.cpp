@@ -40,17 +40,25 @@ std::string SimRobot::describe() const { return "simulator " + world_.name; }
 camera::StereoRig SimRobot::rig() const { return config_.sim.camera.rig; }
 std::optional<geometry::Transform> SimRobot::mount() const { return config_.sim.camera.T_v_c; }
 
-void SimRobot::reset(const SimReset& where) {
+std::future<void> SimRobot::reset(const SimReset& where) {
+  auto done = std::make_shared<std::promise<void>>();
+  std::future<void> applied = done->get_future();
   const std::lock_guard lock(mutex_);
-  pending_.push_back([this, where] {
-    std::optional<std::pair<std::string, std::uint64_t>> changes;
-    {
-      const std::lock_guard inner(mutex_);
-      changes.swap(next_changes_);
+  pending_.push_back([this, where, done] {
+    try {
+      std::optional<std::pair<std::string, std::uint64_t>> changes;
+      {
+        const std::lock_guard inner(mutex_);
+        changes.swap(next_changes_);
+      }
+      if (changes) rebuild(changes->first, changes->second);
+      placeAt(where);
+      done->set_value();
+    } catch (...) {  // told to the caller; the robot goes on in the world it had
+      done->set_exception(std::current_exception());
     }
-    if (changes) rebuild(changes->first, changes->second);
-    placeAt(where);
   });
+  return applied;
 }
 
 void SimRobot::place(double x, double y, double yaw) {

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -85,7 +86,9 @@ class SimRobot final : public session::FrameSource {
   void close() override;
 
   // Any thread; applied before the next frame.
-  void reset(const SimReset& where);
+  /// Ready once the rover is there (the world rebuilt first when changes wait): a caller that
+  /// starts a pass next waits for it, or the pass would begin before the rover moved.
+  std::future<void> reset(const SimReset& where);
   /// Puts the rover at (x, y) in the world facing yaw (rad), as it is.
   void place(double x, double y, double yaw);
   /// Appearance changes ("lighting,gravel", "none") and their seed, for the next reset.

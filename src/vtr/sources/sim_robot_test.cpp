@@ -101,7 +101,8 @@ TEST_F(SimRobotTest, StandsStillWhileIdleDrivesByPilotOrTeleopAndResets) {
   EXPECT_EQ(session.status().frames, robot->status().frames);
   ASSERT_GE(stamps->stamps.size(), 50u);
   for (std::size_t i = 1; i < stamps->stamps.size(); ++i)
-    EXPECT_GT(stamps->stamps[i], stamps->stamps[i - 1]) << "frame " << i << ", also across a rebuild";
+    EXPECT_GT(stamps->stamps[i], stamps->stamps[i - 1])
+        << "frame " << i << ", also across a rebuild";
   EXPECT_EQ(session.runtime().latest()->counters.rejected_stamps, 0u);
 }
 
