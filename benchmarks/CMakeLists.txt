@@ -7,6 +7,9 @@ foreach(src IN LISTS bench_sources)
   add_executable(vtr_bench_${name} ${src})
   target_link_libraries(vtr_bench_${name} PRIVATE ${vtr_module_targets} vtr_map_testing
                         vtr_compile_options)
+  if(name STREQUAL "console_overhead")
+    target_link_libraries(vtr_bench_${name} PRIVATE vtr_console)
+  endif()
   target_compile_definitions(vtr_bench_${name} PRIVATE
     VTR_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endforeach()

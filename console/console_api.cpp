@@ -1,7 +1,8 @@
 // ConsoleApi::command (console_api.hpp): a JSON command to the runtime or the simulator robot.
+#include "console/console_api.hpp"
+
 #include <cmath>
 
-#include "console/console_api.hpp"
 #include "vtr/runtime/route_name.hpp"
 
 namespace vtr::console {
@@ -152,11 +153,13 @@ ApiReply ConsoleApi::robotCommand(const std::string& name, const Json& request) 
   const runtime::Mode mode = context_.session->runtime().mode();
   if (mode == runtime::Mode::kTeaching || mode == runtime::Mode::kRepeating ||
       mode == runtime::Mode::kPaused)
-    return refusal(409, "busy", "reset: a pass is running (mode " +
-                                    std::string(runtime::toString(mode)) + "): stop it first");
+    return refusal(409, "busy",
+                   "reset: a pass is running (mode " + std::string(runtime::toString(mode)) +
+                       "): stop it first");
   sources::SimReset where;
   const std::string at = field<std::string>(request, "at", "start");
-  if (at != "start" && at != "end") return badRequest("bad_field", "at must be \"start\" or \"end\"");
+  if (at != "start" && at != "end")
+    return badRequest("bad_field", "at must be \"start\" or \"end\"");
   where.at_end = at == "end";
   where.lateral_m = bounded(request, "lateral_m", 0.0, -2.0, 2.0);
   where.heading_deg = bounded(request, "heading_deg", 0.0, -45.0, 45.0);

@@ -70,7 +70,8 @@ TEST(ConsoleApi, EveryCommandAndEveryRefusalCode) {
   expectAccepted(c.post(cmd("teach", {{"route", "r1"}, {"replace", true}})));
   expectAccepted(c.post(cmd("cancel_teach", {{"discard", true}})));
   expectAccepted(c.post(cmd("reset", {{"lateral_m", 0.3}, {"heading_deg", 5}, {"at", "end"}})));
-  expectAccepted(c.post(cmd("changes", {{"list", Json::array({"lighting", "gravel"})}, {"seed", 4}})));
+  expectAccepted(
+      c.post(cmd("changes", {{"list", Json::array({"lighting", "gravel"})}, {"seed", 4}})));
   EXPECT_EQ(c.get("/api/state").body["robot"]["pending_changes"], "lighting,gravel");
   expectAccepted(c.post(cmd("teleop", {{"v", 0.2}, {"omega", 0.1}})));
   expectRefused(c.post(cmd("changes", {{"list", "sunburn"}})), 400, "bad_field");
@@ -148,11 +149,12 @@ TEST(ConsoleApi, ATokenGuardsTheApiAndReadOnlyRefusesEveryCommand) {
   EXPECT_EQ(page->status, 200) << "the page itself needs no token";
   EXPECT_NE(page->body.find("vtr console"), std::string::npos);
   expectAccepted(c.post(cmd("teach", {{"route", "r"}}), "s3cret-token"));
-  EXPECT_THROW(ConsoleServer(c.server->api().context(), {}, [] {
-                 ConsoleOptions open;
-                 open.bind = "0.0.0.0";
-                 return open;
-               }()),
+  EXPECT_THROW(ConsoleServer(c.server->api().context(), {},
+                             [] {
+                               ConsoleOptions open;
+                               open.bind = "0.0.0.0";
+                               return open;
+                             }()),
                std::invalid_argument)
       << "another address needs a token";
   fs::remove_all(maps);

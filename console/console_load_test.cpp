@@ -33,8 +33,11 @@ TEST(ConsoleLoad, FiftyRequestsASecondFor30SecondsDuringARepeat) {
   ASSERT_EQ(started.status, 200) << started.body.dump();
   const std::uint64_t pass = started.body["pass_id"];
   const std::vector<std::pair<std::string, int>> requests = {
-      {"/api/state", 200}, {"/api/routes", 200}, {"/api/passes", 200},
-      {"/api/routes/load", 200}, {"/api/passes/" + std::to_string(pass) + "/track?from=100", 200}};
+      {"/api/state", 200},
+      {"/api/routes", 200},
+      {"/api/passes", 200},
+      {"/api/routes/load", 200},
+      {"/api/passes/" + std::to_string(pass) + "/track?from=100", 200}};
   std::vector<double> latency_ms;
   int wrong = 0, sent = 0;
   const auto begin = std::chrono::steady_clock::now();

@@ -22,8 +22,7 @@ void reply(httplib::Response& res, const ApiReply& r) {
 bool sameText(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   unsigned char diff = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
   return diff == 0;
 }
 
@@ -67,7 +66,9 @@ bool ConsoleServer::authorized(const std::string& header, const std::string& que
 void ConsoleServer::routes() {
   httplib::Server& s = *server_;
   const int threads = options_.threads;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
+  s.new_task_queue = [threads] {
+    return new httplib::ThreadPool(static_cast<std::size_t>(threads));
+  };
   s.set_payload_max_length(options_.max_body_bytes);
   const auto write_us = static_cast<time_t>(options_.write_timeout_s * 1e6);
   s.set_write_timeout(write_us / 1000000, write_us % 1000000);
@@ -87,16 +88,17 @@ void ConsoleServer::routes() {
                           {"reason", "a token is needed (Authorization: Bearer TOKEN)"}}});
     return httplib::Server::HandlerResponse::Handled;
   });
-  s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
-    std::string what = "internal error";
-    try {
-      if (e) std::rethrow_exception(e);
-    } catch (const std::exception& x) {
-      what = x.what();
-    } catch (...) {
-    }
-    reply(res, {500, Json{{"code", "internal"}, {"reason", what}}});
-  });
+  s.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+        std::string what = "internal error";
+        try {
+          if (e) std::rethrow_exception(e);
+        } catch (const std::exception& x) {
+          what = x.what();
+        } catch (...) {
+        }
+        reply(res, {500, Json{{"code", "internal"}, {"reason", what}}});
+      });
   s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
     const std::string why = res.status == 413   ? "the request body is too large"
@@ -111,27 +113,27 @@ void ConsoleServer::routes() {
   s.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
     reply(res, {200, api_->state(*runtime_->latest())});
   });
-  s.Get("/api/routes", [this](const httplib::Request&, httplib::Response& res) {
-    reply(res, api_->routes());
-  });
+  s.Get("/api/routes",
+        [this](const httplib::Request&, httplib::Response& res) { reply(res, api_->routes()); });
   s.Get(R"(/api/routes/([^/]+))", [this](const httplib::Request& req, httplib::Response& res) {
     reply(res, api_->route(req.matches[1]));
   });
-  s.Get("/api/passes", [this](const httplib::Request&, httplib::Response& res) {
-    reply(res, api_->passes());
-  });
-  s.Get(R"(/api/passes/([^/]+)/track)", [this](const httplib::Request& req, httplib::Response& res) {
-    std::size_t from = 0;
-    try {
-      if (req.has_param("from")) from = std::stoul(req.get_param_value("from"));
-    } catch (const std::exception&) {
-      return reply(res, badRequest("bad_request", "from must be a whole number"));
-    }
-    reply(res, api_->track(req.matches[1], from));
-  });
+  s.Get("/api/passes",
+        [this](const httplib::Request&, httplib::Response& res) { reply(res, api_->passes()); });
+  s.Get(R"(/api/passes/([^/]+)/track)",
+        [this](const httplib::Request& req, httplib::Response& res) {
+          std::size_t from = 0;
+          try {
+            if (req.has_param("from")) from = std::stoul(req.get_param_value("from"));
+          } catch (const std::exception&) {
+            return reply(res, badRequest("bad_request", "from must be a whole number"));
+          }
+          reply(res, api_->track(req.matches[1], from));
+        });
   s.Get("/api/frame.jpg", [this](const httplib::Request&, httplib::Response& res) {
     const std::string jpeg = feed_->jpeg();
-    if (jpeg.empty()) return reply(res, {404, Json{{"code", "no_frame"}, {"reason", "no frame yet"}}});
+    if (jpeg.empty())
+      return reply(res, {404, Json{{"code", "no_frame"}, {"reason", "no frame yet"}}});
     res.set_content(jpeg, "image/jpeg");
   });
   s.Post("/api/command", [this](const httplib::Request& req, httplib::Response& res) {
@@ -165,8 +167,8 @@ void ConsoleServer::streamRoute() {
             return sink.write(ping.data(), ping.size());
           }
           for (const FeedMessage& m : messages) {
-            const std::string text =
-                "id: " + std::to_string(m.seq) + "\nevent: " + m.event + "\ndata: " + m.data + "\n\n";
+            const std::string text = "id: " + std::to_string(m.seq) + "\nevent: " + m.event +
+                                     "\ndata: " + m.data + "\n\n";
             if (!sink.write(text.data(), text.size())) return false;  // gone, or never reads
             *last = m.seq;
           }
@@ -177,10 +179,9 @@ void ConsoleServer::streamRoute() {
 }
 
 int ConsoleServer::start() {
-  const int port = options_.port == 0 ? server_->bind_to_any_port(options_.bind)
-                                      : (server_->bind_to_port(options_.bind, options_.port)
-                                             ? options_.port
-                                             : -1);
+  const int port = options_.port == 0
+                       ? server_->bind_to_any_port(options_.bind)
+                       : (server_->bind_to_port(options_.bind, options_.port) ? options_.port : -1);
   if (port <= 0)
     throw std::runtime_error("console: cannot listen on " + options_.bind + ":" +
                              std::to_string(options_.port) + " (in use, or not an address here)");

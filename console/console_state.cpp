@@ -21,7 +21,8 @@ Json robotJson(const sources::SimRobotStatus& r) {
   return {{"world", r.world},
           {"t", rounded(r.t, 2)},
           {"frames", r.frames},
-          {"pose", {{"x", rounded(r.x, 3)}, {"y", rounded(r.y, 3)}, {"yaw_deg", rounded(r.yaw * kDeg, 2)}}},
+          {"pose",
+           {{"x", rounded(r.x, 3)}, {"y", rounded(r.y, 3)}, {"yaw_deg", rounded(r.yaw * kDeg, 2)}}},
           {"v", rounded(r.v, 3)},
           {"route_s_m", rounded(r.route_s, 2)},
           {"route_lateral_m", rounded(r.route_lateral, 3)},
@@ -80,9 +81,8 @@ Json ConsoleApi::state(const runtime::Snapshot& s) const {
   const std::optional<geometry::Pose2D> map = mapPose(s);
   j["map_pose"] = map ? pose(*map) : Json();
   const std::optional<TrackPoint> latest = history_->latest();
-  j["truth"] = {{"lateral_error_m", latest && latest->true_lateral
-                                        ? rounded(*latest->true_lateral, 4)
-                                        : Json()}};
+  j["truth"] = {{"lateral_error_m",
+                 latest && latest->true_lateral ? rounded(*latest->true_lateral, 4) : Json()}};
   j["point"] = latest ? pointJson(*latest, map) : Json();
   j["robot"] = context_.robot ? robotJson(context_.robot->status()) : Json();
   j["console"] = {{"read_only", context_.read_only},
@@ -99,7 +99,8 @@ Json ConsoleApi::routeJson(const map::RouteInfo& info) const {
   for (Json& pass : j["passes"]) {
     const std::string folder = "pass-" + std::to_string(pass["id"].get<std::int64_t>());
     const bool written = std::filesystem::exists(reports / folder / "index.html");
-    pass["report"] = written ? Json("/reports/" + info.name + "/" + folder + "/index.html") : Json();
+    pass["report"] =
+        written ? Json("/reports/" + info.name + "/" + folder + "/index.html") : Json();
   }
   return j;
 }

@@ -77,8 +77,8 @@ TEST(ConsoleStream, TwentyClientsAtOnceEachGetTheStateAndTheCamera) {
     least_states = std::min(least_states, n.states);
     least_frames = std::min(least_frames, n.frames);
   }
-  std::printf("20 clients, %.0f s: at least %d states and %d frames each\n", kSeconds,
-              least_states, least_frames);
+  std::printf("20 clients, %.0f s: at least %d states and %d frames each\n", kSeconds, least_states,
+              least_frames);
   EXPECT_GE(least_states, static_cast<int>(5 * (kSeconds - 1))) << ">= 5 Hz of state";
   EXPECT_GE(least_frames, static_cast<int>(2 * (kSeconds - 1))) << ">= 2 Hz of camera";
   fs::remove_all(maps);
@@ -98,7 +98,8 @@ TEST(ConsoleStream, AClientThatNeverReadsIsDroppedWithoutSlowingNavigation) {
   const std::uint64_t start = frames();
   std::this_thread::sleep_for(6s);  // the server's buffer fills (~1 s), then its write times out
   const double with_it = double(frames() - start) / 6.0;
-  std::printf("frames per second: %.1f alone, %.1f with a client that never reads\n", alone, with_it);
+  std::printf("frames per second: %.1f alone, %.1f with a client that never reads\n", alone,
+              with_it);
   EXPECT_GT(with_it, 0.8 * alone) << "navigation goes on at its pace";
   // The server gave up on it after its write timeout (2 s): reading now ends in EOF.
   timeval wait{10, 0};

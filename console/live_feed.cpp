@@ -71,14 +71,17 @@ void LiveFeed::onSnapshot(const runtime::SnapshotPtr& s) {
   if (!s->frame || due(last_state_, config_.state_hz)) add("state", describe_(*s));
   if (!s->frame || !s->view || s->view->left.empty() || !due(last_frame_, config_.frame_hz)) return;
   std::vector<unsigned char> buffer;
-  if (!cv::imencode(".jpg", s->view->left, buffer, {cv::IMWRITE_JPEG_QUALITY, config_.jpeg_quality}))
+  if (!cv::imencode(".jpg", s->view->left, buffer,
+                    {cv::IMWRITE_JPEG_QUALITY, config_.jpeg_quality}))
     return;
   std::string jpeg(buffer.begin(), buffer.end());
   const serialize::Json frame = {{"sequence", s->sequence},
                                  {"stamp", serialize::rounded(s->stamp, 3)},
                                  {"width", s->view->left.cols},
                                  {"height", s->view->left.rows},
-                                 {"kind", s->repeat ? "repeat" : s->teach ? "teach" : "idle"},
+                                 {"kind", s->repeat  ? "repeat"
+                                          : s->teach ? "teach"
+                                                     : "idle"},
                                  {"features", features(*s)},
                                  {"jpeg", base64(jpeg)}};
   {

@@ -1,8 +1,8 @@
 #include "console/pass_history.hpp"
 
 #include <cmath>
-#include <future>
 #include <cstdio>
+#include <future>
 #include <numbers>
 
 #include "vtr/geometry/rotations.hpp"
@@ -39,8 +39,8 @@ struct PassHistory::Current {
   std::uint64_t id = 0;
   bool teach = false;
   std::string route;
-  std::vector<io::StampedPose> truth;         ///< true vehicle poses of the pass
-  std::vector<io::StampedPose> taught;        ///< repeat: the route's true taught track
+  std::vector<io::StampedPose> truth;   ///< true vehicle poses of the pass
+  std::vector<io::StampedPose> taught;  ///< repeat: the route's true taught track
   std::unique_ptr<eval::GroundTrack> track;
   std::unique_ptr<observers::TruthProjector> projector;
   std::unique_ptr<observers::RepeatMetricsObserver> metrics;
@@ -122,7 +122,8 @@ void PassHistory::onSnapshot(const runtime::SnapshotPtr& s) {
     p.starting = r.starting;
     c.store_pass = r.store_pass;
     c.reverse = r.reverse;
-    if (c.projector && s->truth) p.true_lateral = c.projector->project(s->truth->T_w_v).projection.lateral;
+    if (c.projector && s->truth)
+      p.true_lateral = c.projector->project(s->truth->T_w_v).projection.lateral;
   }
   const std::lock_guard lock(shared_->mutex);
   std::vector<PassRecord>& passes = shared_->passes;
@@ -178,8 +179,7 @@ void PassHistory::writeReports(const std::shared_ptr<Shared>& shared, PassRecord
       r.summaries.push_back(result.summary);
     }
     report::writeRepeatReport(dir, r);
-    const std::string url =
-        "/reports/" + record.route + "/" + folder + "/index.html";
+    const std::string url = "/reports/" + record.route + "/" + folder + "/index.html";
     const std::lock_guard lock(shared->mutex);
     for (PassRecord& p : shared->passes)
       if (p.id == record.id) p.report = url;
@@ -205,8 +205,9 @@ std::optional<PassRecord> PassHistory::pass(std::uint64_t id, std::size_t from) 
   for (const PassRecord& r : shared_->passes) {
     if (r.id != id) continue;
     PassRecord copy = r;
-    copy.points.assign(r.points.begin() + static_cast<std::ptrdiff_t>(std::min(from, r.points.size())),
-                       r.points.end());
+    copy.points.assign(
+        r.points.begin() + static_cast<std::ptrdiff_t>(std::min(from, r.points.size())),
+        r.points.end());
     return copy;
   }
   return std::nullopt;

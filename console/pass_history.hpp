@@ -23,7 +23,7 @@
 namespace vtr::console {
 
 struct TrackPoint {
-  double distance = 0.0;   ///< m: along the route (repeat) or taught (teach)
+  double distance = 0.0;    ///< m: along the route (repeat) or taught (teach)
   std::int64_t submap = 0;  ///< repeat: the frame of pose (its projection frame p); teach: -1
   geometry::Pose2D pose;    ///< repeat: in the submap's p; teach: from VO, from the start
   double lateral = 0.0;     ///< m, estimated

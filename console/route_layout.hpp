@@ -18,8 +18,8 @@ namespace vtr::console {
 
 struct SubmapLayout {
   std::int64_t id = 0;
-  std::size_t index = 0;              ///< in the route (teach order)
-  geometry::Transform T_r_p;          ///< the submap's projection frame in r
+  std::size_t index = 0;               ///< in the route (teach order)
+  geometry::Transform T_r_p;           ///< the submap's projection frame in r
   std::vector<geometry::Pose2D> path;  ///< its reference poses in r (x, y, heading)
 };
 

@@ -52,7 +52,8 @@ std::vector<io::StampedPose> routeTrack(const sim::WorldSpec& world) {
   std::vector<io::StampedPose> track;
   const sim::Route route(world.route_waypoints);
   for (const sim::RoutePoint& p : route.points()) {
-    const geometry::Mat3 C = Eigen::AngleAxisd(p.heading, geometry::Vec3::UnitZ()).toRotationMatrix();
+    const geometry::Mat3 C =
+        Eigen::AngleAxisd(p.heading, geometry::Vec3::UnitZ()).toRotationMatrix();
     track.push_back({p.s, geometry::makeTransform(C, {p.x, p.y, 0.0})});
   }
   return track;

@@ -120,6 +120,7 @@ observers::RepeatResult repeatInSim(const sim::WorldSpec& world,
   auto progress = std::make_shared<observers::ProgressObserver>(o.name, length);
   if (o.progress) rt.addObserver(progress);
   addAll(rt, observers);
+  const std::shared_ptr<void> attached = o.attach ? o.attach(*session, *robot) : nullptr;
   runtime::RepeatRequest request;
   request.route = route.name;
   request.reverse = o.reverse;

@@ -10,6 +10,7 @@
 //   repeat: render ──> Runtime (repeat) ──> (v, omega) ──> rover ──> render ...
 //           observers: metrics (eval), CSV log, progress line
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,9 +20,11 @@
 #include "vtr/observers/repeat_observers.hpp"
 #include "vtr/passes/stop_check.hpp"
 #include "vtr/runtime/runtime_config.hpp"
+#include "vtr/session/session.hpp"
 #include "vtr/sim/appearance.hpp"
 #include "vtr/sim/world.hpp"
 #include "vtr/sources/frame_faults.hpp"
+#include "vtr/sources/sim_robot.hpp"
 
 namespace vtr::passes {
 
@@ -65,8 +68,11 @@ struct SimRepeatOptions {
   bool progress = true;
   runtime::Config config;
   StopPtr stop;  ///< checked between frames: aborts the pass (runtime::Interrupted)
-  sources::FrameFilter
-      filter;  ///< between the renderer and the runtime (e.g. a sources::FaultInjector)
+  /// Between the renderer and the runtime (e.g. a sources::FaultInjector).
+  sources::FrameFilter filter;
+  /// Attaches an edge to the pass's session before the repeat starts (a console, for the
+  /// overhead benchmark); what it returns lives until the pass has ended.
+  std::function<std::shared_ptr<void>(session::Session&, sources::SimRobot&)> attach;
 };
 
 /// Repeats `options.map` closed loop in `world`, measured against the teach ground truth.
