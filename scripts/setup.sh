@@ -10,8 +10,8 @@ PACKAGES=(
   libspdlog-dev libfmt-dev libsqlite3-dev sqlite3 libcairo2-dev
   libegl-dev libegl1-mesa-dev libgles-dev libgl-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev valgrind clang-format
-  # the console (vtr console) and the one JSON serializer
-  nlohmann-json3-dev libcpp-httplib-dev
+  # the console (vtr console) and the one JSON serializer; its test in a real browser
+  nlohmann-json3-dev libcpp-httplib-dev chromium chromium-driver python3-selenium
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes, llvm-symbolizer
   clang clang-14 libclang-rt-14-dev llvm-14
 )
