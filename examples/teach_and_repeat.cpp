@@ -84,10 +84,13 @@ int main(int argc, char** argv) {
     std::lock_guard lock(motors->mutex);
     for (int k = 0; k < 5; ++k) sim.advance(motors->command.v, motors->command.omega, 0.02);
   }
+  // Every pass ends with a typed outcome: a kind and a code for a machine, a reason for people.
   const runtime::SnapshotPtr end = rt.latest();
-  std::printf(
-      "repeat: %s; lateral error RMS %.3f m (estimated) over %d frames\n",
-      end->mode == runtime::Mode::kStopped ? end->stop_reason.c_str() : end->last_event.c_str(),
-      std::sqrt(sum2 / std::max(frames, 1)), frames);
-  return end->mode == runtime::Mode::kIdle ? 0 : 1;
+  const bool completed =
+      end->last_outcome && end->last_outcome->outcome == runtime::OutcomeKind::kCompleted;
+  std::printf("repeat: %s (%s); lateral error RMS %.3f m (estimated) over %d frames\n",
+              end->last_outcome ? end->last_outcome->reason.c_str() : "no outcome",
+              end->last_outcome ? runtime::toString(end->last_outcome->code).data() : "-",
+              std::sqrt(sum2 / std::max(frames, 1)), frames);
+  return completed ? 0 : 1;
 }

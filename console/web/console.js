@@ -245,9 +245,12 @@ async function loadRoutes() {
       cell(row, r.complete ? 'complete' : 'unfinished');
       const passes = cell(row, '');
       for (const p of r.passes) {
-        const text = p.id + ' ' + p.kind + ' ' + (p.outcome === 'completed' ? '✓' : p.outcome) + ' ';
-        if (p.report) { const a = document.createElement('a'); a.href = p.report + (token ? '?token=' + token : ''); a.target = '_blank'; a.textContent = text; passes.appendChild(a); }
-        else passes.appendChild(document.createTextNode(text));
+        const mark = p.outcome === 'completed' ? '✓' : p.outcome.split(':')[0];
+        const item = document.createElement(p.report ? 'a' : 'span');
+        item.textContent = p.id + ' ' + p.kind + ' ' + mark + ' ';
+        item.title = p.outcome + (p.changes ? ', changes ' + p.changes : '') + ', ' + p.started_utc;
+        if (p.report) { item.href = p.report + (token ? '?token=' + token : ''); item.target = '_blank'; }
+        passes.appendChild(item);
       }
       const option = document.createElement('option');
       option.value = option.textContent = r.name;
