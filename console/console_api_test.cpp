@@ -172,5 +172,22 @@ TEST(ConsoleApi, ATokenGuardsTheApiAndReadOnlyRefusesEveryCommand) {
   fs::remove_all(watch);
 }
 
+TEST(ConsoleApi, ASecondConsoleOnATakenPortFailsToStartWithTheAddress) {
+  const fs::path maps = testing::testFolder("port");
+  ConsoleHarness c(maps, std::make_shared<runtime::testing::FakeFactory>());
+  ConsoleOptions same;
+  same.port = c.port;
+  ConsoleServer second(c.server->api().context(), {}, same);
+  try {
+    second.start();
+    FAIL() << "two consoles on port " << c.port;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(c.port)), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(c.get("/api/state").status, 200) << "the first one serves on";
+  fs::remove_all(maps);
+}
+
 }  // namespace
 }  // namespace vtr::console

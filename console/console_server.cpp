@@ -75,7 +75,10 @@ void ConsoleServer::routes() {
   s.set_read_timeout(5, 0);
   const int send_buffer = options_.send_buffer_bytes;
   s.set_socket_options([send_buffer](socket_t sock) {
-    httplib::default_socket_options(sock);  // SO_REUSEADDR
+    // SO_REUSEADDR (a restart need not wait for TIME_WAIT), not httplib's SO_REUSEPORT: a
+    // second console on the same port must fail to bind, not share it.
+    const int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     ::setsockopt(sock, SOL_SOCKET, SO_SNDBUF, &send_buffer, sizeof send_buffer);
   });
   s.set_keep_alive_timeout(5);

@@ -14,7 +14,7 @@
 # Built at -O1 -g1 (the preset): half the compile time of -O2 -g, line numbers in reports.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-QUICK_MODULES="core geometry camera vision odometry localization control navigation runtime"
+QUICK_MODULES="core geometry camera vision odometry localization control navigation runtime session"
 EXCLUDE="Example|SimPasses|LiveCamera|RawRecording"
 
 cmake --preset sanitize >/dev/null

@@ -211,7 +211,9 @@ void addRepeatCommand(CLI::App& app, SignalStop& signals) {
   auto* cmd = app.add_subcommand(
       "repeat", "Repeat pass: follow a taught route (simulator) or localize a sequence");
   auto opt = std::make_shared<RepeatOptions>();
-  cmd->add_option("--map", opt->map, "Map store of the route")->required();
+  cmd->add_option("--map", opt->map, "Map store of the route")
+      ->required()
+      ->transform(routeMapFile());
   auto* sim = cmd->add_option("--sim", opt->sim, "Simulator world: drive closed loop");
   auto* dataset =
       cmd->add_option("--dataset", opt->dataset, "Recorded stereo dataset: localize open loop");

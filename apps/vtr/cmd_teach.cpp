@@ -65,7 +65,9 @@ void addTeachCommand(CLI::App& app, SignalStop& signals) {
   auto* dataset = cmd->add_option("--dataset", opt->dataset, "Recorded stereo dataset folder");
   auto* sim = cmd->add_option("--sim", opt->sim, "Simulator world (driven by its teach pilot)");
   dataset->excludes(sim);
-  cmd->add_option("--map", opt->map, "Map store file to create for the route")->required();
+  cmd->add_option("--map", opt->map, "Map store file to create for the route")
+      ->required()
+      ->transform(routeMapFile());
   cmd->add_flag("--replace", opt->replace, "Overwrite an existing map store of this route");
   cmd->add_option("--max-frames", opt->max_frames, "Teach at most this many frames (0: all)")
       ->check(wholeNumber(0));

@@ -3,7 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+
+#include "vtr/runtime/route_name.hpp"
 
 namespace vtr::cli {
 namespace {
@@ -56,6 +59,22 @@ CLI::Validator numberIn(double lo, double hi) {
         return {};
       },
       "NUMBER in [" + text(lo) + ", " + text(hi) + "]");
+}
+
+CLI::Validator routeMapFile() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::filesystem::path file(s);
+        if (file.extension() != ".vtrmap") file += ".vtrmap";  // "dir/name": dir/name.vtrmap
+        try {
+          runtime::locateRoute(file);
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+        s = file.string();
+        return {};
+      },
+      "FOLDER/NAME.vtrmap");
 }
 
 }  // namespace vtr::cli

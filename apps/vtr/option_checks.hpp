@@ -12,5 +12,8 @@ CLI::Validator wholeNumber(long long min);
 CLI::Validator positiveNumber();
 /// A finite number in [lo, hi].
 CLI::Validator numberIn(double lo, double hi);
+/// A route's map file, FOLDER/NAME.vtrmap (".vtrmap" added when missing): the CLI hands the
+/// runtime the folder and the name (runtime/route_name.hpp), so NAME must be a route name.
+CLI::Validator routeMapFile();
 
 }  // namespace vtr::cli
