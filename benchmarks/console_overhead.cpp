@@ -59,15 +59,16 @@ std::shared_ptr<void> attachConsole(session::Session& session, sources::SimRobot
   context.world = "paper-route";
   console::ConsoleOptions options;
   options.port = 0;
-  w->server = std::make_unique<console::ConsoleServer>(context, std::vector<io::StampedPose>{},
-                                                       options);
+  w->server =
+      std::make_unique<console::ConsoleServer>(context, std::vector<io::StampedPose>{}, options);
   const int port = w->server->start();
   for (int k = 0; k < 2; ++k)
     w->clients.emplace_back([w = w.get(), port] {
       httplib::Client c("127.0.0.1", port);
       c.Get("/api/stream", [w](const char* data, std::size_t size) {
         w->bytes += static_cast<long>(size);
-        for (std::size_t i = 0; i + 1 < size; ++i) w->events += data[i] == '\n' && data[i + 1] == '\n';
+        for (std::size_t i = 0; i + 1 < size; ++i)
+          w->events += data[i] == '\n' && data[i + 1] == '\n';
         return !w->quit.load();
       });
     });
@@ -124,22 +125,24 @@ int main(int argc, char** argv) {
   teach_options.progress = false;
   const passes::SimTeachResult teach =
       passes::teachInSim(world, dir / "bench.vtrmap", teach_options);
-  std::printf("console overhead: paper-route, first %.0f m, %d rounds of (without, with)\n",
-              length, rounds);
+  std::printf("console overhead: paper-route, first %.0f m, %d rounds of (without, with)\n", length,
+              rounds);
   std::vector<double> without, with;
   for (int k = 0; k < rounds; ++k)
     for (bool console : {false, true}) {
       const Run r = repeatOnce(world, teach, dir / "bench.vtrmap", console);
-      std::printf("  %-14s %4zu frames  navigation median %6.2f ms (pass %6.2f), mean %6.2f ms, "
-                  "lateral RMS %.3f m\n",
-                  console ? "with console" : "without", r.frames, r.navigation_median,
-                  r.pipeline_median, r.navigation_mean, r.lateral_rms);
+      std::printf(
+          "  %-14s %4zu frames  navigation median %6.2f ms (pass %6.2f), mean %6.2f ms, "
+          "lateral RMS %.3f m\n",
+          console ? "with console" : "without", r.frames, r.navigation_median, r.pipeline_median,
+          r.navigation_mean, r.lateral_rms);
       (console ? with : without).push_back(r.navigation_median);
     }
   const double a = eval::quantile(without, 0.5), b = eval::quantile(with, 0.5);
-  std::printf("navigation ms per frame: %.2f without, %.2f with the console and 2 clients: "
-              "ratio %.3f (bar: at most 1.05)\n",
-              a, b, b / a);
+  std::printf(
+      "navigation ms per frame: %.2f without, %.2f with the console and 2 clients: "
+      "ratio %.3f (bar: at most 1.05)\n",
+      a, b, b / a);
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -3,6 +3,8 @@
 // requests, route names that would leave the map folder, tokens and read-only.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "console/testing/console_fixture.hpp"
 #include "vtr/runtime/testing/fake_passes.hpp"
 
@@ -170,6 +172,21 @@ TEST(ConsoleApi, ATokenGuardsTheApiAndReadOnlyRefusesEveryCommand) {
   EXPECT_EQ(r.get("/api/state").body["console"]["read_only"], true);
   EXPECT_EQ(r.session->runtime().mode(), runtime::Mode::kIdle);
   fs::remove_all(watch);
+}
+
+TEST(ConsoleApi, AMapThatDoesNotOpenIsRefusedMapUnusableAndListedWithItsError) {
+  const fs::path maps = testing::testFolder("corrupt");
+  std::ofstream(maps / "broken.vtrmap") << "not a map";
+  ConsoleHarness c(maps, nullptr);  // the real pipelines: they open the store
+  expectRefused(c.post(cmd("repeat", {{"route", "broken"}})), 409, "map_unusable");
+  const Reply routes = c.get("/api/routes");
+  ASSERT_EQ(routes.status, 200);
+  ASSERT_EQ(routes.body["routes"].size(), 1u);
+  EXPECT_EQ(routes.body["routes"][0]["name"], "broken");
+  EXPECT_FALSE(routes.body["routes"][0].value("error", "").empty());
+  EXPECT_EQ(c.get("/api/routes/broken").status, 200) << "listed, with its error";
+  EXPECT_EQ(c.get("/api/state").body["mode"], "idle");
+  fs::remove_all(maps);
 }
 
 TEST(ConsoleApi, ASecondConsoleOnATakenPortFailsToStartWithTheAddress) {

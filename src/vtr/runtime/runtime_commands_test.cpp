@@ -35,12 +35,22 @@ class BusyObserver final : public Observer {
   std::atomic<int> busy_{0};
 };
 
-TEST_F(RuntimeTest, ACommandTheBusyThreadTakesTooLateNeverRuns) {
-  RuntimeSetup s = setup();
-  s.config.runtime.command_timeout_s = 0.1;
-  Runtime rt(std::move(s));
-  ASSERT_TRUE(rt.startTeach(teach("r")));
-  ASSERT_TRUE(rt.endTeach());
+/// A runtime whose commands wait at most `timeout_s`, with route "r" taught.
+class CommandsTest : public RuntimeTest {
+ protected:
+  std::unique_ptr<Runtime> withRoute(double timeout_s) {
+    RuntimeSetup s = setup();
+    s.config.runtime.command_timeout_s = timeout_s;
+    auto rt = std::make_unique<Runtime>(std::move(s));
+    EXPECT_TRUE(rt->startTeach(teach("r")));
+    EXPECT_TRUE(rt->endTeach());
+    return rt;
+  }
+};
+
+TEST_F(CommandsTest, ACommandTheBusyThreadTakesTooLateNeverRuns) {
+  const auto runtime = withRoute(0.1);
+  Runtime& rt = *runtime;
   auto busy = std::make_shared<BusyObserver>(400ms);
   rt.addObserver(busy);
   rt.push(frame(1.0));
@@ -57,12 +67,9 @@ TEST_F(RuntimeTest, ACommandTheBusyThreadTakesTooLateNeverRuns) {
 
 // The race of the review: a command begun just before the caller's timeout. Over many tries
 // around the boundary, accepted must mean it ran and refused that it did not.
-TEST_F(RuntimeTest, AcceptedIfAndOnlyIfItRanAcrossTheTimeoutBoundary) {
-  RuntimeSetup s = setup();
-  s.config.runtime.command_timeout_s = 0.05;
-  Runtime rt(std::move(s));
-  ASSERT_TRUE(rt.startTeach(teach("r")));
-  ASSERT_TRUE(rt.endTeach());
+TEST_F(CommandsTest, AcceptedIfAndOnlyIfItRanAcrossTheTimeoutBoundary) {
+  const auto runtime = withRoute(0.05);
+  Runtime& rt = *runtime;
   auto busy = std::make_shared<BusyObserver>(50ms);  // as long as the timeout
   rt.addObserver(busy);
   int accepted = 0, refused = 0;
@@ -113,12 +120,9 @@ TEST_F(RuntimeTest, SubmitAnswersWithoutBlockingAndDropsWhatItTakesTooLate) {
   EXPECT_EQ(rt.latest()->last_refusal->code, Refusal::kTimedOut);
 }
 
-TEST_F(RuntimeTest, StopIsNeverLostToABusyThread) {
-  RuntimeSetup s = setup();
-  s.config.runtime.command_timeout_s = 0.05;
-  Runtime rt(std::move(s));
-  ASSERT_TRUE(rt.startTeach(teach("r")));
-  ASSERT_TRUE(rt.endTeach());
+TEST_F(CommandsTest, StopIsNeverLostToABusyThread) {
+  const auto runtime = withRoute(0.05);
+  Runtime& rt = *runtime;
   ASSERT_TRUE(rt.startRepeat(repeat("r")));
   auto busy = std::make_shared<BusyObserver>(300ms);
   rt.addObserver(busy);
