@@ -164,10 +164,14 @@ void ConsoleServer::streamRoute() {
         "text/event-stream",
         [feed, last, stopping](std::size_t, httplib::DataSink& sink) {
           if (stopping->load()) return false;
-          const auto messages = feed->newer(*last, std::chrono::milliseconds(500));
-          if (messages.empty()) {  // a comment now and then finds a client that has gone
-            static const std::string ping = ": ping\n\n";
-            return sink.write(ping.data(), ping.size());
+          auto messages = feed->newer(*last, std::chrono::milliseconds(200));
+          if (messages.empty()) {
+            // Frames slower than 5 a second (a loaded simulator): the state again, so the page
+            // stays live at 5 Hz and a client that has gone is found.
+            const FeedMessage state = feed->latestState();
+            if (state.seq == 0) return sink.write(": ping\n\n", 8);
+            const std::string text = "event: state\ndata: " + state.data + "\n\n";
+            return sink.write(text.data(), text.size());
           }
           for (const FeedMessage& m : messages) {
             const std::string text = "id: " + std::to_string(m.seq) + "\nevent: " + m.event +

@@ -121,6 +121,13 @@ std::string LiveFeed::jpeg() const {
   return jpeg_;
 }
 
+FeedMessage LiveFeed::latestState() const {
+  const std::lock_guard lock(mutex_);
+  for (auto it = ring_.rbegin(); it != ring_.rend(); ++it)
+    if (it->event == "state") return *it;
+  return {};
+}
+
 void LiveFeed::wakeAll() { changed_.notify_all(); }
 
 }  // namespace vtr::console

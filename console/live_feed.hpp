@@ -46,6 +46,8 @@ class LiveFeed final : public runtime::Observer {
   std::vector<FeedMessage> newer(std::uint64_t after, std::chrono::milliseconds timeout) const;
   /// The newest left image as JPEG (empty before the first frame).
   std::string jpeg() const;
+  /// The newest state message (seq 0 before the first snapshot).
+  FeedMessage latestState() const;
   /// Wakes every waiting client (the server is stopping).
   void wakeAll();
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "console/console_server.hpp"
 #include "vtr/sim/world_file.hpp"
@@ -49,6 +50,10 @@ class ConsoleHarness {
     options.port = 0;
     server = std::make_unique<ConsoleServer>(context, std::vector<io::StampedPose>{}, options);
     port = server->start();
+    // The robot's first frame builds its world: wait for it, so every test starts live.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (robot->status().frames == 0 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ~ConsoleHarness() {
     server.reset();

@@ -115,8 +115,11 @@ Session::~Session() {
   }
   state_->changed.notify_all();
   state_->source->interrupt();
-  if (thread_ && !thread_->joinFor(std::chrono::seconds(2)))
-    std::fprintf(stderr, "vtr: the frame source did not stop within 2 s; left to end on its own\n");
+  // A frame is rendered or read in well under a second, but the simulator's first one builds
+  // its world (seconds on a loaded machine): a source is given up on only after 10 s.
+  if (thread_ && !thread_->joinFor(std::chrono::seconds(10)))
+    std::fprintf(stderr,
+                 "vtr: the frame source did not stop within 10 s; left to end on its own\n");
 }
 
 runtime::Runtime& Session::runtime() { return *state_->runtime; }

@@ -57,7 +57,8 @@ class Session {
   /// Builds the runtime on the source's camera and starts the source thread. Throws
   /// std::invalid_argument for a bad config or rig.
   Session(std::shared_ptr<FrameSource> source, SessionSetup setup);
-  /// Stops the source thread (at most 2 s), then the runtime (runtime.hpp).
+  /// Stops the source thread (at most 10 s: the simulator's first frame builds its world),
+  /// then the runtime (runtime.hpp).
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;

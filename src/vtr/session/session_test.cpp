@@ -116,7 +116,7 @@ TEST_F(SessionTest, StopsASourceBlockedInNextAndClosesItOnItsThread) {
     Session session(source, sessionSetup(true));
     std::this_thread::sleep_for(50ms);
   }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1s) << "interrupt() wakes it";
   EXPECT_TRUE(source->closed());
 }
 
