@@ -260,7 +260,10 @@ camera::StereoPair Renderer::renderStereo(const camera::StereoRig& rig,
   impl_->drawView(rig, T_w_c, effects.noise_seed, 0);
   impl_->drawView(rig, T_w_r, effects.noise_seed + 1, rig.width);
   const cv::Mat both = impl_->readBack(2 * rig.width, rig.height);
-  return {both.colRange(0, rig.width).clone(), both.colRange(rig.width, 2 * rig.width).clone()};
+  camera::StereoPair pair;  // stamped by the caller (the simulator's time)
+  pair.left = both.colRange(0, rig.width).clone();
+  pair.right = both.colRange(rig.width, 2 * rig.width).clone();
+  return pair;
 }
 
 }  // namespace vtr::sim
