@@ -423,7 +423,8 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
   selector_.observe(out.result);
   T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized
   // Distance the vehicle origin moved: |r| of T_v_prev_v = T_v_c T_prev_c T_c_v.
-  out.distance_step = (T_c_v_.inverse() * T_prev_c * T_c_v_).translation().norm();
+  out.T_vprev_v = T_c_v_.inverse() * T_prev_c * T_c_v_;
+  out.distance_step = out.T_vprev_v.translation().norm();
   return out;
 }
 
@@ -465,6 +466,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
     const Localized loc = localizeFrame(tracked);
     record = recordOf(loc.result);
     record.distance_step = loc.distance_step;
+    record.T_vprev_v = loc.T_vprev_v;
     for (const auto& [pass, n] : selector_.lastInliers())
       if (pass != map::kTeachPass) record.experience_inliers += n;
     record.experiences_selected =

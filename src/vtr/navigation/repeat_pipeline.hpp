@@ -124,6 +124,7 @@ class RepeatPipeline {
   struct Localized {
     localization::LocalizationResult result;
     double distance_step = 0.0;
+    geometry::Transform T_vprev_v = geometry::Transform::Identity();  ///< VO increment
   };
   RepeatFrame startRoute(const TrackedFrame& frame);
   std::vector<StartCandidate> startCandidates(std::size_t start_index, const Loaded& start);

@@ -98,10 +98,13 @@ struct RepeatFrame {
   std::string localization_reason;                     ///< why not localized
   std::vector<localization::MatchedFeature> features;  ///< matched to the map, with inlier flags
   geometry::Transform T_m_v = geometry::Transform::Identity();
-  control::Pose2D pose_p;              ///< estimated 2D pose in the submap's p frame
-  double lateral_error = 0.0;          ///< m, estimated (route manager, current path)
-  double heading_error = 0.0;          ///< rad, estimated
-  double distance_step = 0.0;          ///< m driven since the last frame (VO)
+  control::Pose2D pose_p;      ///< estimated 2D pose in the submap's p frame
+  double lateral_error = 0.0;  ///< m, estimated (route manager, current path)
+  double heading_error = 0.0;  ///< rad, estimated
+  double distance_step = 0.0;  ///< m driven since the last frame (VO)
+  /// The vehicle's motion since the last frame from visual odometry alone (identity when not
+  /// measured): a continuous odometry (a ROS odom frame) is the product of these.
+  geometry::Transform T_vprev_v = geometry::Transform::Identity();
   double unlocalized_distance = 0.0;   ///< m driven on VO alone since the last localized frame
   double route_distance = 0.0;         ///< m along the route from its start (driving direction)
   double route_to_go = 0.0;            ///< m left to the end of the route

@@ -1,0 +1,42 @@
+#pragma once
+// What vtr_ros_demo measures of a pass, from topics only: the simulator's ground truth by
+// stamp, vtr's status by stamp, paired.
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <vtr_msgs/SimStatus.h>
+#include <vtr_msgs/Status.h>
+
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "vtr/eval/repeat_metrics.hpp"
+#include "vtr/io/trajectory_io.hpp"
+
+namespace vtr::ros_edge {
+
+class DemoRecorder {
+ public:
+  DemoRecorder(ros::NodeHandle& nh, const std::string& sim_ns, const std::string& vtr_ns);
+
+  /// Ground truth and status of frames from now on only.
+  void clear();
+  /// The true track since clear(), in stamp order.
+  std::vector<io::StampedPose> truth() const;
+  /// Repeat samples of pass `pass` since clear(): status frames paired with the truth of
+  /// the same stamp, measured against `teach`.
+  std::vector<eval::RepeatSample> samples(std::uint32_t pass,
+                                          const std::vector<io::StampedPose>& teach) const;
+  vtr_msgs::SimStatus simStatus() const;
+  vtr_msgs::Status status() const;
+
+ private:
+  ros::Subscriber truth_sub_, status_sub_, sim_sub_;
+  mutable std::mutex mutex_;
+  std::map<double, geometry::Transform> truth_;
+  std::vector<vtr_msgs::Status> frames_;
+  vtr_msgs::Status status_;
+  vtr_msgs::SimStatus sim_;
+};
+
+}  // namespace vtr::ros_edge
