@@ -52,8 +52,10 @@ rosbag record -O "$OUT/ros_demo.bag" /cmd_vel /vtr/status /ground_truth /odom /s
 pids+=($!)
 sleep 1
 
+# The node's process, for its CPU time per frame (the demo prints it beside the latency).
+VTR_PID="$(pgrep -n -f '/vtr_ros __name:=vtr' || echo 0)"
 status=0
-"$PKG/vtr_ros_demo" --out "$OUT" "$@" || status=$?
+"$PKG/vtr_ros_demo" --out "$OUT" --vtr-pid "$VTR_PID" "$@" || status=$?
 stop_all
 trap - EXIT
 rosbag info "$OUT/ros_demo.bag" | sed -n '1,40p'

@@ -12,6 +12,16 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev valgrind clang-format
   # the console (vtr console) and the one JSON serializer; its test in a real browser
   nlohmann-json3-dev libcpp-httplib-dev chromium chromium-driver python3-selenium
+  # ROS 1 (docs/ros.md): the vtr_ros node, vtr_sim_ros, --bag input; the message definitions
+  # (ros-*-msgs) for gencpp; rosmaster, roslaunch, rosbag and rostopic for the demo and tests
+  libroscpp-dev librosbag-dev libimage-transport-dev libcv-bridge-dev libmessage-filters-dev
+  libtf2-ros-dev libactionlib-dev libactionlib-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
+  libnav-msgs-dev libstd-msgs-dev libtf2-msgs-dev librosconsole-dev python3-gencpp python3-genmsg
+  ros-std-msgs ros-actionlib-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs
+  ros-rosgraph-msgs ros-tf2-msgs python3-rosmaster python3-roslaunch python3-rostopic
+  python3-rosbag python3-rosnode python3-rosservice python3-rosgraph python3-roslib python3-rospy
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
+  python3-rosgraph-msgs python3-tf2-msgs python3-actionlib-msgs
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes, llvm-symbolizer
   clang clang-14 libclang-rt-14-dev llvm-14
 )

@@ -2,14 +2,19 @@
 
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
+#include <unistd.h>
 #include <vtr_msgs/Command.h>
 #include <vtr_msgs/RepeatAction.h>
 #include <vtr_msgs/SimMode.h>
 #include <vtr_msgs/SimReset.h>
 #include <vtr_msgs/TeachAction.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "demo_recorder.hpp"
@@ -57,6 +62,44 @@ void waitFor(Done done, double timeout_s, const std::string& what) {
       fail("timed out after " + std::to_string(timeout_s) + " s waiting for " + what);
     ros::WallDuration(0.05).sleep();
   }
+}
+
+/// CPU seconds (user + system) the process has used; 0 when unknown.
+double cpuSeconds(int pid) {
+  if (pid <= 0) return 0.0;
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::size_t close = text.rfind(')');
+  if (close == std::string::npos) return 0.0;
+  std::istringstream rest(text.substr(close + 2));
+  std::string field;
+  double utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) utime = std::stod(field);
+    if (i == 15) stime = std::stod(field);
+  }
+  return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+/// The cost line of a repeat: latency image -> cmd_vel, and the node's CPU per frame
+/// against the runtime's own work (the status' pipeline_ms).
+void costLine(const std::string& name, std::vector<double> latency, double cpu_s,
+              std::uint64_t frames, double pipeline_ms_sum) {
+  if (latency.empty()) return;
+  std::sort(latency.begin(), latency.end());
+  const double median = latency[latency.size() / 2] * 1e3;
+  const double p95 = latency[std::min(latency.size() - 1, latency.size() * 95 / 100)] * 1e3;
+  std::printf(
+      "ros demo: %s latency camera_info -> cmd_vel_stamped: median %.1f ms, p95 %.1f ms "
+      "(%zu frames)\n",
+      name.c_str(), median, p95, latency.size());
+  if (frames > 0 && cpu_s > 0.0)
+    std::printf(
+        "ros demo: %s vtr_ros CPU %.1f ms/frame, the runtime's pipeline %.1f ms/frame "
+        "(%llu frames)\n",
+        name.c_str(), cpu_s * 1e3 / double(frames), pipeline_ms_sum / double(frames),
+        static_cast<unsigned long long>(frames));
+  std::fflush(stdout);
 }
 
 std::vector<io::StampedPose> teach(const DemoClientOptions& o, DemoRecorder& rec) {
@@ -112,12 +155,16 @@ eval::RepeatSummary repeat(const DemoClientOptions& o, DemoRecorder& rec, bool r
   goal.record_experience = true;
   goal.label = "ros demo " + name;
   std::cout << "ros demo: repeat " << name << std::endl;
+  const double cpu0 = cpuSeconds(o.vtr_pid);
+  const std::uint64_t processed0 = rec.status().processed;
   client.sendGoal(goal);
   if (!client.waitForResult(ros::Duration(o.timeout_s))) {
     client.cancelGoal();
     fail("repeat " + name + " did not end in " + std::to_string(o.timeout_s) + " s");
   }
   ros::WallDuration(0.3).sleep();  // the last status and truth messages
+  const double cpu_s = cpuSeconds(o.vtr_pid) - cpu0;
+  const std::uint64_t processed = rec.status().processed - processed0;
   const vtr_msgs::PassResult& res = client.getResult()->result;
   if (res.outcome == "refused") fail("repeat refused: " + res.code + ": " + res.reason);
   eval::RepeatSummary s;
@@ -125,7 +172,12 @@ eval::RepeatSummary repeat(const DemoClientOptions& o, DemoRecorder& rec, bool r
   s.completed = client.getState() == actionlib::SimpleClientGoalState::SUCCEEDED;
   s.outcome = s.completed ? "completed" : res.code + ": " + res.reason;
   s.handoffs = res.handoffs;
-  eval::summarizeRepeat(rec.samples(res.pass, teach_gt), s);
+  const std::vector<eval::RepeatSample> samples = rec.samples(res.pass, teach_gt);
+  eval::summarizeRepeat(samples, s);
+  double pipeline_sum = 0.0;
+  for (const eval::RepeatSample& x : samples) pipeline_sum += x.processing_ms;
+  costLine(name, rec.latencies(), cpu_s, processed,
+           samples.empty() ? 0.0 : pipeline_sum * double(processed) / double(samples.size()));
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   eval::PassTrack track = observers::passTrack(name, rec.truth());
   report.repeats.push_back(track);

@@ -19,6 +19,8 @@ struct DemoClientOptions {
   double timeout_s = 900.0;     ///< per pass (wall)
   std::string vtr_ns = "vtr";   ///< the vtr_ros node's namespace (actions, services)
   std::string sim_ns = "vtr_sim";
+  /// > 0: the vtr_ros process, whose CPU time per frame the repeats measure (/proc).
+  int vtr_pid = 0;
 };
 
 /// Runs the demo; returns the number of repeats that did not complete. Throws

@@ -1,5 +1,8 @@
 #include "demo_recorder.hpp"
 
+#include <geometry_msgs/TwistStamped.h>
+#include <sensor_msgs/CameraInfo.h>
+
 #include "ros_geometry.hpp"
 #include "vtr/observers/repeat_observers.hpp"
 #include "vtr/observers/truth_track.hpp"
@@ -20,6 +23,23 @@ DemoRecorder::DemoRecorder(ros::NodeHandle& nh, const std::string& sim_ns,
                                                  if (m->frame && m->mode == "repeating")
                                                    frames_.push_back(*m);
                                                });
+  info_sub_ = nh.subscribe<sensor_msgs::CameraInfo>(
+      "left/camera_info", 10,
+      [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
+        std::lock_guard lock(mutex_);
+        info_wall_[m->header.stamp.toSec()] = ros::WallTime::now().toSec();
+        while (info_wall_.size() > 200) info_wall_.erase(info_wall_.begin());
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  cmd_sub_ = nh.subscribe<geometry_msgs::TwistStamped>(
+      "cmd_vel_stamped", 10,
+      [this](const geometry_msgs::TwistStamped::ConstPtr& m) {
+        const double now = ros::WallTime::now().toSec();
+        std::lock_guard lock(mutex_);
+        const auto it = info_wall_.find(m->header.stamp.toSec());
+        if (it != info_wall_.end()) latencies_.push_back(now - it->second);
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   sim_sub_ = nh.subscribe<vtr_msgs::SimStatus>(sim_ns.empty() ? "sim_status" : "sim_status", 10,
                                                [this](const vtr_msgs::SimStatus::ConstPtr& m) {
                                                  std::lock_guard lock(mutex_);
@@ -31,6 +51,7 @@ void DemoRecorder::clear() {
   std::lock_guard lock(mutex_);
   truth_.clear();
   frames_.clear();
+  latencies_.clear();
 }
 
 std::vector<io::StampedPose> DemoRecorder::truth() const {
@@ -60,6 +81,11 @@ std::vector<eval::RepeatSample> DemoRecorder::samples(
                    s.pipeline_ms, false});
   }
   return out;
+}
+
+std::vector<double> DemoRecorder::latencies() const {
+  std::lock_guard lock(mutex_);
+  return latencies_;
 }
 
 vtr_msgs::SimStatus DemoRecorder::simStatus() const {

@@ -28,10 +28,15 @@ class DemoRecorder {
   std::vector<eval::RepeatSample> samples(std::uint32_t pass,
                                           const std::vector<io::StampedPose>& teach) const;
   vtr_msgs::SimStatus simStatus() const;
+  /// Wall seconds from a frame's camera_info arriving here to its cmd_vel_stamped arriving
+  /// here, per repeat frame since clear().
+  std::vector<double> latencies() const;
   vtr_msgs::Status status() const;
 
  private:
-  ros::Subscriber truth_sub_, status_sub_, sim_sub_;
+  ros::Subscriber truth_sub_, status_sub_, sim_sub_, info_sub_, cmd_sub_;
+  std::map<double, double> info_wall_;  ///< stamp -> wall arrival
+  std::vector<double> latencies_;
   mutable std::mutex mutex_;
   std::map<double, geometry::Transform> truth_;
   std::vector<vtr_msgs::Status> frames_;

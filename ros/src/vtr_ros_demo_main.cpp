@@ -1,6 +1,6 @@
 // vtr_ros_demo: teach paper-route and repeat it forward and in reverse, over ROS only
 // (demo_client.hpp). Usage: vtr_ros_demo --out DIR [--teach-length M] [--no-reverse]
-//                           [--timeout S] [--route NAME]
+//                           [--timeout S] [--route NAME] [--vtr-pid PID]
 #include <ros/ros.h>
 
 #include <iostream>
@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
         o.timeout_s = std::stod(value());
       else if (a == "--no-reverse")
         o.reverse = false;
+      else if (a == "--vtr-pid")
+        o.vtr_pid = std::stoi(value());
       else
         throw std::invalid_argument("unknown argument " + a);
     } catch (const std::exception& e) {
