@@ -75,7 +75,9 @@ StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, 
   StereoFrame frame;
   frame.timestamp = timestamp;
   frame.feature_type = detector_->type();
-  frame.left_image = left;
+  // The frame outlives the pair (VO keeps its keyframe's image): a borrowed buffer (not
+  // reference counted, e.g. a ROS message's pixels wrapped without a copy) is copied.
+  frame.left_image = left.u != nullptr || left.empty() ? left : left.clone();
   frame.features.reserve(matches.size());
   frame.descriptors.create(static_cast<int>(matches.size()), left_desc.cols, left_desc.type());
   for (std::size_t i = 0; i < matches.size(); ++i) {

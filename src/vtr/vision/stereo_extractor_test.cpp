@@ -45,5 +45,21 @@ TEST(StereoExtractor, FillsTheLowContrastHalfAndMarksItsFeatures) {
   EXPECT_EQ(plain.size() + static_cast<std::size_t>(fill), frame.size());
 }
 
+// A source may hand over pixels it does not own (a ROS message wrapped without a copy): the
+// frame, which VO keeps as its keyframe, must not point into them after they are gone.
+TEST(StereoExtractor, KeepsItsOwnCopyOfABorrowedLeftImage) {
+  const Pair p = planePair();
+  StereoExtractor extractor(kRig, StereoExtractorConfig{});
+  std::vector<std::uint8_t> borrowed(p.left.begin<std::uint8_t>(), p.left.end<std::uint8_t>());
+  const cv::Mat wrapped(p.left.rows, p.left.cols, CV_8UC1, borrowed.data());
+  const StereoFrame frame = extractor.extract(wrapped, p.right, 0.0);
+  EXPECT_NE(frame.left_image.data, borrowed.data());
+  std::fill(borrowed.begin(), borrowed.end(), 0);  // the owner reuses its buffer
+  EXPECT_EQ(cv::norm(frame.left_image, p.left, cv::NORM_INF), 0.0);
+  // An image that owns its pixels is shared, not copied.
+  const StereoFrame shared = extractor.extract(p.left, p.right, 0.0);
+  EXPECT_EQ(shared.left_image.data, p.left.data);
+}
+
 }  // namespace
 }  // namespace vtr::vision

@@ -36,8 +36,8 @@ struct StereoFrame {
   std::vector<StereoFeature> features;
   /// One row per feature; CV_8U (binary, Hamming distance) for ORB.
   cv::Mat descriptors;
-  /// The rectified left image (reference counted, not copied), for subpixel
-  /// refinement of matches; may be empty.
+  /// The rectified left image (reference counted, not copied; a borrowed buffer, which
+  /// cv::Mat cannot keep alive, is copied), for subpixel refinement of matches; may be empty.
   cv::Mat left_image;
 
   std::size_t size() const { return features.size(); }
