@@ -62,6 +62,29 @@ TEST_F(RuntimeTest, RemovedObserversAreNeverCalledAgain) {
         rt.addObserver(std::make_shared<CountingObserver>(ObserverDelivery::kLatest))));
 }
 
+// A source that wraps pixels it does not own (a ROS message) hands their owner along with
+// the pair: the view an observer reads later keeps them alive, whatever the source does.
+TEST_F(RuntimeTest, AViewKeepsABorrowedImageAliveAfterTheSourceLetItGo) {
+  Runtime rt(setup());
+  auto viewer = std::make_shared<CountingObserver>(ObserverDelivery::kLatest, 0ms, true);
+  rt.addObserver(viewer);
+  std::weak_ptr<std::vector<std::uint8_t>> released;
+  {
+    auto pixels = std::make_shared<std::vector<std::uint8_t>>(16, std::uint8_t{77});
+    released = pixels;
+    StereoInput in = frame(0.1);
+    in.pair.left = cv::Mat(4, 4, CV_8U, pixels->data());  // borrowed: no reference count
+    in.pair.owner = pixels;
+    rt.push(std::move(in));
+  }
+  ASSERT_TRUE(rt.flush());
+  for (int i = 0; i < 100 && viewer->frames() == 0; ++i) std::this_thread::sleep_for(5ms);
+  const SnapshotPtr seen = viewer->last();
+  ASSERT_TRUE(seen && seen->view);
+  EXPECT_FALSE(released.expired()) << "the view holds the owner";
+  EXPECT_EQ(seen->view->left.at<std::uint8_t>(3, 3), 77);
+}
+
 TEST_F(RuntimeTest, AnObserverMayRemoveItselfFromItsOwnCall) {
   Runtime rt(setup());
   for (ObserverDelivery d : {ObserverDelivery::kInline, ObserverDelivery::kLatest}) {

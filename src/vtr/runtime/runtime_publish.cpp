@@ -32,7 +32,8 @@ SnapshotPtr Runtime::Impl::makeSnapshot(bool frame, double stamp, const StereoIn
   s->frame_fault = frame ? frame_fault_ : std::string();
   if (input) {
     s->truth = input->truth;
-    if (wants_images_) s->view = std::make_shared<const FrameView>(FrameView{input->pair.left});
+    if (wants_images_)
+      s->view = std::make_shared<const FrameView>(FrameView{input->pair.left, input->pair.owner});
   }
   {
     const std::lock_guard lock(mutex_);

@@ -25,9 +25,11 @@ enum class Mode { kIdle, kTeaching, kRepeating, kPaused, kStopped };
 /// "idle", "teaching", "repeating", "paused", "stopped".
 std::string_view toString(Mode mode);
 
-/// The frame's left image, for viewers.
+/// The frame's left image, for viewers. It may point into a buffer the source borrowed (a
+/// ROS message): `owner` keeps that alive as long as the view lives.
 struct FrameView {
   cv::Mat left;
+  std::shared_ptr<const void> owner;  ///< the pair's (camera::StereoPair::owner); may be null
 };
 
 /// Milliseconds per stage on this frame.
