@@ -7,6 +7,11 @@ target_link_libraries(vtr PRIVATE ${vtr_module_targets} vtr_console spdlog::spdl
                       vtr_compile_options)
 target_include_directories(vtr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vtr PRIVATE VTR_VERSION="${PROJECT_VERSION}")
+# --bag input (bag_options.cpp) when the rosbag reader is built (ros/bag, docs/ros.md).
+if(TARGET vtr_ros_bag)
+  target_link_libraries(vtr PRIVATE vtr_ros_bag)
+  target_compile_definitions(vtr PRIVATE VTR_WITH_ROSBAG)
+endif()
 install(TARGETS vtr RUNTIME DESTINATION bin)
 
 if(VTR_BUILD_TESTS)

@@ -7,6 +7,8 @@
 //   vtr repeat --map ROUTE --dataset DIR [--first K --every N --gain G --teach-dataset DIR]
 //       localizes a recorded sequence against the map open loop (no control) and, with
 //       ground truth, measures the localization error (passes/dataset_passes.hpp).
+//   vtr repeat --map ROUTE --bag FILE --left TOPIC --right TOPIC [--truth TOPIC --teach-bag FILE]
+//       the same on a rosbag (bag_options.hpp).
 // SIGINT / SIGTERM stop the pass between frames (zero command): the pass is aborted in the
 // map with the reason, the experiences of its finished submaps kept; one line says so, the
 // exit code is 130 / 143.
@@ -18,6 +20,7 @@
 #include <memory>
 #include <string>
 
+#include "bag_options.hpp"
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "option_checks.hpp"
@@ -50,6 +53,7 @@ struct RepeatOptions {
   int drift_passes = sim::DriftSeriesConfig{}.passes;
   std::uint64_t drift_seed = 1;
   bool no_experience = false;
+  BagFlags bag;
   std::shared_ptr<const runtime::StopRequest> stop;
 };
 
@@ -182,6 +186,15 @@ void writeLocalizationJson(const std::string& file, const eval::LocalizationSumm
   if (!out) throw std::runtime_error("cannot write summary " + file);
 }
 
+/// With --bag: the recording the map was taught from (--teach-bag, --teach-dataset), null
+/// when it is the --bag itself.
+std::shared_ptr<const io::StereoDataset> teachRecording(const RepeatOptions& opt) {
+  if (!opt.bag.teach_bag.empty() && opt.bag.teach_bag != opt.bag.bag)
+    return openBag(opt.bag, opt.bag.teach_bag);
+  if (!opt.teach_dataset.empty()) return io::openDataset(opt.teach_dataset);
+  return nullptr;
+}
+
 void repeatDataset(const RepeatOptions& opt) {
   passes::LocalizeOptions o;
   o.map = opt.map;
@@ -198,7 +211,10 @@ void repeatDataset(const RepeatOptions& opt) {
   o.stop = opt.stop;
   const std::string unfinished = unfinishedNote(opt.map);
   if (!unfinished.empty()) std::cout << "note: " << unfinished << std::endl;
-  const passes::LocalizeResult r = passes::localizeDataset(o);
+  const passes::LocalizeResult r =
+      opt.bag.given()
+          ? passes::localizeDataset(o, openBag(opt.bag, opt.bag.bag), teachRecording(opt))
+          : passes::localizeDataset(o);
   printLocalization(o, r);
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
@@ -269,9 +285,11 @@ void addRepeatCommand(CLI::App& app, SignalStop& signals) {
                 "Do not store this pass's experiences in the map (they are stored by default; "
                 "stored ones are still used, see repeat.experiences.select)");
   addConfigOption(*cmd, opt->config);
+  addBagOptions(*cmd, opt->bag, dataset, sim, true);  // last: it widens what needs dataset
   cmd->callback([opt, &signals] {
-    if (opt->sim.empty() == opt->dataset.empty())
-      throw std::invalid_argument("repeat: give exactly one of --sim WORLD or --dataset DIR");
+    if (int(!opt->sim.empty()) + int(!opt->dataset.empty()) + int(opt->bag.given()) != 1)
+      throw std::invalid_argument("repeat: give exactly one of " + recordingChoices() +
+                                  " or --sim WORLD");
     if (!opt->summary.empty()) requireWritable(opt->summary, "--summary");
     opt->stop = signals.arm();
     try {

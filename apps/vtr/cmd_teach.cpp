@@ -2,6 +2,7 @@
 // pilot, through the runtime (vtr/passes); the route's submaps go to its map store.
 //   vtr teach --dataset DIR --map ROUTE [--replace] [--first K] [--every N] [--config FILE]
 //   vtr teach --sim WORLD   --map ROUTE [--replace] [--speed V] [--rate HZ] [--config FILE]
+//   vtr teach --bag FILE --left TOPIC --right TOPIC --map ROUTE [...] (bag_options.hpp)
 // SIGINT / SIGTERM stop the teach between frames: its finished submaps are kept (state
 // "teaching"), one line says so, the exit code is 130 / 143.
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "bag_options.hpp"
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "option_checks.hpp"
@@ -28,6 +30,7 @@ struct TeachOptions {
   double pace = 0.0;
   double speed = 0.5;
   double rate = 10.0;
+  BagFlags bag;
   std::shared_ptr<const runtime::StopRequest> stop;
 };
 
@@ -40,7 +43,9 @@ void teachDataset(const TeachOptions& opt) {
   o.pace = opt.pace;
   o.config = loadRunConfig(opt.config);
   o.stop = opt.stop;
-  const passes::DatasetTeachResult r = passes::teachDataset(opt.dataset, opt.map, o);
+  const passes::DatasetTeachResult r =
+      opt.bag.given() ? passes::teachDataset(openBag(opt.bag, opt.bag.bag), opt.bag.bag, opt.map, o)
+                      : passes::teachDataset(opt.dataset, opt.map, o);
   if (!r.note.empty()) std::cout << "note: " << r.note << "\n";
   std::cout << navigation::formatTeachSummary(r.summary);
 }
@@ -87,13 +92,15 @@ void addTeachCommand(CLI::App& app, SignalStop& signals) {
   cmd->add_option("--rate", opt->rate, "Simulator: frames per second")
       ->check(numberIn(0.1, 1000.0));
   addConfigOption(*cmd, opt->config);
+  addBagOptions(*cmd, opt->bag, dataset, sim);  // last: it widens the options that need dataset
   cmd->callback([opt, &signals] {
-    if (opt->dataset.empty() == opt->sim.empty())
-      throw std::invalid_argument("teach: give exactly one of --dataset DIR or --sim WORLD");
+    if (int(!opt->dataset.empty()) + int(opt->bag.given()) + int(!opt->sim.empty()) != 1)
+      throw std::invalid_argument("teach: give exactly one of " + recordingChoices() +
+                                  " or --sim WORLD");
     const bool replacing = opt->replace && std::filesystem::exists(opt->map);
     opt->stop = signals.arm();
     try {
-      if (!opt->dataset.empty())
+      if (!opt->dataset.empty() || opt->bag.given())
         teachDataset(*opt);
       else
         teachSim(*opt);

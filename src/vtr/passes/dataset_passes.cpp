@@ -74,16 +74,23 @@ sources::StampedTruth truthInTeachFrame(const io::StereoDataset& repeat,
 DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::filesystem::path& map,
                                 const DatasetTeachOptions& o) {
   if (o.every == 0) throw std::invalid_argument("teach: --every must be >= 1");
+  runtime::locateRoute(map);  // a bad route name before a dataset that takes time to open
+  return teachDataset(io::openDataset(dir.string()), dir.string(), map, o);
+}
+
+DatasetTeachResult teachDataset(std::shared_ptr<const io::StereoDataset> dataset,
+                                const std::string& where, const std::filesystem::path& map,
+                                const DatasetTeachOptions& o) {
+  if (o.every == 0) throw std::invalid_argument("teach: --every must be >= 1");
   const runtime::RouteLocation route = runtime::locateRoute(map);
-  const std::shared_ptr<const io::StereoDataset> dataset = io::openDataset(dir.string());
   DatasetTeachResult result;
   runtime::TeachRequest request;
   request.route = route.name;
   request.replace = o.replace;
-  request.source = "dataset " + dir.string() + " (" + dataset->layout() + ")";
+  request.source = "dataset " + where + " (" + dataset->layout() + ")";
   if (!dataset->T_v_c()) {
     request.source += ", no camera mount: vehicle frame = forward-looking camera";
-    result.note = dir.string() +
+    result.note = where +
                   " gives no camera mount T_v_c; using the camera looking "
                   "straight ahead from the vehicle origin";
   }
@@ -118,15 +125,32 @@ DatasetTeachResult teachDataset(const std::filesystem::path& dir, const std::fil
   return result;
 }
 
-LocalizeResult localizeDataset(const LocalizeOptions& o) {
+namespace {
+
+void checkLocalizeOptions(const LocalizeOptions& o) {
   if (o.every == 0) throw std::invalid_argument("repeat: --every must be >= 1");
   if (!(o.gain > 0.0 && o.gain <= 4.0))
     throw std::invalid_argument("repeat: --gain must be in (0, 4], got " + std::to_string(o.gain));
+}
+
+}  // namespace
+
+LocalizeResult localizeDataset(const LocalizeOptions& o) {
+  checkLocalizeOptions(o);
+  runtime::locateRoute(o.map);  // a bad route name before datasets that take time to open
+  std::shared_ptr<const io::StereoDataset> data = io::openDataset(o.dataset.string());
+  std::shared_ptr<const io::StereoDataset> teach =
+      o.teach_dataset.empty() || o.teach_dataset == o.dataset
+          ? nullptr
+          : io::openDataset(o.teach_dataset.string());
+  return localizeDataset(o, std::move(data), std::move(teach));
+}
+
+LocalizeResult localizeDataset(const LocalizeOptions& o,
+                               std::shared_ptr<const io::StereoDataset> data,
+                               std::shared_ptr<const io::StereoDataset> teach_data) {
+  checkLocalizeOptions(o);
   const runtime::RouteLocation route = runtime::locateRoute(o.map);
-  const std::shared_ptr<const io::StereoDataset> data = io::openDataset(o.dataset.string());
-  const auto teach_data = o.teach_dataset.empty() || o.teach_dataset == o.dataset
-                              ? nullptr
-                              : io::openDataset(o.teach_dataset.string());
   LocalizeResult result;
   const sources::StampedTruth teach_truth(teach_data ? *teach_data : *data);
   sources::StampedTruth repeat_truth =

@@ -14,9 +14,11 @@
 // (io/ground_truth_frame.hpp: one Mercator origin for two KITTI drives); truths that cannot
 // be related give no error, with the reason.
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "vtr/eval/localization_metrics.hpp"
+#include "vtr/io/stereo_dataset.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 #include "vtr/passes/stop_check.hpp"
 #include "vtr/runtime/runtime_config.hpp"
@@ -42,6 +44,11 @@ struct DatasetTeachResult {
 /// file for bad input, runtime::Interrupted when stopped by options.stop.
 DatasetTeachResult teachDataset(const std::filesystem::path& dataset,
                                 const std::filesystem::path& map, const DatasetTeachOptions& o);
+/// The same on a recording already opened (a rosbag, say); `where` names it in the map's
+/// source and in notes (the path it was opened from).
+DatasetTeachResult teachDataset(std::shared_ptr<const io::StereoDataset> dataset,
+                                const std::string& where, const std::filesystem::path& map,
+                                const DatasetTeachOptions& o);
 
 struct LocalizeOptions {
   std::filesystem::path map, dataset;
@@ -65,5 +72,10 @@ struct LocalizeResult {
 
 /// Throws runtime::Interrupted when stopped by o.stop.
 LocalizeResult localizeDataset(const LocalizeOptions& o);
+/// The same on recordings already opened (o.dataset and o.teach_dataset are not used):
+/// `teach` is the recording the map was taught from, null when it is `data`.
+LocalizeResult localizeDataset(const LocalizeOptions& o,
+                               std::shared_ptr<const io::StereoDataset> data,
+                               std::shared_ptr<const io::StereoDataset> teach);
 
 }  // namespace vtr::passes
