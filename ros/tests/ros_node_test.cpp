@@ -3,6 +3,7 @@
 // cancelled; the route list. (The closed loop over ROS: ros_closed_loop_test.sh.)
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
+#include <httplib.h>
 #include <ros/ros.h>
 #include <vtr_msgs/Command.h>
 #include <vtr_msgs/ListRoutes.h>
@@ -31,7 +32,7 @@ class RosNodeTest : public ::testing::Test {
     const std::string pkg = VTR_ROS_PKG_DIR;
     graph_->start("vtr_sim", {pkg + "/vtr_sim_ros", "__name:=vtr_sim", "_pace:=1.0"});
     graph_->start("vtr", {pkg + "/vtr_ros", "__name:=vtr", "_maps:=" + (root_ / "maps").string(),
-                          "_watchdog_s:=2.0"});
+                          "_watchdog_s:=2.0", "_console_port:=0"});
     ros::M_string remap{{"__master", graph_->masterUri()}};
     ros::init(remap, "vtr_ros_test",
               ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
@@ -144,6 +145,26 @@ TEST_F(RosNodeTest, StatusFlowsAndTheRouteListAnswers) {
   vtr_msgs::ListRoutes routes;
   ASSERT_TRUE(ros::service::call("/vtr/list_routes", routes));
   for (const vtr_msgs::RouteInfo& r : routes.response.routes) EXPECT_NE(r.name, "outside");
+}
+
+// ~console_port: the browser console's API on the robot's session.
+TEST_F(RosNodeTest, TheConsoleServesTheRobotsSession) {
+  std::string url;
+  ASSERT_TRUE(ros::param::get("/vtr/console_url", url));
+  ASSERT_EQ(url.rfind("http://127.0.0.1:", 0), 0u) << url;
+  const int port = std::stoi(url.substr(17));
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(5, 0);
+  const auto state = client.Get("/api/state");
+  ASSERT_TRUE(state) << "no answer from " << url;
+  EXPECT_EQ(state->status, 200);
+  EXPECT_NE(state->body.find("\"mode\""), std::string::npos);
+  // A robot command needs the simulator source: this session's source is the ROS topics.
+  const auto teleop = client.Post("/api/command", R"({"command": "teleop", "v": 0.1, "omega": 0})",
+                                  "application/json");
+  ASSERT_TRUE(teleop);
+  EXPECT_EQ(teleop->status, 409);
+  EXPECT_NE(teleop->body.find("no_simulator"), std::string::npos) << teleop->body;
 }
 
 }  // namespace
