@@ -193,7 +193,7 @@ eval::RepeatSummary repeat(const DemoClientOptions& o, DemoRecorder& rec, bool r
 int runDemoClient(const DemoClientOptions& o) {
   std::filesystem::create_directories(o.out);
   ros::NodeHandle nh;
-  DemoRecorder rec(nh, o.sim_ns, o.vtr_ns);
+  DemoRecorder rec(nh, o.vtr_ns);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<io::StampedPose> teach_gt = teach(o, rec);
   if (teach_gt.size() < 2) fail("no ground truth received during the teach");

@@ -9,8 +9,7 @@
 
 namespace vtr::ros_edge {
 
-DemoRecorder::DemoRecorder(ros::NodeHandle& nh, const std::string& sim_ns,
-                           const std::string& vtr_ns) {
+DemoRecorder::DemoRecorder(ros::NodeHandle& nh, const std::string& vtr_ns) {
   truth_sub_ = nh.subscribe<nav_msgs::Odometry>(
       "ground_truth", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
         std::lock_guard lock(mutex_);
@@ -40,7 +39,7 @@ DemoRecorder::DemoRecorder(ros::NodeHandle& nh, const std::string& sim_ns,
         if (it != info_wall_.end()) latencies_.push_back(now - it->second);
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-  sim_sub_ = nh.subscribe<vtr_msgs::SimStatus>(sim_ns.empty() ? "sim_status" : "sim_status", 10,
+  sim_sub_ = nh.subscribe<vtr_msgs::SimStatus>("sim_status", 10,
                                                [this](const vtr_msgs::SimStatus::ConstPtr& m) {
                                                  std::lock_guard lock(mutex_);
                                                  sim_ = *m;

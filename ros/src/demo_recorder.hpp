@@ -17,7 +17,9 @@ namespace vtr::ros_edge {
 
 class DemoRecorder {
  public:
-  DemoRecorder(ros::NodeHandle& nh, const std::string& sim_ns, const std::string& vtr_ns);
+  /// The simulator's topics (ground_truth, sim_status, left/camera_info) as the sim publishes
+  /// them; vtr's status under `vtr_ns`.
+  DemoRecorder(ros::NodeHandle& nh, const std::string& vtr_ns);
 
   /// Ground truth and status of frames from now on only.
   void clear();
