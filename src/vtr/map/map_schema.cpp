@@ -62,7 +62,14 @@ void createTables(SqliteDb& db) {
 
 void checkFileHeader(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) fail(file, "does not exist");
+  const bool exists = std::filesystem::exists(file, ec);
+  if (ec) fail(file, "cannot be read: " + ec.message());  // a symlink loop, a folder denied
+  if (!exists) {
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(file, ec)))
+      fail(file, "is a symbolic link to " + std::filesystem::read_symlink(file, ec).string() +
+                     ", which does not exist");
+    fail(file, "does not exist");
+  }
   if (!std::filesystem::is_regular_file(file, ec)) fail(file, "is not a regular file");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) fail(file, "cannot read its size: " + ec.message());

@@ -13,6 +13,7 @@
 #include "vtr/map/sqlite_db.hpp"
 #include "vtr/map/submap_codec.hpp"
 #include "vtr/map/submap_table.hpp"
+#include "vtr/map/wal_guard.hpp"
 
 namespace vtr::map {
 namespace fs = std::filesystem;
@@ -70,6 +71,7 @@ bool MapStore::writable() const { return state_->writable; }
 
 MapStore MapStore::open(const fs::path& file) {
   schema::checkFileHeader(file);
+  wal_guard::checkSidecars(file);
   const auto read = [&] {
     auto state = std::make_unique<State>();
     state->file = file;
@@ -96,6 +98,7 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
   const std::string problem = validationError(config);
   if (!problem.empty()) throw MapStoreError("map store " + file.string() + ": " + problem);
   schema::checkFileHeader(file);
+  wal_guard::checkSidecars(file);
   auto state = std::make_unique<State>();
   state->file = file;
   state->lock = FileLock::tryLock(file, FileLock::Kind::kShared);
@@ -112,7 +115,10 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
   } catch (const MapStoreError& e) {
     throw refusal(file, e);
   }
-  if (state->opened_version < 2) migration::upgradeToVersion2(db, state->metadata);
+  // Another process may have upgraded it between our read and the write lock: then it was
+  // not this call that upgraded it.
+  if (state->opened_version < 2 && !migration::upgradeToVersion2(db, state->metadata))
+    state->opened_version = kMapFormatVersion;
   state->format_version = kMapFormatVersion;
   db.exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");
   state->writable = true;
@@ -142,6 +148,7 @@ void MapStore::writeSubmap(const Submap& submap) {
   }
   db.exec("BEGIN IMMEDIATE");
   try {
+    wal_guard::touch(db, state_->wal_token);
     SqliteStatement insert(db, insertSubmapSql());
     bindSubmapRecord(insert, encoded.record);
     insert.run();

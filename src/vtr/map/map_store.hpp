@@ -86,6 +86,15 @@ class MapStore {
                                      const ExperienceStoreConfig& config = {});
   /// Upgrades `file` in place to kMapFormatVersion (no change when it already is).
   static StoreUpgrade upgrade(const std::filesystem::path& file);
+  /// Makes `file` a single file again (its WAL checkpointed into it, journal mode DELETE);
+  /// refused while another process writes it. Returns the bytes of WAL folded in.
+  static std::int64_t checkpoint(const std::filesystem::path& file);
+  /// Copies the store `from` (as SQLite sees it, WAL included) to the new single file `to`
+  /// (refused when it exists, unless `replace`), built beside it and checked before it
+  /// appears; `from` is not changed. The safe way to copy a map (a copy of FILE alone
+  /// misses what is still in FILE-wal).
+  static void copy(const std::filesystem::path& from, const std::filesystem::path& to,
+                   bool replace = false);
 
   ~MapStore();
   MapStore(MapStore&&) noexcept;
@@ -107,6 +116,10 @@ class MapStore {
   /// checked (quick_check) and renamed over the route it replaces (file() becomes the route);
   /// if either fails, the route stays as it was and MapStoreError says so.
   void finish();
+  /// Empty when finish() left a single file; else why it could not (a full disk): the route
+  /// is complete and whole in file() and file()-wal together, which must then be kept and
+  /// copied together (copy() does) until checkpoint() succeeds.
+  const std::string& checkpointProblem() const;
   /// The route this store replaces when finish() succeeds (create with replace of an
   /// existing route), else nothing.
   const std::optional<std::filesystem::path>& replaces() const;
@@ -135,8 +148,9 @@ class MapStore {
   std::vector<PassId> appendExperience(const SubmapExperience& experience);
   /// Marks a running pass finished with its summary; back to a single file.
   void finishPass(PassId pass, const PassSummary& summary);
-  /// Marks a running pass aborted (its stored experiences stay); back to a single file.
-  void abortPass(PassId pass, const std::string& reason);
+  /// Marks a running pass aborted (its stored experiences stay) with the figures it reached;
+  /// back to a single file.
+  void abortPass(PassId pass, const std::string& reason, const PassSummary& summary = {});
   /// Every pass by id, the teach pass first (for a version-1 store: the teach pass only,
   /// made from the metadata).
   std::vector<PassInfo> listPasses() const;
@@ -161,6 +175,8 @@ class MapStore {
   struct State;
   explicit MapStore(std::unique_ptr<State> state);
   void swapIn();
+  void closePass(PassId pass, PassState state, const std::string& reason,
+                 const PassSummary& summary);
   std::unique_ptr<State> state_;
 };
 

@@ -11,6 +11,7 @@
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/map_store_state.hpp"
 #include "vtr/map/submap_codec.hpp"
+#include "vtr/map/wal_guard.hpp"
 
 namespace vtr::map {
 namespace {
@@ -92,9 +93,13 @@ PassId MapStore::beginPass(PassInfo pass) {
   pass.note.clear();
   pass.length_m = 0.0;
   pass.localized_fraction = 0.0;
+  state_->wal_token = wal_guard::begin(db);
   setWal(db, true);
   PassId id;
-  inTransaction(db, [&] { id = experience_table::insertPass(db, pass); });
+  inTransaction(db, [&] {
+    wal_guard::touch(db, state_->wal_token);
+    id = experience_table::insertPass(db, pass);
+  });
   return id;
 }
 
@@ -109,6 +114,7 @@ std::vector<PassId> MapStore::appendExperience(const SubmapExperience& experienc
   if (row_of.created_utc.empty()) row_of.created_utc = utcNow();
   std::vector<PassId> dropped;
   inTransaction(db, [&] {
+    wal_guard::touch(db, state_->wal_token);
     runningPass(db, experience.pass, "store " + name);
     const std::string submap = std::to_string(experience.submap.value);
     if (db.queryInt("SELECT count(*) FROM submaps WHERE id = " + submap) == 0)
@@ -124,35 +130,32 @@ std::vector<PassId> MapStore::appendExperience(const SubmapExperience& experienc
 }
 
 void MapStore::finishPass(PassId id, const PassSummary& summary) {
+  closePass(id, PassState::kFinished, {}, summary);
+}
+
+void MapStore::abortPass(PassId id, const std::string& reason, const PassSummary& summary) {
+  closePass(id, PassState::kAborted, reason, summary);
+}
+
+void MapStore::closePass(PassId id, PassState state, const std::string& reason,
+                         const PassSummary& summary) {
   const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
-  const std::string what = "finish pass " + std::to_string(id.value);
+  const std::string what = std::string(state == PassState::kFinished ? "finish" : "abort") +
+                           " pass " + std::to_string(id.value);
   state_->requireWritable(what);
   if (!std::isfinite(summary.length_m) || summary.length_m < 0.0)
     db.fail("cannot " + what + ": length_m is invalid");
   if (!isFraction(summary.localized_fraction))
     db.fail("cannot " + what + ": localized_fraction is not in [0, 1]");
   inTransaction(db, [&] {
+    wal_guard::touch(db, state_->wal_token);
     PassInfo pass = runningPass(db, id, what);
-    pass.state = PassState::kFinished;
-    pass.finished_utc = utcNow();
-    pass.length_m = summary.length_m;
-    pass.localized_fraction = summary.localized_fraction;
-    experience_table::updatePass(db, pass);
-  });
-  setWal(db, false);
-}
-
-void MapStore::abortPass(PassId id, const std::string& reason) {
-  const std::lock_guard lock(state_->mutex);
-  SqliteDb& db = *state_->db;
-  const std::string what = "abort pass " + std::to_string(id.value);
-  state_->requireWritable(what);
-  inTransaction(db, [&] {
-    PassInfo pass = runningPass(db, id, what);
-    pass.state = PassState::kAborted;
+    pass.state = state;
     pass.finished_utc = utcNow();
     pass.note = reason;
+    pass.length_m = summary.length_m;
+    pass.localized_fraction = summary.localized_fraction;
     experience_table::updatePass(db, pass);
   });
   setWal(db, false);
@@ -204,6 +207,7 @@ std::size_t MapStore::recordUse(std::span<const ExperienceUse> uses) {
   std::size_t counted = 0;
   const std::string now = utcNow();
   inTransaction(db, [&] {
+    wal_guard::touch(db, state_->wal_token);
     for (const ExperienceUse& use : uses)
       if (use.pass != kTeachPass && experience_table::addUse(db, use, now)) ++counted;
   });

@@ -29,6 +29,9 @@ struct MapStore::State {
   int format_version = kMapFormatVersion;
   int opened_version = kMapFormatVersion;  ///< before an upgrade by openForExperiences
   bool writable = false;
+  /// Written again by every transaction in WAL mode (wal_guard.hpp); empty in rollback mode.
+  std::string wal_token;
+  std::string checkpoint_problem;  ///< why finish() could not make the store one file
   ExperienceStoreConfig experience_config;
   std::unique_ptr<SqliteStatement> select_submap;
   std::unique_ptr<SqliteStatement> select_edges;

@@ -13,6 +13,7 @@
 #include "vtr/map/map_schema.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/map_store_state.hpp"
+#include "vtr/map/wal_guard.hpp"
 
 namespace vtr::map {
 namespace fs = std::filesystem;
@@ -54,13 +55,17 @@ void writeEmptyStore(const fs::path& file, const MapMetadata& metadata) {
 /// Moves the staged store to `file`, refusing (and removing the staging) when a file
 /// appeared there meanwhile (another teach of the same new route).
 void placeNewStore(const fs::path& staging, const fs::path& file) {
+  wal_guard::removeOrphans(file);
   if (::link(staging.c_str(), file.c_str()) == 0) {
     fs::remove(staging);
+    // Ours since link() made it: whatever sidecar is beside it now is an orphan too.
+    for (const char* suffix : {"-wal", "-shm", "-journal"}) fs::remove(file.string() + suffix);
     return;
   }
   const int error = errno;
   if (error != EEXIST && !fs::exists(file)) {  // no hard links here: a plain rename
     fs::rename(staging, file);
+    for (const char* suffix : {"-wal", "-shm", "-journal"}) fs::remove(file.string() + suffix);
     return;
   }
   removeStoreFiles(staging);
@@ -69,10 +74,30 @@ void placeNewStore(const fs::path& staging, const fs::path& file) {
                                        : ": cannot create: " + std::string(std::strerror(error))));
 }
 
+/// Refuses, before anything is written, what create() could only fail at later with a
+/// message about its staging file: a dangling symbolic link, a folder that is missing or
+/// read-only, a path too long for SQLite.
+void checkCreatable(const fs::path& file) {
+  const std::string name = "map store " + file.string();
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(file, ec)) && !fs::exists(file, ec))
+    throw MapStoreError(name + ": is a symbolic link to " + fs::read_symlink(file, ec).string() +
+                        ", which does not exist (remove the link, or give its target's path)");
+  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  if (!fs::is_directory(folder, ec))
+    throw MapStoreError(name + ": cannot create it: folder " + folder.string() +
+                        (ec ? " cannot be read (" + ec.message() + ")" : " does not exist"));
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw MapStoreError(name + ": cannot create it in folder " + folder.string() + ": " +
+                        std::strerror(errno));
+  checkPathLength(file, std::string(".replacing.creating-0000000-000").size());
+}
+
 }  // namespace
 
 MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool replace) {
   const std::string name = "map store " + file.string();
+  checkCreatable(file);
   FileLock replaced;
   if (fs::exists(file)) {
     if (!replace)
@@ -115,6 +140,7 @@ MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool repla
   state->replaced_lock = std::move(replaced);
   if (replacing) state->replaces = file;
   state->db = std::make_unique<SqliteDb>(building, SqliteDb::Mode::kReadWrite);
+  state->wal_token = wal_guard::begin(*state->db);  // in the main file, before the WAL
   state->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON");
   state->metadata = std::move(metadata);
   state->writable = true;
@@ -123,6 +149,8 @@ MapStore MapStore::create(const fs::path& file, MapMetadata metadata, bool repla
 
 const std::optional<fs::path>& MapStore::replaces() const { return state_->replaces; }
 
+const std::string& MapStore::checkpointProblem() const { return state_->checkpoint_problem; }
+
 void MapStore::finish() {
   const std::lock_guard lock(state_->mutex);
   SqliteDb& db = *state_->db;
@@ -130,11 +158,26 @@ void MapStore::finish() {
   state_->metadata.state = "complete";
   state_->metadata.completed_utc = utcNow();
   inTransaction(db, [&] {
+    wal_guard::touch(db, state_->wal_token);
     schema::writeMetadata(db, state_->metadata);
     experience_table::updatePass(
         db, migration::teachPass(state_->metadata, migration::teachLengthM(db)));
   });
-  db.exec("PRAGMA wal_checkpoint(TRUNCATE); PRAGMA journal_mode = DELETE");
+  // Complete from here on: committed to the WAL with synchronous = FULL. Making it one file
+  // can still fail (a full disk: the checkpoint grows the main file while the WAL holds the
+  // same pages); the route is then whole in FILE and FILE-wal together, and says so.
+  state_->checkpoint_problem.clear();
+  try {
+    db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    db.exec("PRAGMA journal_mode = DELETE");
+  } catch (const MapStoreError& e) {
+    if (state_->replaces)
+      throw MapStoreError("map store " + state_->file.string() +
+                          ": complete, but it cannot be made a single file to replace " +
+                          state_->replaces->string() + " (" + e.what() + "); " +
+                          state_->replaces->string() + " was kept as it was");
+    state_->checkpoint_problem = e.what();
+  }
   if (state_->replaces) swapIn();
   // Complete: nothing more is written by the teach, and in journal mode DELETE the idle
   // connection holds no SQLite lock that closing the lock's descriptor could drop.

@@ -7,6 +7,7 @@
 namespace vtr::map {
 
 SqliteDb::SqliteDb(const std::filesystem::path& file, Mode mode) : file_(file) {
+  checkPathLength(file);
   int flags = SQLITE_OPEN_READONLY;
   if (mode == Mode::kReadWrite) flags = SQLITE_OPEN_READWRITE;
   if (mode == Mode::kCreate) flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
@@ -19,6 +20,16 @@ SqliteDb::SqliteDb(const std::filesystem::path& file, Mode mode) : file_(file) {
   }
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, 5000);
+}
+
+void checkPathLength(const std::filesystem::path& file, std::size_t extra) {
+  std::error_code ec;
+  const std::size_t length = std::filesystem::absolute(file, ec).string().size();
+  if (length + extra > kMaxSqlitePathBytes)
+    throw MapStoreError("map store " + file.string() + ": cannot be opened: its full path is " +
+                        std::to_string(length) + " bytes long, SQLite opens at most " +
+                        std::to_string(kMaxSqlitePathBytes - extra) +
+                        " here (use a shorter folder or name)");
 }
 
 SqliteDb::~SqliteDb() { sqlite3_close_v2(db_); }

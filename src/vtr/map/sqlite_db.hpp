@@ -12,6 +12,13 @@ struct sqlite3_stmt;
 
 namespace vtr::map {
 
+/// SQLite's unix VFS opens paths of at most 512 bytes, a sidecar's ("-journal") included.
+inline constexpr std::size_t kMaxSqlitePathBytes = 512 - 8 - 1;
+
+/// Throws MapStoreError naming `file` when its absolute path, plus `extra` bytes of a name
+/// made from it, is longer than SQLite can open.
+void checkPathLength(const std::filesystem::path& file, std::size_t extra = 0);
+
 class SqliteDb {
  public:
   enum class Mode { kReadOnly, kReadWrite, kCreate };
