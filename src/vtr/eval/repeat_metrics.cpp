@@ -77,7 +77,7 @@ void summarizeRepeat(const std::vector<RepeatSample>& samples, RepeatSummary& ou
   for (const RepeatSample& s : samples) {
     lateral.push_back(s.lateral_true);
     heading.push_back(s.heading_true * 180.0 / std::numbers::pi);
-    ms.push_back(s.processing_ms);
+    if (s.processed) ms.push_back(s.processing_ms);
     if (s.handoff_waited) ++out.handoff_waits;
     const double step = s.distance - previous;
     previous = s.distance;

@@ -43,6 +43,8 @@ struct RepeatSample {
   bool localized = false;
   double processing_ms = 0.0;  ///< extraction + VO + localization + control (no rendering)
   bool handoff_waited = false;
+  /// false: skipped for a sensor fault (the rover moved, nothing was localized or timed)
+  bool processed = true;
 };
 
 struct ErrorStats {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "vtr/io/dataset_files.hpp"
+#include "vtr/io/output_file.hpp"
 
 namespace vtr::io {
 namespace {
@@ -56,9 +57,8 @@ StampedPose tumPose(const std::vector<double>& v, const std::string& where) {
 
 void writeTrajectory(const fs::path& file, const std::vector<StampedPose>& poses,
                      TrajectoryFormat format) {
-  std::ofstream out(file);
-  if (!out)
-    throw std::runtime_error(file.string() + ": cannot open for writing: " + std::strerror(errno));
+  OutputFile output(file);  // the old file stays until the new one is whole
+  std::ostream& out = output.stream();
   out.precision(17);
   for (const StampedPose& p : poses) {
     const Eigen::Matrix4d& m = p.T.matrix();
@@ -74,8 +74,7 @@ void writeTrajectory(const fs::path& file, const std::vector<StampedPose>& poses
     }
     out << "\n";
   }
-  out.close();
-  if (!out) throw std::runtime_error(file.string() + ": write failed (disk full?)");
+  output.commit();
 }
 
 std::vector<StampedPose> readTrajectory(const fs::path& file, TrajectoryFormat format) {

@@ -239,7 +239,7 @@ void RepeatPipeline::closePass(const std::string& why) {
     if (route_.status().state == RouteState::kComplete)
       store_->finishPass(*pass_, {report_.length_m, report_.localized_fraction});
     else
-      store_->abortPass(*pass_, why);
+      store_->abortPass(*pass_, why, {report_.length_m, report_.localized_fraction});
   } catch (const std::exception& e) {
     report_.errors.push_back(std::string("closing the pass failed: ") + e.what());
   }

@@ -97,6 +97,7 @@ TeachSummary TeachPipeline::finish() {
   }
   store_.finish();
   finished_ = true;
+  summary_.store_note = store_.checkpointProblem();
   summary_.bytes = store_.fileBytes();
   summary_.mb_per_km = summary_.length_m > 0 ? (static_cast<double>(summary_.bytes) / 1e6) /
                                                    (summary_.length_m / 1000.0)
@@ -115,11 +116,16 @@ TeachSummary TeachPipeline::finish() {
 std::string formatTeachSummary(const TeachSummary& s) {
   char line[256];
   std::string out;
+  const std::string skipped =
+      s.skipped_frames ? " (+" + std::to_string(s.skipped_frames) + " skipped)" : std::string();
   std::snprintf(line, sizeof(line),
-                "teach: %zu frames, %.1f m, %zu submaps (one per %.2f m), %zu landmarks stored\n",
-                s.frames, s.length_m, s.submaps,
+                "teach: %zu frames%s, %.1f m, %zu submaps (one per %.2f m), %zu landmarks stored\n",
+                s.frames, skipped.c_str(), s.length_m, s.submaps,
                 s.submaps ? s.length_m / static_cast<double>(s.submaps) : 0.0, s.landmarks);
   out += line;
+  if (!s.skipped.empty())
+    out += "sensor faults: " + s.skipped + ": " + std::to_string(s.frames) + " of " +
+           std::to_string(s.frames + s.skipped_frames) + " frames taught\n";
   std::snprintf(line, sizeof(line),
                 "map: %s, %.2f MB, %.1f MB/km, %zu planes from the vehicle-pose fallback\n",
                 s.store.c_str(), static_cast<double>(s.bytes) / 1e6, s.mb_per_km,
@@ -131,6 +137,12 @@ std::string formatTeachSummary(const TeachSummary& s) {
                   st.mean_ms, st.median_ms, st.p95_ms, st.max_ms);
     out += line;
   }
+  if (!s.store_note.empty())
+    out += "warning: the route is complete, but " + s.store.string() +
+           " could not be made a single file (" + s.store_note + "): until `vtr map checkpoint " +
+           s.store.string() + "` succeeds (free some space first), the route is " +
+           s.store.string() + " and " + s.store.string() +
+           "-wal together; copy it with `vtr map copy`, never the .vtrmap alone\n";
   return out;
 }
 

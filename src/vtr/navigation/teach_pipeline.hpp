@@ -49,6 +49,11 @@ struct TeachSummary {
   std::int64_t bytes = 0;           ///< store file size
   double mb_per_km = 0.0;
   std::vector<StageSummary> stages;  ///< caller stages first, then "submap builder", "map store"
+  /// Frames the pass never saw (skipped for sensor faults by the runtime), and in words.
+  std::size_t skipped_frames = 0;
+  std::string skipped;
+  /// Empty when the map is one file; else why it is not (map::MapStore::checkpointProblem).
+  std::string store_note;
 };
 
 /// The summary as a few human-readable lines.

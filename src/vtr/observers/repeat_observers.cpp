@@ -37,8 +37,11 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const geometry::Vec3 p = s->truth->T_w_v.translation();
   if (!gt_.empty()) driven_ += (p - gt_.back().T.translation()).norm();
   gt_.push_back({s->stamp, s->truth->T_w_v});
+  // A frame skipped for a fault carries the pass's last record: it was not localized.
+  const bool processed = s->processed;
   samples_.push_back({driven_, p.x(), p.y(), truth.projection.lateral, truth.heading_error,
-                      r.localized, s->times.pipeline_ms, r.handoff_waited});
+                      processed && r.localized, s->times.pipeline_ms, processed && r.handoff_waited,
+                      processed});
   stage_sums_[0] += s->times.extract_ms;
   stage_sums_[1] += s->times.odometry_ms;
   stage_sums_[2] += s->times.localize_ms;
@@ -76,38 +79,56 @@ RepeatResult RepeatMetricsObserver::result() const {
 
 RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
                                      const std::vector<io::StampedPose>& teach_gt)
-    : file_(file), csv_(file), track_(groundTrack(teach_gt)), projector_(track_) {
-  if (!csv_)
-    throw std::runtime_error("cannot write log " + file.string() + ": " + std::strerror(errno));
-  csv_ << "frame,t,submap,localized,matches,inliers,quality,est_x,est_y,est_theta,est_lateral,"
-          "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
-          "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
-          "render_ms,experience_inliers,experiences_selected,carried,reason\n";
+    : csv_(std::make_unique<io::OutputFile>(file)),
+      track_(groundTrack(teach_gt)),
+      projector_(track_) {
+  csv_->stream()
+      << "frame,t,submap,localized,matches,inliers,quality,est_x,est_y,est_theta,est_lateral,"
+         "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
+         "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
+         "render_ms,experience_inliers,experiences_selected,carried,reason,status\n";
+}
+
+RepeatLogObserver::~RepeatLogObserver() {
+  try {
+    if (frames_ > 0) csv_->commit();  // the pass ran: its log replaces the last one
+  } catch (...) {  // a destructor must not throw: the old log stays, the temporary goes
+  }
 }
 
 void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   if (!s->frame || !s->repeat || !s->truth) return;
+  const bool skipped = !s->processed && !s->frame_fault.empty();
+  if (!s->processed && !skipped) return;  // not a frame of the pass
   const navigation::RepeatFrame& r = *s->repeat;
   const FrameTruth truth = projector_.project(s->truth->T_w_v);
   const geometry::Vec3 p = s->truth->T_w_v.translation();
   const runtime::StageTimes& t = s->times;
-  const std::string why =
-      s->frame_fault.empty() ? r.localization_reason : "frame skipped: " + s->frame_fault;
+  const std::string why = skipped ? "frame skipped: " + s->frame_fault : r.localization_reason;
   const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
-  std::snprintf(line, sizeof(line),
-                "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
-                "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\"\n",
-                frames_++, s->stamp, static_cast<long long>(r.submap.value), r.localized, r.matches,
-                r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
-                r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
-                truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
-                std::string(navigation::toString(r.state)).c_str(), r.handoff, r.handoff_waited,
-                t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms, t.pipeline_ms,
-                t.source_ms, r.experience_inliers, r.experiences_selected, r.carried,
-                reason.c_str());
-  csv_ << line;
-  if (!csv_) throw std::runtime_error("cannot write log " + file_.string() + " (disk full?)");
+  if (skipped) {  // what happened to it: no pose, no localization, only the truth
+    std::snprintf(line, sizeof(line),
+                  "%zu,%.3f,,,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,%.4f,%.4f,%s,,,,,,,,"
+                  "%.2f,,,,\"%s\",skipped_fault\n",
+                  frames_++, s->stamp, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
+                  truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
+                  std::string(navigation::toString(r.state)).c_str(), t.source_ms, reason.c_str());
+  } else {
+    std::snprintf(
+        line, sizeof(line),
+        "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
+        "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\",processed\n",
+        frames_++, s->stamp, static_cast<long long>(r.submap.value), r.localized, r.matches,
+        r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
+        r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
+        truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
+        std::string(navigation::toString(r.state)).c_str(), r.handoff, r.handoff_waited,
+        t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms, t.pipeline_ms, t.source_ms,
+        r.experience_inliers, r.experiences_selected, r.carried, reason.c_str());
+  }
+  csv_->stream() << line;
+  csv_->checkWritten();
 }
 
 }  // namespace vtr::observers

@@ -3,12 +3,13 @@
 // repeat metrics of design.md section 7 (eval::summarizeRepeat) with the track for the report,
 // and the per-frame CSV log. Both measure against the teach pass's true track.
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vtr/eval/repeat_metrics.hpp"
+#include "vtr/io/output_file.hpp"
 #include "vtr/observers/truth_track.hpp"
 #include "vtr/runtime/observer.hpp"
 
@@ -37,6 +38,8 @@ struct RepeatResult {
   eval::PassTrack track;
   std::vector<io::StampedPose> gt;    ///< true T_w_v per frame
   runtime::SensorFaultCounts faults;  ///< frames the runtime skipped or refused
+  /// What storing the pass's experiences failed at (runtime::PassSummary::store_errors).
+  std::vector<std::string> store_errors;
 };
 
 class RepeatMetricsObserver final : public runtime::Observer {
@@ -63,13 +66,15 @@ class RepeatMetricsObserver final : public runtime::Observer {
 class RepeatLogObserver final : public runtime::Observer {
  public:
   /// Throws std::runtime_error naming the file when it cannot be written.
+  /// The log is written beside `file` and moved into place when the observer goes, if the
+  /// pass logged a frame (io::OutputFile): a refused start leaves the last log as it was.
   RepeatLogObserver(const std::filesystem::path& file,
                     const std::vector<io::StampedPose>& teach_gt);
+  ~RepeatLogObserver() override;
   void onSnapshot(const runtime::SnapshotPtr& snapshot) override;
 
  private:
-  std::filesystem::path file_;
-  std::ofstream csv_;
+  std::unique_ptr<io::OutputFile> csv_;
   eval::GroundTrack track_;
   TruthProjector projector_;
   std::size_t frames_ = 0;

@@ -1,6 +1,7 @@
 #include "vtr/passes/dataset_passes.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 
@@ -133,6 +134,21 @@ void checkLocalizeOptions(const LocalizeOptions& o) {
     throw std::invalid_argument("repeat: --gain must be in (0, 4], got " + std::to_string(o.gain));
 }
 
+/// The recording ended before the route did: the pass ends there, stopped for that reason,
+/// and the map stores it with the figures it reached (not as a shutdown with none).
+void endAtRecordingEnd(runtime::Runtime& rt) {
+  double at = 0.0, length = 0.0;
+  if (const runtime::SnapshotPtr s = rt.latest(); s->repeat) {
+    at = s->repeat->route_distance;
+    length = at + s->repeat->route_to_go;
+  }
+  char why[160];
+  std::snprintf(why, sizeof why,
+                "the recording ended %.1f m before the route's end (at %.1f m of %.1f m)",
+                std::max(0.0, length - at), at, length);
+  rt.stop(why, runtime::StopCode::kSourceEnded);
+}
+
 }  // namespace
 
 LocalizeResult localizeDataset(const LocalizeOptions& o) {
@@ -188,11 +204,21 @@ LocalizeResult localizeDataset(const LocalizeOptions& o,
           [](const runtime::Snapshot& s) { return s.mode == runtime::Mode::kRepeating; });
   rt.flush(120.0);
   stopIfRequested(rt, o.stop);
-  if (rt.mode() == runtime::Mode::kStopped)
-    throw std::runtime_error("localization stopped: " + rt.latest()->stop_reason);
+  if (rt.mode() == runtime::Mode::kRepeating) endAtRecordingEnd(rt);
+  rt.flush(120.0);
+  observer->commitLog();  // the pass ran: its log replaces the last one, however it ended
+  const runtime::SnapshotPtr last = rt.latest();
+  if (last->last_outcome) result.outcome = *last->last_outcome;
+  if (rt.mode() == runtime::Mode::kStopped &&
+      result.outcome.code != runtime::StopCode::kSourceEnded)
+    throw std::runtime_error("localization stopped: " + last->stop_reason);
   if (o.progress) progress->done();
   result.summary = eval::summarizeLocalization(observer->samples());
   result.handoffs = observer->handoffs();
+  result.selected = n;
+  result.skipped_frames = observer->skippedFrames();
+  result.after_end = n - std::min(n, result.summary.frames + result.skipped_frames);
+  result.faults = last->faults;
   return result;
 }
 

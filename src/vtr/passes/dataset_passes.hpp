@@ -21,7 +21,9 @@
 #include "vtr/io/stereo_dataset.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
 #include "vtr/passes/stop_check.hpp"
+#include "vtr/runtime/pass_outcome.hpp"
 #include "vtr/runtime/runtime_config.hpp"
+#include "vtr/runtime/sensor_health.hpp"
 
 namespace vtr::passes {
 
@@ -64,10 +66,17 @@ struct LocalizeOptions {
 };
 
 struct LocalizeResult {
-  eval::LocalizationSummary summary;
+  eval::LocalizationSummary summary;  ///< of the frames the pass processed
   bool have_truth = false;
   std::string truth_note;  ///< why there is no error measured (when !have_truth), if known
   std::size_t handoffs = 0;
+  std::size_t selected = 0;        ///< frames of the recording selected (first, every)
+  std::size_t skipped_frames = 0;  ///< skipped for a sensor fault (runtime::SensorHealth)
+  std::size_t after_end = 0;       ///< selected but after the pass ended (the route's end)
+  runtime::SensorFaultCounts faults;
+  /// How the pass ended: completed at the route's end, or stopped; source_ended when the
+  /// recording ended first (its figures are then what the map stores for the pass, too).
+  runtime::PassOutcome outcome;
 };
 
 /// Throws runtime::Interrupted when stopped by o.stop.

@@ -136,6 +136,8 @@ observers::RepeatResult repeatInSim(const sim::WorldSpec& world,
   if (o.progress) progress->done("end");
   observers::RepeatResult result = metrics->result();
   result.summary.wall_s = secondsSince(start);
+  if (const runtime::SnapshotPtr last = rt.latest(); last->last_outcome)
+    result.store_errors = last->last_outcome->summary.store_errors;
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/navigation/executor.hpp"
@@ -46,6 +47,9 @@ class Pass {
   virtual std::string finish(std::optional<navigation::TeachSummary>& summary) = 0;
   /// Teach: ends without completing (discard: remove the store, else keep it as it is).
   virtual std::string abandon(bool discard) = 0;
+  /// What the pass was asked to store in the map and could not (a repeat's experiences: a
+  /// read-only map, a full disk), in words; read when the pass ends.
+  virtual std::vector<std::string> storeErrors() const { return {}; }
 };
 
 class PassFactory {

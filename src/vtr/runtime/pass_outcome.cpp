@@ -38,6 +38,8 @@ std::string_view toString(StopCode code) {
       return "error";
     case StopCode::kShutdown:
       return "shutdown";
+    case StopCode::kSourceEnded:
+      return "source_ended";
   }
   return "unknown";
 }

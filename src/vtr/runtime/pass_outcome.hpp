@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vtr/core/strong_id.hpp"
 #include "vtr/navigation/route_types.hpp"
@@ -37,11 +38,12 @@ enum class StopCode {
   kMapUnusable,       ///< a submap could not be loaded or handed over to
   kError,             ///< anything else that went wrong (a failed write, an observer failed)
   kShutdown,          ///< the runtime shut down during the pass
+  kSourceEnded,       ///< the frame source ended (a recording's last frame) before the route
 };
 
 /// "teach", "repeat"; "completed", "stopped", "cancelled"; "none", "operator", "watchdog",
 /// "sensor_fault", "localization_lost", "off_path", "start_failed", "map_unusable", "error",
-/// "shutdown".
+/// "shutdown", "source_ended".
 std::string_view toString(PassKind kind);
 std::string_view toString(OutcomeKind kind);
 std::string_view toString(StopCode code);
@@ -64,6 +66,9 @@ struct PassSummary {
   double route_length_m = 0.0;
   std::size_t handoffs = 0;
   std::size_t experiences_stored = 0;
+  /// What storing the pass's experiences in the map failed at (empty: all stored, or none
+  /// asked for): the map is read-only, the disk full, ...
+  std::vector<std::string> store_errors;
   // Teach only:
   std::size_t submaps = 0;  ///< written
 };

@@ -144,6 +144,9 @@ class RepeatPass final : public Pass {
   void stop(const std::string& why) override { repeat_.stop(why); }
   std::string finish(std::optional<navigation::TeachSummary>&) override { return {}; }
   std::string abandon(bool) override { return {}; }
+  std::vector<std::string> storeErrors() const override {
+    return repeat_.experienceReport().errors;
+  }
 
  private:
   navigation::FrontEnd front_;

@@ -101,6 +101,11 @@ CommandResult Runtime::Impl::doEndTeach() {
     stopWith(StopCode::kError, std::string("saving the route failed: ") + e.what());
     return refusedResult(Refusal::kSaveFailed, stop_reason_);
   }
+  if (r.teach) {  // frames the pass never saw: counted, said
+    const SensorFaultCounts faults = health_.counts();
+    r.teach->skipped_frames = faults.skipped();
+    if (faults.any()) r.teach->skipped = describe(faults);
+  }
   pass_.reset();
   mode_ = Mode::kIdle;
   last_event_ = "teach of route " + route_ + ": " + r.reason;

@@ -43,6 +43,7 @@ void Runtime::Impl::stopWith(StopCode code, const std::string& why) {
     } catch (const std::exception& e) {
       stop_reason_ += std::string(" (and closing the pass failed: ") + e.what() + ")";
     }
+    takeStoreErrors();
     pass_.reset();
   }
   mode_ = Mode::kStopped;
@@ -62,11 +63,21 @@ void Runtime::Impl::endPass(OutcomeKind outcome, StopCode code, const std::strin
   o.code = code;
   o.reason = reason;
   o.summary = tally_.summary();
+  o.summary.store_errors = std::move(store_errors_);
+  store_errors_.clear();
   last_outcome_ = std::make_shared<const PassOutcome>(o);
   outcome_to_tell_ = std::move(o);
   pass_id_ = {};
   repeat_frame_.reset();
   teach_frame_.reset();
+}
+
+void Runtime::Impl::takeStoreErrors() {
+  try {
+    if (pass_) store_errors_ = pass_->storeErrors();
+  } catch (const std::exception& e) {
+    store_errors_ = {e.what()};
+  }
 }
 
 void Runtime::Impl::startPassChecks() {
@@ -128,6 +139,7 @@ void Runtime::Impl::finishFrame(const PassFrame& frame, double stamp) {
     send(mode_ == Mode::kPaused ? control::VelocityCommand{} : frame.command, stamp);
   if (frame.end == PassFrame::End::kComplete) {
     last_event_ = "repeat of route " + route_ + " complete";
+    takeStoreErrors();
     pass_.reset();
     mode_ = Mode::kIdle;
     mode_seen_ = mode_;

@@ -69,6 +69,8 @@ struct Runtime::Impl : std::enable_shared_from_this<Runtime::Impl> {
   PassId beginPass(PassKind kind, const std::string& route);
   /// The pass ends: its outcome is kept and told to the observers after the next snapshot.
   void endPass(OutcomeKind outcome, StopCode code, const std::string& reason);
+  /// The ending pass's store errors, kept for its outcome (before pass_ is let go).
+  void takeStoreErrors();
   SnapshotPtr makeSnapshot(bool frame, double stamp, const StereoInput* input = nullptr,
                            const PassFrame* pass_frame = nullptr);
   void publish(const SnapshotPtr& snapshot);  ///< setLatest, then deliver
@@ -140,6 +142,7 @@ struct Runtime::Impl : std::enable_shared_from_this<Runtime::Impl> {
   PassKind pass_kind_ = PassKind::kRepeat;
   std::uint64_t passes_started_ = 0;
   PassTally tally_;
+  std::vector<std::string> store_errors_;  ///< of the pass ending now (takeStoreErrors)
   std::shared_ptr<const navigation::RepeatFrame> repeat_frame_;  ///< this pass's latest
   std::shared_ptr<const navigation::TeachFrame> teach_frame_;
   std::shared_ptr<const PassOutcome> last_outcome_;

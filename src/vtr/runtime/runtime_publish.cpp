@@ -13,6 +13,7 @@ SnapshotPtr Runtime::Impl::makeSnapshot(bool frame, double stamp, const StereoIn
   s->sequence = ++sequence_;
   s->stamp = stamp;
   s->frame = frame;
+  s->processed = pass_frame != nullptr;
   s->mode = mode_;
   s->paused_from = mode_ == Mode::kPaused ? paused_from_ : Mode::kIdle;
   const bool running = passRunning();

@@ -61,6 +61,9 @@ struct Snapshot {
   std::uint64_t sequence = 0;  ///< increases with every snapshot
   double stamp = 0.0;          ///< of the frame (the last one, for a mode change)
   bool frame = true;           ///< false: published for a change of mode or a command
+  /// The pass ran this frame (repeat/teach are its record of it); false for a frame skipped
+  /// for a fault (frame_fault), one between passes, and a snapshot that is not a frame.
+  bool processed = false;
   Mode mode = Mode::kIdle;
   Mode paused_from = Mode::kIdle;  ///< kTeaching or kRepeating while kPaused
   std::string route;               ///< route of the pass (empty when none runs)
