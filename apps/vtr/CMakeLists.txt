@@ -25,4 +25,10 @@ if(VTR_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/../shared/data)
   set_tests_properties(Cli.Signals PROPERTIES TIMEOUT 400
                        ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Hardening II: outputs equal to inputs, stale WALs, refused runs, a full disk, frames
+  # counted as what happened to them, passes stored as printed (tests/cli_hardening_test.sh).
+  add_test(NAME Cli.Hardening
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_hardening_test.sh $<TARGET_FILE:vtr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(Cli.Hardening PROPERTIES TIMEOUT 600)
 endif()

@@ -210,6 +210,7 @@ void addMapCommand(CLI::App& app) {
       "upgrade", "Upgrade a map store of an older format in place (one transaction)");
   upgrade->add_option("route", *route, "Map store file of the route")->required();
   upgrade->callback([route] { upgradeStore(*route); });
+  addMapFileCommands(*cmd);
 }
 
 }  // namespace vtr::cli

@@ -6,6 +6,7 @@
 #include "bag_options.hpp"
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "file_roles.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "vtr/io/stereo_dataset.hpp"
@@ -34,6 +35,13 @@ void addOdometryCommand(CLI::App& app) {
   addBagOptions(*cmd, opt->bag, dataset, nullptr);  // last: it widens what needs dataset
   cmd->callback([opt] {
     requireWritable(opt->out, "--out");
+    FileRoles()
+        .input("--dataset", opt->dataset)
+        .input("--bag", opt->bag.bag)
+        .input("--rig", opt->bag.rig)
+        .input("--config", opt->config)
+        .output("--out", opt->out)
+        .check();
     const auto format = io::parseTrajectoryFormat(opt->format);
     const runtime::Config config = loadRunConfig(opt->config);
     const std::shared_ptr<const io::StereoDataset> dataset =

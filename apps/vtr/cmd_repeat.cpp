@@ -23,10 +23,12 @@
 #include "bag_options.hpp"
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "file_roles.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "stopped_line.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
+#include "vtr/io/output_file.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/route_catalog.hpp"
 #include "vtr/passes/dataset_passes.hpp"
@@ -84,16 +86,38 @@ std::string logFile(const RepeatOptions& opt, const char* extension) {
   return here.string();
 }
 
-/// What the pass left in the map: its experiences, or why none.
-std::string experienceLine(const std::filesystem::path& file, const runtime::Config& config) {
+/// What the pass left in the map: its experiences and the figures stored for it, or why
+/// none; then each thing storing failed at.
+std::string experienceLine(const std::filesystem::path& file, const runtime::Config& config,
+                           const runtime::PassSummary& pass) {
+  std::string out;
   if (!config.repeat.experiences.record) return "experiences: not stored (--no-experience)\n";
   const map::RouteInfo route = map::describeRoute(file);
   if (!route.error.empty()) throw std::runtime_error(route.error);
   const map::RoutePass& last = route.passes.back();
-  if (last.info.kind != map::PassKind::kRepeat) return "experiences: not stored (map read-only)\n";
-  return "experiences: pass " + std::to_string(last.info.id.value) + " (" +
-         map::toString(last.info.state) + ") stored " + std::to_string(last.experiences) +
-         " submap experiences; the map holds " + std::to_string(route.experiences) + "\n";
+  if (last.info.kind != map::PassKind::kRepeat) {
+    out = "experiences: not stored\n";
+  } else {
+    char figures[160];
+    std::snprintf(figures, sizeof figures, ", %.1f m, %.1f%% localized", last.info.length_m,
+                  100.0 * last.info.localized_fraction);
+    out = "experiences: pass " + std::to_string(last.info.id.value) + " (" +
+          map::toString(last.info.state) + figures +
+          (last.info.note.empty() ? std::string() : ": " + last.info.note) + ") stored " +
+          std::to_string(last.experiences) + " submap experiences; the map holds " +
+          std::to_string(route.experiences) + "\n";
+  }
+  for (const std::string& e : pass.store_errors) out += "experiences: " + e + "\n";
+  return out;
+}
+
+/// Storing the pass's experiences was asked for (the default) and failed: a non-zero exit,
+/// after the results are printed.
+void requireStored(const runtime::Config& config, const runtime::PassSummary& pass) {
+  if (!config.repeat.experiences.record || pass.store_errors.empty()) return;
+  throw std::runtime_error("storing the pass's experiences failed (" +
+                           std::to_string(pass.store_errors.size()) +
+                           " problem(s) above); give --no-experience to repeat without storing");
 }
 
 /// What to say of a map whose teach was interrupted (empty for a complete one, or one that
@@ -146,27 +170,28 @@ void repeatSim(const RepeatOptions& opt) {
   observers::RepeatResult r = passes::repeatInSim(world, teach_gt, o);
   if (!unfinished.empty() && r.summary.completed)
     r.summary.outcome = "completed the finished part of an unfinished route";
-  std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config)
+  runtime::PassSummary stored;
+  stored.store_errors = r.store_errors;
+  std::cout << eval::summaryTable({r.summary}) << experienceLine(o.map, o.config, stored)
             << "sensor faults: " << runtime::describe(r.faults) << "\n"
             << "log: " << o.log_csv.string() << "\n";
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
-  if (!opt.summary.empty()) {
-    std::ofstream out(opt.summary);
-    out << serialize::summaryJson({r.summary}, r.summary.wall_s);
-    if (!out)
-      throw std::runtime_error("cannot write summary " + opt.summary + ": " + std::strerror(errno));
-  }
+  if (!opt.summary.empty())
+    io::writeFileAtomically(opt.summary, serialize::summaryJson({r.summary}, r.summary.wall_s));
   if (!r.summary.completed)
     throw std::runtime_error("repeat did not complete: " + r.summary.outcome);
+  requireStored(o.config, stored);
 }
 
 void printLocalization(const passes::LocalizeOptions& o, const passes::LocalizeResult& r) {
   const eval::LocalizationSummary& s = r.summary;
   std::printf(
-      "open loop: %zu frames (first %zu, every %zu, gain %.2f), %.1f%% localized, "
-      "longest dropout %zu frames, median %.1f ms per frame, %zu handoffs\n",
-      s.frames, o.first, o.every, o.gain, s.localized_percent, s.longest_dropout_frames,
-      s.median_ms, r.handoffs);
+      "open loop: %zu frames processed of %zu selected (first %zu, every %zu, gain %.2f), "
+      "%zu skipped for sensor faults, %zu after the pass ended; %.1f%% of the processed "
+      "localized, longest dropout %zu frames, median %.1f ms per frame, %zu handoffs\n",
+      s.frames, r.selected, o.first, o.every, o.gain, r.skipped_frames, r.after_end,
+      s.localized_percent, s.longest_dropout_frames, s.median_ms, r.handoffs);
+  if (r.faults.any()) std::printf("sensor faults: %s\n", runtime::describe(r.faults).c_str());
   if (r.have_truth && s.errors > 0)
     std::printf(
         "localization error vs ground truth (submap frame), m: median %.3f, p95 %.3f, "
@@ -177,13 +202,16 @@ void printLocalization(const passes::LocalizeOptions& o, const passes::LocalizeR
                 r.have_truth            ? "no teach ground truth at the submaps' timestamps"
                 : !r.truth_note.empty() ? r.truth_note.c_str()
                                         : "no 6-DoF ground truth in both recordings");
+  const runtime::PassSummary& p = r.outcome.summary;
+  std::printf("pass: %s%s%s, %.1f m driven (VO), %.1f%% of it localized\n",
+              std::string(runtime::toString(r.outcome.outcome)).c_str(),
+              r.outcome.code == runtime::StopCode::kNone ? "" : ": ",
+              r.outcome.code == runtime::StopCode::kNone ? "" : r.outcome.reason.c_str(),
+              p.distance_m, 100.0 * p.localized_fraction);
 }
 
 void writeLocalizationJson(const std::string& file, const eval::LocalizationSummary& s) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write summary " + file + ": " + std::strerror(errno));
-  out << serialize::toJson(s).dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write summary " + file);
+  io::writeFileAtomically(file, serialize::toJson(s).dump(2) + "\n");
 }
 
 /// With --bag: the recording the map was taught from (--teach-bag, --teach-dataset), null
@@ -216,9 +244,11 @@ void repeatDataset(const RepeatOptions& opt) {
           ? passes::localizeDataset(o, openBag(opt.bag, opt.bag.bag), teachRecording(opt))
           : passes::localizeDataset(o);
   printLocalization(o, r);
+  std::cout << experienceLine(o.map, o.config, r.outcome.summary);
   if (!unfinished.empty()) std::cout << "note: " << unfinished << "\n";
   if (!opt.summary.empty()) writeLocalizationJson(opt.summary, r.summary);
   std::cout << "log: " << o.log.string() << "\n";
+  requireStored(o.config, r.outcome.summary);
 }
 
 }  // namespace
@@ -291,6 +321,21 @@ void addRepeatCommand(CLI::App& app, SignalStop& signals) {
       throw std::invalid_argument("repeat: give exactly one of " + recordingChoices() +
                                   " or --sim WORLD");
     if (!opt->summary.empty()) requireWritable(opt->summary, "--summary");
+    // Every output checked against every input before any work (file_roles.hpp).
+    opt->log = logFile(*opt, opt->sim.empty() ? ".open-loop.csv" : ".repeat.csv");
+    FileRoles()
+        .map("--map", opt->map)
+        .input("--sim", opt->sim)
+        .input("--dataset", opt->dataset)
+        .input("--teach-dataset", opt->teach_dataset)
+        .input("--teach-gt", opt->teach_gt)
+        .input("--config", opt->config)
+        .input("--bag", opt->bag.bag)
+        .input("--teach-bag", opt->bag.teach_bag)
+        .input("--rig", opt->bag.rig)
+        .output("--log", opt->log)
+        .output("--summary", opt->summary)
+        .check();
     opt->stop = signals.arm();
     try {
       if (!opt->sim.empty())

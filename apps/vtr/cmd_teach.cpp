@@ -13,6 +13,7 @@
 #include "bag_options.hpp"
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "file_roles.hpp"
 #include "option_checks.hpp"
 #include "stopped_line.hpp"
 #include "vtr/passes/dataset_passes.hpp"
@@ -97,6 +98,14 @@ void addTeachCommand(CLI::App& app, SignalStop& signals) {
     if (int(!opt->dataset.empty()) + int(opt->bag.given()) + int(!opt->sim.empty()) != 1)
       throw std::invalid_argument("teach: give exactly one of " + recordingChoices() +
                                   " or --sim WORLD");
+    FileRoles()
+        .input("--dataset", opt->dataset)
+        .input("--sim", opt->sim)
+        .input("--bag", opt->bag.bag)
+        .input("--rig", opt->bag.rig)
+        .input("--config", opt->config)
+        .output("--map", opt->map)
+        .check();
     const bool replacing = opt->replace && std::filesystem::exists(opt->map);
     opt->stop = signals.arm();
     try {

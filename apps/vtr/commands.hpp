@@ -11,6 +11,8 @@ void addOdometryCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addSimCommand(CLI::App& app);
 void addMapCommand(CLI::App& app);
+/// vtr map copy, vtr map checkpoint (on the `map` subcommand).
+void addMapFileCommands(CLI::App& map);
 /// teach and repeat stop cleanly on SIGINT / SIGTERM (signal_stop.hpp).
 void addTeachCommand(CLI::App& app, SignalStop& signals);
 void addRepeatCommand(CLI::App& app, SignalStop& signals);

@@ -9,9 +9,12 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
+#include <latch>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "vtr/map/map_store.hpp"
@@ -238,6 +241,25 @@ TEST_F(MapMigrationTest, ANewerVersionIsRefusedClearly) {
             std::string::npos);
   EXPECT_NE(storeErrorOf([&] { MapStore::upgrade(file_); }).find(expected), std::string::npos);
   EXPECT_EQ(fileBytes(file_), before);
+}
+
+TEST_F(MapMigrationTest, TwoUpgradesAtOnceReportOneUpgrade) {
+  // Both may read version 1 before either writes; the second must then say it did nothing.
+  for (int trial = 0; trial < 30; ++trial) {
+    const fs::path file = dir_ / ("race-" + std::to_string(trial) + ".vtrmap");
+    fs::copy_file(kV1Map, file);
+    std::latch start(2);
+    std::atomic<int> upgraded{0};
+    const auto upgrade = [&] {
+      start.arrive_and_wait();
+      if (MapStore::upgrade(file).changed()) ++upgraded;
+    };
+    std::thread a(upgrade), b(upgrade);
+    a.join();
+    b.join();
+    EXPECT_EQ(upgraded.load(), 1) << "trial " << trial;
+    EXPECT_EQ(MapStore::open(file).formatVersion(), kMapFormatVersion);
+  }
 }
 
 }  // namespace
