@@ -25,7 +25,7 @@ failed=0
 for w in "${worlds[@]}"; do
   dir="$out/${w//[:\/]/_}"
   echo "== $w (start $lateral m, $heading deg; passes $passes) -> $dir"
-  if ! "$vtr" demo --out "$dir" --world "$w" --passes "$passes" \
+  if ! "$vtr" demo --out "$dir" --overwrite --world "$w" --passes "$passes" \
       --start-lateral "$lateral" --start-heading "$heading" >"$dir.log" 2>&1; then
     failed=$((failed + 1))
   fi

@@ -19,6 +19,12 @@ if(VTR_BUILD_TESTS)
   add_test(NAME Cli.BadInput
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_bad_input_test.sh $<TARGET_FILE:vtr>
                    ${PROJECT_SOURCE_DIR}/../shared/data)
+  # Output folders refused when not empty unless --overwrite, which clears only vtr's files;
+  # output files checked before any work.
+  add_test(NAME Cli.OutputFolders
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_output_folder_test.sh $<TARGET_FILE:vtr>)
+  set_tests_properties(Cli.OutputFolders PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   # SIGINT / SIGTERM during teach and repeat: a clean stop, one line, exit 130 / 143.
   add_test(NAME Cli.Signals
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_signal_test.sh $<TARGET_FILE:vtr>

@@ -5,7 +5,9 @@
 // a report folder: index.html with the figures and the table, summary.json, the
 // ground-truth vehicle tracks in TUM format and the per-frame logs.
 //   vtr demo --out DIR [--quick] [--world paper-route] [--passes plain,lighting,...]
-//            [--start-lateral M] [--start-heading DEG]
+//            [--start-lateral M] [--start-heading DEG] [--reuse-teach | --overwrite]
+// A non-empty --out is refused unless --overwrite (output_folder.hpp), or --reuse-teach,
+// which keeps the teach in it and replaces the rest of the demo's files.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include "config_option.hpp"
 #include "demo_experiences.hpp"
 #include "option_checks.hpp"
+#include "output_folder.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
@@ -38,6 +41,7 @@ struct DemoOptions {
   bool quick = false;
   double max_length = 0.0;
   bool reuse_teach = false;
+  bool overwrite = false;
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::string config;
   std::string passes;  ///< comma-separated pass kinds; empty: the default six (or one, quick)
@@ -46,6 +50,27 @@ struct DemoOptions {
   int experiences = 0;  ///< > 0: the drifting series with and without experiences
   std::uint64_t drift_seed = 1;
 };
+
+/// What the demo writes in --out (the report of repeat_report.hpp at the top, and in with/
+/// and without/ for --experiences); without the teach when `keep_teach`.
+OwnedFiles demoFiles(bool keep_teach) {
+  OwnedFiles owned{{"experiences.md", "experiences.csv"}, {"with", "without"}};
+  if (!keep_teach) owned.files.insert(owned.files.end(), {"teach.vtrmap*", "teach_gt.tum"});
+  for (const std::string folder : {"", "with/", "without/"}) {
+    for (const char* file : {"index.html", "summary.json", "corridor.png", "pitch_roll.png",
+                             "errors.png", "cost.png", "repeat_*.csv", "repeat_*_gt.tum"})
+      owned.files.push_back(folder + file);
+    if (!folder.empty()) owned.files.push_back(folder + "route.vtrmap*");
+  }
+  return owned;
+}
+
+/// --reuse-teach with a teach in `out` to reuse.
+bool reusesTeach(const DemoOptions& opt) {
+  const std::filesystem::path out(opt.out);
+  return opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
+         std::filesystem::exists(out / "teach_gt.tum");
+}
 
 struct DemoRepeat {
   std::string name, changes;
@@ -114,8 +139,7 @@ void describeStore(navigation::TeachSummary& s) {
 
 passes::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
                                     const DemoOptions& opt, const runtime::Config& config) {
-  if (opt.reuse_teach && std::filesystem::exists(out / "teach.vtrmap") &&
-      std::filesystem::exists(out / "teach_gt.tum")) {
+  if (reusesTeach(opt)) {
     std::cout << "demo: reusing the teach pass in " << out.string() << std::endl;
     passes::SimTeachResult teach;
     teach.gt = io::readTrajectory(out / "teach_gt.tum", io::TrajectoryFormat::kTum);
@@ -138,9 +162,13 @@ passes::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::file
 void runDemo(const DemoOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path out(opt.out);
-  std::filesystem::create_directories(out);
   const sim::WorldSpec world = sim::loadWorld(opt.world);
   const runtime::Config config = loadRunConfig(opt.config);
+  const std::vector<DemoRepeat> passes =
+      opt.passes.empty() ? demoRepeats(opt.quick) : parsePasses(opt.passes);
+  const bool reuse = reusesTeach(opt);
+  prepareOutputFolder(out, demoFiles(reuse), opt.overwrite || reuse);
+  std::filesystem::create_directories(out);
   const passes::SimTeachResult teach = teachOrReuse(world, out, opt, config);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
   if (opt.experiences > 0) {
@@ -157,8 +185,6 @@ void runDemo(const DemoOptions& opt) {
   report.title = "vtr demo: " + opt.world;
   report.world = opt.world;
   report.teach = teach.track;
-  const std::vector<DemoRepeat> passes =
-      opt.passes.empty() ? demoRepeats(opt.quick) : parsePasses(opt.passes);
   for (const DemoRepeat& r : passes) {
     passes::SimRepeatOptions o;
     o.name = r.name;
@@ -208,7 +234,11 @@ void addDemoCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "demo", "Teach paper-route in the simulator, repeat it six times, write a report");
   auto opt = std::make_shared<DemoOptions>();
-  cmd->add_option("--out", opt->out, "Report folder (created)")->required();
+  cmd->add_option("--out", opt->out, "Report folder (created; new or empty, unless --overwrite)")
+      ->required();
+  cmd->add_flag("--overwrite", opt->overwrite,
+                "Write into a non-empty --out, deleting first the files a demo writes there "
+                "(its teach map included; other files are kept)");
   cmd->add_flag("--quick", opt->quick, "Teach and one repeat only");
   cmd->add_option("--world", opt->world, "Simulator world (default paper-route)");
   cmd->add_option("--max-length", opt->max_length,
@@ -218,7 +248,8 @@ void addDemoCommand(CLI::App& app) {
                   "Safety stop after driving this far (m) on visual odometry alone")
       ->check(positiveNumber());
   cmd->add_flag("--reuse-teach", opt->reuse_teach,
-                "Reuse teach.vtrmap and teach_gt.tum already in --out");
+                "Reuse teach.vtrmap and teach_gt.tum already in --out (the demo's other "
+                "files there are replaced)");
   cmd->add_option("--passes", opt->passes,
                   "Repeats to run, e.g. plain,reverse,lighting,gravel,gravel-all,objects,lowlight "
                   "(changes joined by '+'); default: the six of the demo");

@@ -1,6 +1,7 @@
 // vtr map: look at a taught route's map store.
 //   vtr map info ROUTE              metadata, passes, the submap list and experiences
-//   vtr map show ROUTE --out DIR    figures like the paper's Fig. 4 and Fig. 5
+//   vtr map show ROUTE --out DIR    figures like the paper's Fig. 4 and Fig. 5 (a non-empty
+//                                   DIR only with --overwrite: output_folder.hpp)
 //   vtr map upgrade ROUTE           upgrade an older map format in place
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "output_folder.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/map/route_catalog.hpp"
@@ -160,11 +162,20 @@ std::vector<map::SubmapId> chainFrom(const map::MapStore& store, map::SubmapId s
   return ids;
 }
 
-void showFigures(const std::string& route, const std::string& out, long long submap, int count) {
+struct ShowOptions {
+  std::string out;
+  long long submap = -1;
+  int count = 6;
+  bool overwrite = false;
+};
+
+void showFigures(const std::string& route, const ShowOptions& opt) {
   const map::MapStore store = map::MapStore::open(route);
   const std::size_t n = store.submapCount();
   if (n == 0) throw std::runtime_error("map store " + route + ": holds no submaps");
-  const map::SubmapId id{submap >= 0 ? submap : static_cast<long long>(n / 2)};
+  const map::SubmapId id{opt.submap >= 0 ? opt.submap : static_cast<long long>(n / 2)};
+  prepareOutputFolder(opt.out, {{"submap_[0-9]*.png", "submaps_[0-9]*.png"}, {}}, opt.overwrite);
+  const std::string& out = opt.out;
   std::filesystem::create_directories(out);
   map::GroundPlaneConfig plane;
   plane.sigma_m = configNumber(store.metadata().config, "plane", "sigma_m", plane.sigma_m);
@@ -173,7 +184,7 @@ void showFigures(const std::string& route, const std::string& out, long long sub
   const auto fig4 = std::filesystem::path(out) / ("submap_" + std::to_string(id.value) + ".png");
   report::drawSubmapFigure(one, store.metadata(), plane, fig4);
   std::vector<map::Submap> run;
-  for (map::SubmapId next : chainFrom(store, id, count)) run.push_back(store.loadSubmap(next));
+  for (map::SubmapId next : chainFrom(store, id, opt.count)) run.push_back(store.loadSubmap(next));
   const auto fig5 = std::filesystem::path(out) / ("submaps_" + std::to_string(id.value) + ".png");
   report::drawSubmapRunFigure(run, fig5);
   std::cout << "wrote " << fig4.string() << " (Fig. 4) and " << fig5.string() << " (Fig. 5, "
@@ -193,19 +204,19 @@ void addMapCommand(CLI::App& app) {
     printMetadata(store, map::describeRoute(*route));
     printSubmaps(store);
   });
-  struct ShowOptions {
-    std::string out;
-    long long submap = -1;
-    int count = 6;
-  };
   auto opt = std::make_shared<ShowOptions>();
   auto* show =
       cmd->add_subcommand("show", "Figures of one submap (Fig. 4) and a run of submaps (Fig. 5)");
   show->add_option("route", *route, "Map store file of the route")->required();
-  show->add_option("--out", opt->out, "Folder for the PNG figures")->required();
+  show->add_option("--out", opt->out,
+                   "Folder for the PNG figures (new or empty, unless --overwrite)")
+      ->required();
+  show->add_flag("--overwrite", opt->overwrite,
+                 "Write into a non-empty --out, deleting first the figures map show wrote there "
+                 "(other files are kept)");
   show->add_option("--submap", opt->submap, "Submap to draw (default: the middle one)");
   show->add_option("--count", opt->count, "Submaps in the Fig. 5 run")->check(CLI::Range(1, 50));
-  show->callback([route, opt] { showFigures(*route, opt->out, opt->submap, opt->count); });
+  show->callback([route, opt] { showFigures(*route, *opt); });
   auto* upgrade = cmd->add_subcommand(
       "upgrade", "Upgrade a map store of an older format in place (one transaction)");
   upgrade->add_option("route", *route, "Map store file of the route")->required();

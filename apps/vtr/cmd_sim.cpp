@@ -2,6 +2,7 @@
 //   vtr sim record  --world paper-route --out DIR   teach pass as a vtr-layout dataset
 //                   [--raw-rig RIG]                 ... as raw images of RIG's cameras
 //   vtr sim preview --world paper-route --out DIR   top-down map and sample frames
+// A non-empty --out is refused unless --overwrite (output_folder.hpp).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "output_folder.hpp"
 #include "vtr/geometry/rotations.hpp"
 #include "vtr/io/rig_file.hpp"
 #include "vtr/io/vtr_dataset.hpp"
@@ -42,7 +44,16 @@ struct SimOptions {
   double start_heading_deg = 0.0;
   int samples = 6;
   std::string raw_rig;  // a rig file with a raw section: record raw images of its cameras
+  bool overwrite = false;
 };
+
+/// What `sim record` writes: the vtr layout of vtr_dataset.hpp.
+const OwnedFiles kRecordingFiles{
+    {"rig.yaml", "times.txt", "groundtruth_camera.tum", "groundtruth_vehicle.tum",
+     "left/[0-9]*.png", "right/[0-9]*.png", "stereo/[0-9]*.png"},
+    {"left", "right", "stereo"}};
+/// What `sim preview` writes.
+const OwnedFiles kPreviewFiles{{"map.png", "sample_[0-9]*_s[0-9]*.png"}, {}};
 
 sim::SimulatorConfig simulatorConfig(const SimOptions& opt) {
   if (!(opt.rate > 0.0 && opt.rate <= 100.0))
@@ -77,9 +88,11 @@ io::RigFile recordingRig(const SimOptions& opt, sim::SimulatorConfig* config) {
 void record(const SimOptions& opt) {
   sim::SimulatorConfig config = simulatorConfig(opt);
   const io::RigFile rig_file = recordingRig(opt, &config);
+  sim::WorldSpec world = sim::loadWorld(opt.world);
+  prepareOutputFolder(opt.out, kRecordingFiles, opt.overwrite);
   std::optional<camera::StereoRemap> to_raw;
   if (rig_file.raw) to_raw = camera::distortMaps(*rig_file.raw, rig_file.rig);
-  sim::Simulator sim(sim::loadWorld(opt.world), config);
+  sim::Simulator sim(std::move(world), config);
   sim.placeAtStart({0.0, opt.start_lateral, opt.start_heading_deg * kDeg});
   sim::TeachPilotConfig pilot_config;
   pilot_config.speed = opt.speed;
@@ -112,7 +125,10 @@ void record(const SimOptions& opt) {
 }
 
 void preview(const SimOptions& opt) {
-  sim::Simulator sim(sim::loadWorld(opt.world), simulatorConfig(opt));
+  sim::WorldSpec world = sim::loadWorld(opt.world);
+  const sim::SimulatorConfig config = simulatorConfig(opt);
+  prepareOutputFolder(opt.out, kPreviewFiles, opt.overwrite);
+  sim::Simulator sim(std::move(world), config);
   std::filesystem::create_directories(opt.out);
   const std::string map_file = opt.out + "/map.png";
   if (!cv::imwrite(map_file, sim::drawTopDownMap(sim.world())))
@@ -144,7 +160,11 @@ void addCommonOptions(CLI::App* cmd, SimOptions* opt) {
          "--world", opt->world,
          "World: a built-in name (paper-route), a .yaml file, or generated:<metres>[:<seed>]")
       ->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output folder")->required();
+  cmd->add_option("--out", opt->out, "Output folder (new or empty, unless --overwrite)")
+      ->required();
+  cmd->add_flag("--overwrite", opt->overwrite,
+                "Write into a non-empty --out, deleting first the files this command writes "
+                "there (other files are kept)");
   cmd->add_option("--seed", opt->seed, "Seed for noise, slip, weaving and changes")
       ->check(wholeNumber(0))
       ->capture_default_str();

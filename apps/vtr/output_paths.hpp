@@ -6,13 +6,14 @@
 
 namespace vtr::cli {
 
-/// True when files can be created in `folder` (it exists, is a folder, and is writable).
+/// True when files can be created in `folder` (it exists, is a folder, and a file made in it
+/// and removed at once could be made: root and /proc fool access(2)).
 bool writableFolder(const std::filesystem::path& folder);
 
 /// Throws std::invalid_argument naming the option and the file, with the reason, unless
-/// `file` can be written: an existing writable regular file, or a new one in a writable
-/// folder (with creates_folders, in the nearest existing ancestor the command creates the
-/// missing folders in).
+/// `file` is a path (not empty) that can be written: an existing writable regular file, or a new
+/// one in a writable folder (with creates_folders, in the nearest existing ancestor the command
+/// creates the missing folders in).
 void requireWritable(const std::filesystem::path& file, const std::string& option,
                      bool creates_folders = false);
 
