@@ -23,7 +23,12 @@ if(VTR_BUILD_TESTS)
   # output files checked before any work.
   add_test(NAME Cli.OutputFolders
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_output_folder_test.sh $<TARGET_FILE:vtr>)
-  set_tests_properties(Cli.OutputFolders PROPERTIES TIMEOUT 600
+  # vtr map info: the length along the route; refuses what a repeat refuses (broken edges,
+  # disagreeing versions). vtr map show --out as an output folder.
+  add_test(NAME Cli.MapInfo
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_map_info_test.sh $<TARGET_FILE:vtr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(Cli.OutputFolders Cli.MapInfo PROPERTIES TIMEOUT 600
                        ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   # SIGINT / SIGTERM during teach and repeat: a clean stop, one line, exit 130 / 143.
   add_test(NAME Cli.Signals

@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
@@ -102,7 +103,7 @@ void printExperiences(const std::vector<map::ExperienceInfo>& experiences, std::
               bytes / 1e6, route_m > 0.0 ? bytes / 1e6 / (route_m / 1000.0) : 0.0, text.c_str());
 }
 
-void printSubmaps(const map::MapStore& store) {
+void printSubmaps(const map::MapStore& store, const map::RouteInfo& route) {
   const std::vector<map::SubmapInfo> list = store.listSubmaps();
   const std::vector<map::SubmapEdge> edges = store.edges();
   const std::vector<map::ExperienceInfo> experiences = store.listExperiences();
@@ -125,11 +126,21 @@ void printSubmaps(const map::MapStore& store) {
   }
   const double n = list.empty() ? 1.0 : static_cast<double>(list.size());
   std::printf(
-      "\n%zu submaps, %zu edges, summed path %.1f m (~%.1f m of route at 50%% overlap), "
-      "%.0f landmarks and %.1f KB per submap\n",
-      list.size(), edges.size(), length, length / 2.0, landmarks / n, bytes / n / 1e3);
-  const std::vector<map::PassInfo> passes = store.listPasses();
-  printExperiences(experiences, list.size(), passes.empty() ? 0.0 : passes.front().length_m);
+      "\n%zu submaps, %zu edges, %.1f m of route (summed submap paths %.1f m, overlaps "
+      "included), %.0f landmarks and %.1f KB per submap\n",
+      list.size(), edges.size(), route.length_m, length, landmarks / n, bytes / n / 1e3);
+  printExperiences(experiences, list.size(), route.length_m);
+}
+
+/// `vtr map info`: everything the store holds, then, when a repeat would refuse the route,
+/// why (exit 1, as for a store that does not open).
+void printInfo(const std::string& file) {
+  const map::MapStore store = map::MapStore::open(file);
+  const map::RouteInfo route = map::describeRoute(file);
+  printMetadata(store, route);
+  printSubmaps(store, route);
+  if (!route.unusable.empty())
+    throw std::runtime_error(route.unusable + " (a repeat refuses this map)");
 }
 
 void upgradeStore(const std::string& route) {
@@ -199,11 +210,7 @@ void addMapCommand(CLI::App& app) {
   auto route = std::make_shared<std::string>();
   auto* info = cmd->add_subcommand("info", "Metadata and submap list of a map store");
   info->add_option("route", *route, "Map store file of the route")->required();
-  info->callback([route] {
-    const map::MapStore store = map::MapStore::open(*route);
-    printMetadata(store, map::describeRoute(*route));
-    printSubmaps(store);
-  });
+  info->callback([route] { printInfo(*route); });
   auto opt = std::make_shared<ShowOptions>();
   auto* show =
       cmd->add_subcommand("show", "Figures of one submap (Fig. 4) and a run of submaps (Fig. 5)");

@@ -5,7 +5,8 @@ vtr_add_module(map DEPS vtr::core vtr::geometry vtr::vision vtr::odometry SQLite
 
 # Test helpers (testing/): synthetic routes and submaps for the tests and benchmarks of map,
 # navigation and others. Not part of the installed library.
-add_library(vtr_map_testing STATIC testing/synthetic_route.cpp testing/store_damage.cpp)
+add_library(vtr_map_testing STATIC testing/synthetic_route.cpp testing/store_damage.cpp
+                                    testing/route_graphs.cpp)
 target_link_libraries(vtr_map_testing PUBLIC vtr::map vtr::camera PRIVATE SQLite::SQLite3
                       vtr_compile_options)
 

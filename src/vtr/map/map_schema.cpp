@@ -128,11 +128,15 @@ void checkVersion(SqliteDb& db, std::int64_t version) {
     db.fail("has map format version " + std::to_string(version) + ", this build reads " + readable);
 }
 
-MapMetadata readMetadata(SqliteDb& db) {
+MapMetadata readMetadata(SqliteDb& db, int version) {
   std::map<std::string, std::string> rows;
   SqliteStatement select(db, "SELECT key, value FROM meta");
   while (select.step()) rows[select.columnText(0)] = select.columnText(1);
   if (rows["format"] != "vtr-map") db.fail("meta table has no format = 'vtr-map' row");
+  if (rows["format_version"] != std::to_string(version))
+    db.fail("meta format_version is '" + rows["format_version"] +
+            "' but the schema is map format version " + std::to_string(version) +
+            " (user_version); the two must agree");
   try {
     return fromKeyValues(rows);
   } catch (const std::invalid_argument& e) {

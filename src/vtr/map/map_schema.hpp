@@ -36,7 +36,9 @@ int checkIdentity(SqliteDb& db);
 /// Throws MapStoreError naming the version when this build does not read `version`.
 void checkVersion(SqliteDb& db, std::int64_t version);
 
-MapMetadata readMetadata(SqliteDb& db);
+/// The metadata rows; throws MapStoreError when they are not a vtr map's of format `version`
+/// (the meta format_version row must repeat the schema's user_version).
+MapMetadata readMetadata(SqliteDb& db, int version);
 void writeMetadata(SqliteDb& db, const MapMetadata& metadata);
 
 }  // namespace vtr::map::schema

@@ -76,7 +76,7 @@ MapStore MapStore::open(const fs::path& file) {
     state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadOnly);
     state->format_version = schema::checkIdentity(*state->db);
     state->opened_version = state->format_version;
-    state->metadata = schema::readMetadata(*state->db);
+    state->metadata = schema::readMetadata(*state->db, state->format_version);
     return MapStore(std::move(state));
   };
   try {
@@ -108,7 +108,7 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
     db.fail("cannot open for writing (the file or its folder is read-only)");
   try {
     state->opened_version = schema::checkIdentity(db);
-    state->metadata = schema::readMetadata(db);
+    state->metadata = schema::readMetadata(db, state->opened_version);
   } catch (const MapStoreError& e) {
     throw refusal(file, e);
   }
@@ -239,6 +239,11 @@ std::vector<SubmapEdge> MapStore::edges() const {
 std::size_t MapStore::submapCount() const {
   const std::lock_guard lock(state_->mutex);
   return static_cast<std::size_t>(state_->db->queryInt("SELECT count(*) FROM submaps"));
+}
+
+double MapStore::referenceLengthM() const {
+  const std::lock_guard lock(state_->mutex);
+  return migration::teachLengthM(*state_->db);
 }
 
 std::int64_t MapStore::fileBytes() const {

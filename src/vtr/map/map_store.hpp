@@ -117,6 +117,9 @@ class MapStore {
   std::vector<SubmapInfo> listSubmaps() const;
   std::vector<SubmapEdge> edges() const;
   std::size_t submapCount() const;
+  /// The route's length along its reference paths, each submap's overlap with the next
+  /// counted once (what finish() stores as the teach pass's length).
+  double referenceLengthM() const;
   /// Size of the store on disk (file plus any WAL) in bytes.
   std::int64_t fileBytes() const;
 

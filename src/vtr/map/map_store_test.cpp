@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "vtr/map/submap_builder.hpp"
+#include "vtr/map/testing/route_graphs.hpp"
 #include "vtr/map/testing/synthetic_route.hpp"
 #include "vtr/map/testing/test_dir.hpp"
 
@@ -264,6 +265,18 @@ TEST_F(MapStoreTest, RejectsAnotherFormatVersion) {
                        "2): open it with a newer vtr"),
             std::string::npos)
       << error;
+}
+
+TEST_F(MapStoreTest, RejectsAMetaFormatVersionThatDisagreesWithTheSchema) {
+  const fs::path file = writeStore("disagree.vtrmap", 2);
+  testing::setMetaRow(file, "format_version", "3");
+  const std::string expected = "map store " + file.string() +
+                               ": meta format_version is '3' but the schema is map format "
+                               "version 2 (user_version); the two must agree";
+  EXPECT_EQ(storeErrorOf([&] { MapStore::open(file); }), expected);
+  EXPECT_EQ(storeErrorOf([&] { MapStore::openForExperiences(file); }), expected);
+  testing::setMetaRow(file, "format_version", "2");
+  EXPECT_EQ(MapStore::open(file).submapCount(), 2u);
 }
 
 TEST_F(MapStoreTest, RejectsATruncatedFile) {

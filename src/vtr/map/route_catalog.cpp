@@ -4,6 +4,7 @@
 #include <map>
 
 #include "vtr/map/map_store.hpp"
+#include "vtr/map/route_chain.hpp"
 
 namespace vtr::map {
 namespace {
@@ -17,11 +18,9 @@ void describeStore(const MapStore& store, RouteInfo& r) {
   r.source = m.source;
   r.format_version = store.formatVersion();
   r.bytes = store.fileBytes();
-  double summed_path = 0.0;
   for (const SubmapInfo& s : store.listSubmaps()) {
     ++r.submaps;
     r.landmarks += static_cast<std::size_t>(s.landmark_count);
-    summed_path += s.path_length_m;
   }
   std::map<std::int64_t, std::size_t> per_pass;
   for (const ExperienceInfo& e : store.listExperiences()) {
@@ -32,11 +31,15 @@ void describeStore(const MapStore& store, RouteInfo& r) {
     const auto found = per_pass.find(p.id.value);
     r.passes.push_back({p, found == per_pass.end() ? 0 : found->second});
   }
-  // The teach pass's length along the reference once saved; before, the submaps' paths at
-  // 50 % overlap.
+  // The teach pass's length along the reference once saved; before, the same measured now.
   const bool taught = !r.passes.empty() && r.passes.front().info.kind == PassKind::kTeach &&
                       r.passes.front().info.length_m > 0.0;
-  r.length_m = taught ? r.passes.front().info.length_m : summed_path / 2.0;
+  r.length_m = taught ? r.passes.front().info.length_m : store.referenceLengthM();
+  try {
+    routeChain(store);
+  } catch (const MapStoreError& e) {
+    r.unusable = e.what();
+  }
 }
 
 }  // namespace

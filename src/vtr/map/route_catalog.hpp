@@ -24,7 +24,7 @@ struct RouteInfo {
   std::filesystem::path file;
   std::string state;      ///< "complete", or "teaching" (interrupted, or being taught now)
   bool complete = false;  ///< the teach finished and saved the route
-  double length_m = 0.0;  ///< along the taught path
+  double length_m = 0.0;  ///< along the taught path (the overlap of submaps counted once)
   std::size_t submaps = 0;
   std::size_t landmarks = 0;      ///< summed over submaps
   std::vector<RoutePass> passes;  ///< the teach first
@@ -33,6 +33,9 @@ struct RouteInfo {
   int format_version = 0;
   std::string created_utc, completed_utc, source;
   std::string error;  ///< not empty: the store does not open, for this reason (the rest unset)
+  /// Not empty: the store opens but a repeat refuses it, for this reason (its edges are not
+  /// one chain: map::routeChain).
+  std::string unusable;
 };
 
 /// Describes the route stored in `file` (opened read-only; a teach writing it meanwhile is

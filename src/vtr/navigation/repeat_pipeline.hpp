@@ -176,8 +176,8 @@ class RepeatPipeline {
   Loaded start_loaded_;                  ///< the start submap while searching
 };
 
-/// The submap ids of a store in route order, following its explicit edges. Throws
-/// RepeatRefused naming the file when the chain is broken.
+/// The submap ids of a store in route order, following its explicit edges
+/// (map::routeChain). Throws RepeatRefused naming the file when the chain is broken.
 std::vector<map::SubmapId> routeChain(const map::MapStore& store);
 
 /// The edge transform T_mto_mfrom between two neighbouring submaps, from either's edges.

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include "vtr/map/route_catalog.hpp"
+#include "vtr/map/testing/route_graphs.hpp"
 #include "vtr/map/testing/store_damage.hpp"
 #include "vtr/map/testing/synthetic_route.hpp"
 #include "vtr/navigation/teach_pipeline.hpp"
@@ -211,6 +213,31 @@ TEST_F(RepeatPipelineTest, RefusesACorruptMap) {
     FAIL() << "a corrupt map was accepted";
   } catch (const RepeatRefused& e) {
     EXPECT_NE(std::string(e.what()).find("bad.vtrmap"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RepeatPipelineTest, RefusesARouteWhoseEdgesAreNotOneChainAsMapInfoSays) {
+  const fs::path gap = dir_ / "gap.vtrmap";
+  map::testing::writeRouteGraph(gap, map::testing::RouteGraph::kGap);
+  try {
+    RepeatPipeline repeat(openRepeatStore(gap), kRig, control::Direction::kForward);
+    FAIL() << "a route with a gap was accepted";
+  } catch (const RepeatRefused& e) {
+    EXPECT_EQ(std::string(e.what()), map::describeRoute(gap).unusable);
+    EXPECT_NE(std::string(e.what()).find("the route has a gap"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RepeatPipelineTest, RefusesAMetaFormatVersionThatDisagreesWithTheSchema) {
+  map::testing::setMetaRow(store(), "format_version", "1");
+  try {
+    openRepeatStore(store());
+    FAIL() << "a map whose meta and schema versions disagree was accepted";
+  } catch (const RepeatRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("meta format_version is '1' but the schema is map "
+                                         "format version 2"),
+              std::string::npos)
+        << e.what();
   }
 }
 

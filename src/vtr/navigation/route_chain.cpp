@@ -1,6 +1,5 @@
 // The route as a chain of submaps: order, edges between neighbours, 2D reference paths.
-#include <map>
-#include <set>
+#include "vtr/map/route_chain.hpp"
 
 #include "vtr/map/projection_frame.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
@@ -8,29 +7,11 @@
 namespace vtr::navigation {
 
 std::vector<map::SubmapId> routeChain(const map::MapStore& store) {
-  const std::vector<map::SubmapInfo> infos = store.listSubmaps();
-  if (infos.empty()) throw RepeatRefused("map " + store.file().string() + " holds no submap");
-  std::map<map::SubmapId, map::SubmapId> next;
-  std::set<map::SubmapId> has_previous;
-  for (const map::SubmapEdge& e : store.edges()) {
-    if (!next.emplace(e.from, e.to).second || !has_previous.insert(e.to).second)
-      throw RepeatRefused("map " + store.file().string() + ": the route branches at submap " +
-                          std::to_string(e.from.value));
+  try {
+    return map::routeChain(store);
+  } catch (const map::MapStoreError& e) {
+    throw RepeatRefused(e.what());
   }
-  std::vector<map::SubmapId> chain;
-  for (const map::SubmapInfo& info : infos)
-    if (!has_previous.contains(info.id)) chain.push_back(info.id);
-  if (chain.size() != 1)
-    throw RepeatRefused("map " + store.file().string() + ": the submaps do not form one chain (" +
-                        std::to_string(chain.size()) + " starts)");
-  for (auto it = next.find(chain.back()); it != next.end() && chain.size() <= infos.size();
-       it = next.find(chain.back()))
-    chain.push_back(it->second);
-  if (chain.size() != infos.size())
-    throw RepeatRefused("map " + store.file().string() + ": the edges link " +
-                        std::to_string(chain.size()) + " of " + std::to_string(infos.size()) +
-                        " submaps");
-  return chain;
 }
 
 std::optional<geometry::Transform> edgeTransform(const map::Submap& from, const map::Submap& to) {
