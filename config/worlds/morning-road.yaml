@@ -27,9 +27,9 @@ objects:
   - {type: box, centre: [6, -1.2], size: [4.5, 1.9, 1.8], material: wall}        # van, parked
   - {type: box, centre: [15, 5.5], size: [4.5, 2.0, 1.7], material: concrete}    # van, verge
   - {type: box, centre: [22, -5.5], size: [6, 4, 3.5], material: wall}           # shed
-  - {type: rock, centre: [31, 9], radius: 0.6, movable: true}
+  - {type: rock, centre: [30.7, 9.25], radius: 0.6, movable: true}  # 0.89 m clear of the route
   - {type: box, centre: [36, 5], size: [1.0, 1.0, 1.0], material: concrete, movable: true}
-  - {type: rock, centre: [40, 18], radius: 0.8}
+  - {type: rock, centre: [40.45, 17.75], radius: 0.8}  # 0.84 m clear
   - {type: box, centre: [44, 21], size: [3, 2, 2.5], yaw_deg: 30, material: wall}
 
 route:

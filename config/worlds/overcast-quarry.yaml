@@ -30,7 +30,7 @@ objects:
   - {type: rock, centre: [7, 3.2], radius: 1.1}
   - {type: rock, centre: [24, 2.5], radius: 0.8, movable: true}
   - {type: rock, centre: [29, -0.8], radius: 0.7}
-  - {type: rock, centre: [33, 3.5], radius: 1.2}
+  - {type: rock, centre: [33, 3.8], radius: 1.2}  # 0.79 m clear of the route
   - {type: box, centre: [38, -3], size: [2.5, 2.5, 2.0], yaw_deg: 40, material: concrete}
   - {type: rock, centre: [41, 4], radius: 0.6, movable: true}
 

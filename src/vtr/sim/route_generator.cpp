@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "vtr/sim/route_clearance.hpp"
 #include "vtr/sim/top_down_map.hpp"
 
 namespace vtr::sim {
@@ -88,8 +89,57 @@ std::vector<Frame2> randomWalk(const GeneratedWorldConfig& c, std::mt19937_64& r
   return path;
 }
 
-void addFeature(WorldSpec& w, const Frame2& f, const GeneratedWorldConfig& c,
+/// Arc length of each waypoint along the route through them: the nearest sample, searched
+/// forward from the previous waypoint's (the curve passes through every waypoint).
+std::vector<double> waypointArcLengths(const Route& route, const std::vector<Vec2>& waypoints) {
+  const std::vector<RoutePoint>& p = route.points();
+  std::vector<double> out;
+  std::size_t from = 0;
+  for (const Vec2& waypoint : waypoints) {
+    double best = 1e300;
+    for (std::size_t j = from; j < p.size(); ++j) {
+      const double d = (Vec2(p[j].x, p[j].y) - waypoint).norm();
+      if (d < best) {
+        best = d;
+        from = j;
+      } else if (d > best + 1.0) {
+        break;  // past it
+      }
+    }
+    out.push_back(p[from].s);
+  }
+  return out;
+}
+
+/// Walls along both sides of the route at arc length s, in 2 m pieces that follow its bends
+/// (one straight 8 m wall cut into the route on a bend).
+void addCorridor(WorldSpec& w, const Route& route, double s, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double side : {-1.0, 1.0}) {
+    const double offset = 1.6 + 0.4 * u(rng);
+    for (double along : {-3.0, -1.0, 1.0, 3.0}) {
+      const RoutePoint p = route.at(s + along);
+      Object wall;
+      wall.centre =
+          Vec2(p.x, p.y) + side * offset * Vec2(-std::sin(p.heading), std::cos(p.heading));
+      wall.yaw = p.heading;
+      wall.size = geometry::Vec3(2.1, 0.25, 2.2);
+      wall.surface = {Material::kWall, 0.9, false};
+      w.objects.push_back(wall);
+    }
+  }
+}
+
+/// A route point: where a feature goes.
+struct RoutePlace {
+  Frame2 f;            ///< the waypoint
+  const Route& route;  ///< the smoothed route through all waypoints
+  double s = 0.0;      ///< the waypoint's arc length on it
+};
+
+void addFeature(WorldSpec& w, const RoutePlace& at, const GeneratedWorldConfig& c,
                 std::mt19937_64& rng) {
+  const Frame2& f = at.f;
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double max_tan = std::tan(c.max_slope_deg * M_PI / 180.0);
   const int kind = static_cast<int>(u(rng) * 5.0);
@@ -122,15 +172,8 @@ void addFeature(WorldSpec& w, const Frame2& f, const GeneratedWorldConfig& c,
   } else if (kind == 3) {  // shallow ditch across the route
     w.terrain.ditches.push_back(
         {f.p - 3.0 * f.left(), f.p + 3.0 * f.left(), 0.15 + 0.15 * u(rng), 1.5 + u(rng)});
-  } else {  // short corridor of walls
-    for (double side : {-1.0, 1.0}) {
-      Object wall;
-      wall.centre = f.p + side * (1.6 + 0.4 * u(rng)) * f.left();
-      wall.yaw = f.heading;
-      wall.size = geometry::Vec3(8.0, 0.25, 2.2);
-      wall.surface = {Material::kWall, 0.9, false};
-      w.objects.push_back(wall);
-    }
+  } else {
+    addCorridor(w, at.route, at.s, rng);
   }
 }
 
@@ -182,6 +225,23 @@ bool pruneSteepFeatures(WorldSpec& w, double max_tilt) {
   return true;
 }
 
+// Drops every object that comes within the load check's clearance (route_clearance.hpp) plus
+// kObjectRoom of the route: clutter placed for one stretch where the route comes back near
+// itself. The room is for the "objects" appearance change, which moves movable ones up to
+// 0.3 sqrt(2) m.
+void dropObjectsInTheWay(WorldSpec& w) {
+  constexpr double kObjectRoom = 0.5;
+  RouteClearanceConfig roomy;
+  roomy.margin += kObjectRoom;
+  std::vector<bool> drop(w.objects.size(), false);
+  for (const RouteObstruction& o : routeObstructions(World(w), roomy))
+    if (o.index) drop[*o.index] = true;
+  std::vector<Object> kept;
+  for (std::size_t i = 0; i < w.objects.size(); ++i)
+    if (!drop[i]) kept.push_back(w.objects[i]);
+  w.objects = std::move(kept);
+}
+
 }  // namespace
 
 GeneratedWorldConfig parseGeneratedName(const std::string& name) {
@@ -211,13 +271,15 @@ WorldSpec generateWorld(const GeneratedWorldConfig& c) {
   w.terrain.roughness = 0.05;
   w.terrain.default_material = Material::kGrass;
   const std::vector<Frame2> path = randomWalk(c, rng);
+  for (const Frame2& f : path) w.route_waypoints.push_back(f.p);
+  const Route route(w.route_waypoints);
+  const std::vector<double> arc = waypointArcLengths(route, w.route_waypoints);
   static const Material ground[] = {Material::kGravel, Material::kSoil, Material::kGrass,
                                     Material::kConcrete, Material::kAsphalt};
   double next_feature = 15.0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const Frame2& f = path[i];
     const double s = i * c.waypoint_spacing;
-    w.route_waypoints.push_back(f.p);
     if (i % 6 == 0) {  // a ground patch every 30 m
       const Material m = ground[static_cast<int>(u(rng) * 5.0) % 5];
       const Vec2 half = Vec2::Constant(14.0 + 6.0 * u(rng));
@@ -225,7 +287,7 @@ WorldSpec generateWorld(const GeneratedWorldConfig& c) {
       if (m == Material::kGravel) w.gravel_regions.push_back({m, f.p - half, f.p + half});
     }
     if (s >= next_feature && s < c.length - 10.0) {
-      addFeature(w, f, c, rng);
+      addFeature(w, {f, route, arc[i]}, c, rng);
       next_feature += c.feature_spacing * (0.7 + 0.6 * u(rng));
     }
     if (i > 2) addClutter(w, f, rng);
@@ -233,6 +295,7 @@ WorldSpec generateWorld(const GeneratedWorldConfig& c) {
   const double max_tilt = (c.max_slope_deg + 2.0) * M_PI / 180.0;
   for (int pass = 0; pass < 10 && pruneSteepFeatures(w, max_tilt); ++pass) {
   }
+  dropObjectsInTheWay(w);
   return w;
 }
 

@@ -2,7 +2,8 @@
 // Procedural worlds for long routes (scale tests): a seeded, smoothly curving
 // route with hills, ramps, banked slopes, ditches, rocks, boxes and short
 // corridors placed along it, and ground materials changing every few tens of
-// metres. The spec is a few bytes per metre; meshes are streamed in tiles by
+// metres. No object comes within the rover's clearance of the route (route_clearance.hpp)
+// plus 0.5 m. The spec is a few bytes per metre; meshes are streamed in tiles by
 // SceneStreamer, so rendering memory does not grow with length.
 #include <cstdint>
 #include <string>

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "vtr/sim/route_clearance.hpp"
 #include "vtr/sim/route_generator.hpp"
 
 namespace vtr::sim {
@@ -269,6 +270,16 @@ void readRoute(const Reader& r, const YAML::Node& n, WorldSpec& spec) {
   }
 }
 
+WorldSpec readWorld(const std::string& name) {
+  if (name.rfind("generated:", 0) == 0) return generateWorld(parseGeneratedName(name));
+  if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") return loadWorldFile(name);
+  const std::string path = builtInWorldsDir() + "/" + name + ".yaml";
+  if (!std::filesystem::exists(path))
+    throw std::invalid_argument("unknown world '" + name + "': no file " + path +
+                                " (use a built-in name, a .yaml path, or generated:<metres>)");
+  return loadWorldFile(path);
+}
+
 }  // namespace
 
 Material parseMaterial(const std::string& name, const std::string& where) {
@@ -328,13 +339,9 @@ std::string builtInWorldsDir() {
 }
 
 WorldSpec loadWorld(const std::string& name) {
-  if (name.rfind("generated:", 0) == 0) return generateWorld(parseGeneratedName(name));
-  if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") return loadWorldFile(name);
-  const std::string path = builtInWorldsDir() + "/" + name + ".yaml";
-  if (!std::filesystem::exists(path))
-    throw std::invalid_argument("unknown world '" + name + "': no file " + path +
-                                " (use a built-in name, a .yaml path, or generated:<metres>)");
-  return loadWorldFile(path);
+  WorldSpec spec = readWorld(name);
+  requireClearRoute(World(spec));
+  return spec;
 }
 
 }  // namespace vtr::sim

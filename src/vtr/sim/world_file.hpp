@@ -9,11 +9,14 @@
 
 namespace vtr::sim {
 
-/// Loads a world file; throws std::invalid_argument naming `path` and the key.
+/// Reads a world file; throws std::invalid_argument naming `path` and the key. Only reads:
+/// loadWorld also checks that the rover fits along the route.
 WorldSpec loadWorldFile(const std::string& path);
 
 /// "paper-route" (any file in the built-in worlds folder, without .yaml),
-/// a path to a .yaml file, or "generated:2000" / "generated:2000:7".
+/// a path to a .yaml file, or "generated:2000" / "generated:2000:7". Throws
+/// std::invalid_argument when the world cannot be read or its route passes through or too
+/// close to an object (route_clearance.hpp: the object and the distance along the route).
 WorldSpec loadWorld(const std::string& name);
 
 /// Folder holding the built-in world files.
