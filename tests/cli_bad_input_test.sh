@@ -152,9 +152,9 @@ expect "calibrate: board syntax" "9by6" "COLSxROWS" -- \
   calibrate --images "$BOARDS/chessboard" --board 9by6 --square 0.025 --out "$WORK/r.yaml"
 expect "calibrate: board too small" "board 1x6" -- \
   calibrate --images "$BOARDS/chessboard" --board 1x6 --square 0.025 --out "$WORK/r.yaml"
-expect "calibrate: zero square" "square size" -- \
+expect "calibrate: zero square" "--square 0: the side of a square must be 0.001 to 1 m" -- \
   calibrate --images "$BOARDS/chessboard" --board 9x6 --square 0 --out "$WORK/r.yaml"
-expect "calibrate: charuco without marker" "marker size" -- \
+expect "calibrate: charuco without marker" "--marker 0: the side of a marker" -- \
   calibrate --images "$BOARDS/chessboard" --pattern charuco --board 8x6 --square 0.04 --out "$WORK/r.yaml"
 calib_dir one-view "$BOARDS/chessboard/left01.jpg" "$BOARDS/chessboard/right01.jpg"
 expect "calibrate: single view" "only 1 pair" -- \
@@ -172,6 +172,48 @@ calib_dir pair-sizes "$BOARDS/chessboard/left01.jpg" "$BOARDS/chessboard/right01
   "$BOARDS/aloe_middlebury/aloeL.jpg" "$BOARDS/aloe_middlebury/aloeR.jpg"
 expect "calibrate: pair sizes" "left02.jpg: is 1282x1110 but the first pair is 640x480" -- \
   calibrate --images "$WORK/pair-sizes" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+# Boards OpenCV cannot search for and squares it asserted on are refused up front.
+expect "calibrate: board OpenCV refuses" "--board 2x2: each side needs 3 to 100 inner corners" -- \
+  calibrate --images "$BOARDS/chessboard" --board 2x2 --square 0.025 --out "$WORK/r.yaml"
+expect "calibrate: tiny square" "--square 1e-300: the side of a square must be 0.001 to 1 m (1 mm to 1 m)" -- \
+  calibrate --images "$BOARDS/chessboard" --board 9x6 --square 1e-300 --out "$WORK/r.yaml"
+# An image OpenCV throws on (a header claiming 10^10 pixels) is named.
+calib_dir huge-header "$BOARDS/chessboard/left01.jpg" "$BOARDS/chessboard/right01.jpg" \
+  "$BOARDS/chessboard/left02.jpg" "$BOARDS/chessboard/right02.jpg"
+printf 'P5\n100000 100000\n255\n\0' > "$WORK/huge-header/left03.pgm"
+cp "$WORK/huge-header/right01.jpg" "$WORK/huge-header/right03.pgm"
+expect "calibrate: image OpenCV throws on" \
+  "huge-header/left03.pgm: OpenCV failed in validateInputImageSize" -- \
+  calibrate --images "$WORK/huge-header" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
+# --out is checked before any work: a folder, or a path ending in /, is refused at once, and
+# nothing of the calibration is printed before the refusal.
+mkdir -p "$WORK/out-folder"
+for out in "$WORK/out-folder" "$WORK/new-folder/"; do
+  why="it is a folder"; [ "$out" = "$WORK/new-folder/" ] && why="a file name is needed, not a folder"
+  msg=$("$VTR" calibrate --images "$BOARDS/chessboard" --board 9x6 --square 0.025 --out "$out" 2>&1)
+  code=$?
+  if [ $code -eq 1 ] && [ "$msg" = "vtr: error: --out $out: cannot be written ($why)" ] &&
+     [ ! -e "$WORK/new-folder" ]; then
+    passed=$((passed + 1)); echo "ok   calibrate: --out $out refused before the work"
+  else
+    failed=$((failed + 1)); echo "FAIL calibrate --out $out: exit $code: $msg"
+  fi
+done
+expect "calibrate: page is a folder" "--page $WORK/out-folder: cannot be written (it is a folder)" -- \
+  calibrate --images "$BOARDS/chessboard" --board 9x6 --square 0.025 --out "$WORK/r.yaml" \
+  --page "$WORK/out-folder"
+# ROS camera_calibration's names (left-0000.png / right-0000.png) pair; an unpaired one is named.
+mkdir -p "$WORK/ros-names"
+for i in 01 02 03 04 05 06 07 08 09 10 11 12 13 14; do
+  cp "$BOARDS/chessboard/left$i.jpg" "$WORK/ros-names/left-00$i.jpg"
+  cp "$BOARDS/chessboard/right$i.jpg" "$WORK/ros-names/right-00$i.jpg"
+done
+expect_ok "calibrate: ROS camera_calibration names" "used 14 of 14 pairs" -- \
+  calibrate --images "$WORK/ros-names" --board 9x6 --square 0.025 --out "$WORK/ros-cal/rig.yaml"
+rm "$WORK/ros-names/right-0006.jpg"
+expect "calibrate: unpaired ROS name" \
+  "left-0006.jpg: no right image to pair it with (no right-0006.jpg; 14 left images, 13 right)" -- \
+  calibrate --images "$WORK/ros-names" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
 expect "check-rig: missing dataset" "$WORK/nothing-here" -- check-rig --dataset "$WORK/nothing-here"
 expect "sim record: raw rig without raw section" "needs a raw section" -- \
   sim record --frames 1 --raw-rig "$WORK/good/rig.yaml" --out "$WORK/raw-sim"

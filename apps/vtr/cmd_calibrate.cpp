@@ -5,7 +5,9 @@
 
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "vtr/calibration/calibrate_folder.hpp"
+#include "vtr/calibration/calibration_error.hpp"
 #include "vtr/calibration/calibration_page.hpp"
 #include "vtr/calibration/calibration_summary.hpp"
 #include "vtr/io/rig_file.hpp"
@@ -32,8 +34,20 @@ calibration::BoardConfig boardConfig(const CalibrateOptions& opt) {
   return board;
 }
 
+std::string pagePath(const CalibrateOptions& opt) {
+  return opt.page.empty() ? std::filesystem::path(opt.out).replace_extension(".png").string()
+                          : opt.page;
+}
+
+void createFolderOf(const std::filesystem::path& file) {
+  if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
+}
+
 void calibrate(const CalibrateOptions& opt) {
   const calibration::BoardConfig board = boardConfig(opt);
+  const std::string page = pagePath(opt);
+  requireWritable(opt.out, "--out", true);  // before minutes of work, not after
+  requireWritable(page, opt.page.empty() ? "the page (--out with .png)" : "--page", true);
   calibration::CalibrationConfig config;
   config.distortion_coefficients = opt.distortion;
   config.alpha = opt.alpha;
@@ -44,12 +58,9 @@ void calibrate(const CalibrateOptions& opt) {
   rig_file.rig = run.calibration.rectified.rig;
   rig_file.raw = run.calibration.rectified.raw;
   if (opt.side_by_side) rig_file.frames = io::FrameLayout::kSideBySide;
-  const std::filesystem::path folder = std::filesystem::path(opt.out).parent_path();
-  if (!folder.empty()) std::filesystem::create_directories(folder);
+  createFolderOf(opt.out);
   io::writeRigFile(opt.out, rig_file);
-  const std::string page = opt.page.empty()
-                               ? std::filesystem::path(opt.out).replace_extension(".png").string()
-                               : opt.page;
+  createFolderOf(page);
   calibration::writeCalibrationPage(page, run, board);
   std::cout << "wrote " << opt.out << " and " << page << "\n";
 }
@@ -84,7 +95,13 @@ void addCalibrateCommand(CLI::App& app) {
                   "Rectification: 0 keeps only valid pixels, 1 keeps every raw pixel")
       ->check(numberIn(0.0, 1.0))
       ->capture_default_str();
-  cmd->callback([opt] { calibrate(*opt); });
+  cmd->callback([opt] {
+    try {
+      calibrate(*opt);
+    } catch (const cv::Exception& e) {  // one the steps did not name a file for
+      throw calibration::openCvError("calibrate --images " + opt->images, e);
+    }
+  });
 }
 
 }  // namespace vtr::cli

@@ -19,6 +19,7 @@ void requireWritable(const fs::path& file, const std::string& option, bool creat
   const auto refuse = [&](const std::string& why) {
     throw std::invalid_argument(option + " " + file.string() + ": cannot be written (" + why + ")");
   };
+  if (file.empty() || !file.has_filename()) refuse("a file name is needed, not a folder");
   std::error_code ec;
   if (fs::exists(file, ec)) {
     if (fs::is_directory(file, ec)) refuse("it is a folder");

@@ -10,9 +10,9 @@ namespace vtr::cli {
 bool writableFolder(const std::filesystem::path& folder);
 
 /// Throws std::invalid_argument naming the option and the file, with the reason, unless
-/// `file` can be written: an existing writable regular file, or a new one in a writable
-/// folder (with creates_folders, in the nearest existing ancestor the command creates the
-/// missing folders in).
+/// `file` can be written: a path with a file name (not "out/"), an existing writable file, or a new
+/// one in a writable folder (with creates_folders, in the nearest existing ancestor the command
+/// creates the missing folders in).
 void requireWritable(const std::filesystem::path& file, const std::string& option,
                      bool creates_folders = false);
 

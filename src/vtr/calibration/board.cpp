@@ -13,6 +13,9 @@ namespace vtr::calibration {
 namespace {
 
 constexpr int kMaxBoardSide = 100;
+constexpr double kMinSquare = 0.001;  ///< metres
+constexpr double kMaxSquare = 1.0;
+constexpr double kMinMarker = 0.0005;
 
 const std::vector<std::pair<const char*, cv::aruco::PREDEFINED_DICTIONARY_NAME>>& dictionaries() {
   using namespace cv::aruco;
@@ -110,21 +113,24 @@ BoardType parseBoardType(const std::string& text) {
 std::optional<std::string> validationError(const BoardConfig& b) {
   std::ostringstream os;
   const bool charuco = b.type == BoardType::kCharuco;
-  const int min_side = charuco ? 3 : 2;
+  // cv::findChessboardCorners refuses a pattern of fewer than 3 inner corners either way
+  // ("Both width and height of the pattern should have bigger than 2"); a ChArUco board of
+  // 3x3 squares has 2x2 inner corners.
+  const int min_side = 3;
   if (b.cols < min_side || b.rows < min_side || b.cols > kMaxBoardSide || b.rows > kMaxBoardSide) {
-    os << "board " << b.cols << "x" << b.rows << ": each side needs " << min_side << " to "
+    os << "--board " << b.cols << "x" << b.rows << ": each side needs " << min_side << " to "
        << kMaxBoardSide << (charuco ? " squares" : " inner corners");
     return os.str();
   }
-  if (!(std::isfinite(b.square) && b.square > 0.0 && b.square < 1.0)) {
-    os << "square size " << b.square << " m: must be in (0, 1) metres"
-       << (b.square >= 1.0 ? " (in metres: 25 mm is 0.025)" : "");
+  if (!(std::isfinite(b.square) && b.square >= kMinSquare && b.square <= kMaxSquare)) {
+    os << "--square " << b.square << ": the side of a square must be " << kMinSquare << " to "
+       << kMaxSquare << " m (1 mm to 1 m)" << (b.square > kMaxSquare ? "; 25 mm is 0.025" : "");
     return os.str();
   }
   if (!charuco) return std::nullopt;
-  if (!(std::isfinite(b.marker) && b.marker > 0.0 && b.marker < b.square)) {
-    os << "marker size " << b.marker << " m: must be > 0 and smaller than the square (" << b.square
-       << " m)";
+  if (!(std::isfinite(b.marker) && b.marker >= kMinMarker && b.marker < b.square)) {
+    os << "--marker " << b.marker << ": the side of a marker must be at least " << kMinMarker
+       << " m and smaller than the square (" << b.square << " m)";
     return os.str();
   }
   const auto d = dictionary(b.dictionary);

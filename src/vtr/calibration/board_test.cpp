@@ -20,15 +20,44 @@ TEST(Board, ParsesSizesAndRefusesNonsense) {
   b.square = 0.025;
   EXPECT_EQ(errorOf(b), "");
   b.cols = 1;
-  EXPECT_NE(errorOf(b).find("needs 2 to 100 inner corners"), std::string::npos) << errorOf(b);
+  EXPECT_EQ(errorOf(b), "--board 1x6: each side needs 3 to 100 inner corners");
   b.cols = 9;
   b.rows = 1000;
-  EXPECT_NE(errorOf(b).find("board 9x1000"), std::string::npos);
+  EXPECT_EQ(errorOf(b), "--board 9x1000: each side needs 3 to 100 inner corners");
   b.rows = 6;
-  for (double square : {0.0, -0.02, 25.0, std::nan("")}) {
+  for (double square : {0.0, -0.02, 1e-300, 0.00099, 1.001, std::nan("")}) {
     b.square = square;
-    EXPECT_NE(errorOf(b).find("square size"), std::string::npos) << square;
+    EXPECT_NE(errorOf(b).find(": the side of a square must be 0.001 to 1 m (1 mm to 1 m)"),
+              std::string::npos)
+        << square << ": " << errorOf(b);
   }
+  b.square = 1e-300;
+  EXPECT_EQ(errorOf(b), "--square 1e-300: the side of a square must be 0.001 to 1 m (1 mm to 1 m)");
+  b.square = 25.0;
+  EXPECT_EQ(errorOf(b),
+            "--square 25: the side of a square must be 0.001 to 1 m (1 mm to 1 m); 25 mm is 0.025");
+  for (double square : {0.001, 0.025, 1.0}) {
+    b.square = square;
+    EXPECT_EQ(errorOf(b), "") << square;
+  }
+}
+
+// cv::findChessboardCorners throws for fewer than 3 inner corners either way: refused before.
+TEST(Board, ChessboardsNeedThreeInnerCornersEachWay) {
+  BoardConfig b;
+  b.square = 0.025;
+  for (auto [cols, rows] : {std::pair{2, 2}, {2, 6}, {9, 2}}) {
+    b.cols = cols;
+    b.rows = rows;
+    EXPECT_EQ(errorOf(b), "--board " + std::to_string(cols) + "x" + std::to_string(rows) +
+                              ": each side needs 3 to 100 inner corners");
+    EXPECT_THROW(BoardDetector{b}, std::invalid_argument);
+  }
+  b.cols = 3;
+  b.rows = 3;
+  EXPECT_EQ(errorOf(b), "");
+  const BoardDetector detector(b);  // OpenCV's smallest pattern: searched for without throwing
+  EXPECT_FALSE(detector.detect(cv::Mat(48, 64, CV_8UC1, cv::Scalar(128))).found());
 }
 
 TEST(Board, CharucoNeedsAMarkerAndAKnownDictionary) {
@@ -37,7 +66,12 @@ TEST(Board, CharucoNeedsAMarkerAndAKnownDictionary) {
   b.cols = 8;
   b.rows = 6;
   b.square = 0.04;
-  EXPECT_NE(errorOf(b).find("marker size"), std::string::npos);
+  EXPECT_EQ(errorOf(b),
+            "--marker 0: the side of a marker must be at least 0.0005 m and smaller than the "
+            "square (0.04 m)");
+  b.marker = 1e-300;  // cv::aruco::CharucoBoard::create asserted on it
+  EXPECT_NE(errorOf(b).find("--marker 1e-300: the side of a marker must be at least"),
+            std::string::npos);
   b.marker = 0.05;
   EXPECT_NE(errorOf(b).find("smaller than the square"), std::string::npos);
   b.marker = 0.03;

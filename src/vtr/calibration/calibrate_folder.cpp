@@ -52,7 +52,11 @@ PairDetection detectPair(const ImagePair& pair, const BoardDetector& detector, c
                            " but the first pair is " + sizeText(*size) +
                            ": all pairs must have the same size");
   }
-  PairDetection d{pair, detector.detect(images.left), detector.detect(images.right), false, ""};
+  auto detect = [&](const std::filesystem::path& file, const cv::Mat& image) {
+    return orCalibrationError(file.string(), [&] { return detector.detect(image); });
+  };
+  PairDetection d{pair, detect(pair.left, images.left), detect(pair.right, images.right), false,
+                  ""};
   if (!d.left.found() && !d.right.found()) {
     d.problem = "board not found in either image";
   } else if (!d.left.found()) {
@@ -130,8 +134,11 @@ CalibrationRun calibrateFolder(const std::filesystem::path& dir, const BoardConf
         "; check --board (it counts inner corners: a chessboard of 10x7 "
         "squares is 9x6) and --pattern");
   }
-  run.calibration = calibrateStereo(used, run.image_size, config);
-  run.check = checkOnBoards(run.calibration.rectified, used, board.square);
+  const std::string what = dir.string() + " (" + std::to_string(used.size()) + " pairs)";
+  run.calibration =
+      orCalibrationError(what, [&] { return calibrateStereo(used, run.image_size, config); });
+  run.check = orCalibrationError(
+      what, [&] { return checkOnBoards(run.calibration.rectified, used, board.square); });
   return run;
 }
 

@@ -130,8 +130,9 @@ cv::Mat drawCalibrationPage(const CalibrationRun& run, const BoardConfig& board)
 
 void writeCalibrationPage(const std::filesystem::path& file, const CalibrationRun& run,
                           const BoardConfig& board) {
-  if (!cv::imwrite(file.string(), drawCalibrationPage(run, board)))
-    throw CalibrationError(file.string() + ": cannot write the calibration page");
+  const bool written = orCalibrationError(
+      file.string(), [&] { return cv::imwrite(file.string(), drawCalibrationPage(run, board)); });
+  if (!written) throw CalibrationError(file.string() + ": cannot write the calibration page");
 }
 
 }  // namespace vtr::calibration

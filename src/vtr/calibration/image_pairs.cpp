@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vtr/calibration/calibration_error.hpp"
+#include "vtr/calibration/side_names.hpp"
 
 namespace vtr::calibration {
 namespace {
@@ -35,47 +36,76 @@ std::vector<fs::path> imagesIn(const fs::path& dir) {
   return files;
 }
 
-/// Pairs two name -> file maps; a name on one side only is an error.
-std::vector<ImagePair> pairUp(const std::map<std::string, fs::path>& left,
-                              const std::map<std::string, fs::path>& right) {
-  for (const auto& [name, file] : left) {
-    if (!right.count(name)) {
-      throw CalibrationError(file.string() + ": no right image to pair it with (" +
-                             std::to_string(left.size()) + " left images, " +
-                             std::to_string(right.size()) + " right)");
+/// One image of a pair, under the key it shares with its partner.
+struct SideFile {
+  fs::path file;
+  std::string name;     ///< the pair's name
+  std::string partner;  ///< the partner's file name, for the message when it is missing
+};
+using SideFiles = std::map<std::string, SideFile>;
+
+/// Pairs left and right images by key; an image on one side only is an error.
+std::vector<ImagePair> pairUp(const SideFiles& left, const SideFiles& right) {
+  const std::string counts =
+      std::to_string(left.size()) + " left images, " + std::to_string(right.size()) + " right";
+  auto check = [&](const SideFiles& side, const SideFiles& other, const char* missing) {
+    for (const auto& [key, f] : side) {
+      if (!other.count(key)) {
+        throw CalibrationError(f.file.string() + ": no " + missing + " image to pair it with (no " +
+                               f.partner + "; " + counts + ")");
+      }
     }
-  }
-  for (const auto& [name, file] : right) {
-    if (!left.count(name)) {
-      throw CalibrationError(file.string() + ": no left image to pair it with (" +
-                             std::to_string(left.size()) + " left images, " +
-                             std::to_string(right.size()) + " right)");
-    }
-  }
+  };
+  check(left, right, "right");
+  check(right, left, "left");
   std::vector<ImagePair> pairs;
-  for (const auto& [name, file] : left) pairs.push_back({name, file, right.at(name), false});
+  std::map<std::string, int> names;
+  for (const auto& [key, f] : left) {
+    pairs.push_back({f.name, f.file, right.at(key).file, false});
+    ++names[f.name];
+  }
+  for (ImagePair& p : pairs) {  // names that collapse to one ("a_1", "a-1"): the file name
+    if (names[p.name] > 1) p.name = p.left.filename().string();
+  }
   return pairs;
 }
 
-std::vector<ImagePair> prefixedPairs(const fs::path& dir) {
-  std::map<std::string, fs::path> left, right;
+void add(SideFiles& side, const std::string& key, SideFile f, const char* which) {
+  const auto [it, fresh] = side.emplace(key, f);
+  if (!fresh) {
+    throw CalibrationError(it->second.file.string() + " and " + f.file.filename().string() +
+                           " are both the " + which + " image of pair " + f.name);
+  }
+}
+
+std::vector<ImagePair> namedPairs(const fs::path& dir) {
+  SideFiles left, right;
   for (const fs::path& file : imagesIn(dir)) {
-    const std::string name = lower(file.filename().string());
-    if (name.starts_with("left")) left[file.stem().string().substr(4)] = file;
-    if (name.starts_with("right")) right[file.stem().string().substr(5)] = file;
+    const std::optional<SideName> n = sideOfFileName(file.filename().string());
+    if (!n) continue;  // neither left nor right: not a calibration image
+    const bool is_left = n->side == Side::kLeft;
+    add(is_left ? left : right, n->key, {file, n->name, n->partner}, is_left ? "left" : "right");
   }
   return pairUp(left, right);
 }
 
 std::vector<ImagePair> folderPairs(const fs::path& dir) {
-  std::map<std::string, fs::path> left, right;
-  for (const fs::path& file : imagesIn(dir / "left")) left[file.filename().string()] = file;
-  for (const fs::path& file : imagesIn(dir / "right")) right[file.filename().string()] = file;
+  SideFiles left, right;
+  for (const fs::path& file : imagesIn(dir / "left")) {
+    const std::string name = file.filename().string();
+    left[name] = {file, name, (fs::path("right") / name).string()};
+  }
+  for (const fs::path& file : imagesIn(dir / "right")) {
+    const std::string name = file.filename().string();
+    right[name] = {file, name, (fs::path("left") / name).string()};
+  }
   return pairUp(left, right);
 }
 
 cv::Mat readGray(const fs::path& file) {
-  const cv::Mat image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  // imread throws when a header claims more than CV_IO_MAX_IMAGE_PIXELS.
+  const cv::Mat image = orCalibrationError(
+      file.string(), [&] { return cv::imread(file.string(), cv::IMREAD_GRAYSCALE); });
   if (image.empty()) throw CalibrationError(file.string() + ": unreadable or corrupt image");
   return image;
 }
@@ -96,14 +126,15 @@ std::vector<ImagePair> listImagePairs(const fs::path& dir, bool side_by_side) {
   } else if (fs::is_directory(dir / "left") && fs::is_directory(dir / "right")) {
     pairs = folderPairs(dir);
   } else {
-    pairs = prefixedPairs(dir);
+    pairs = namedPairs(dir);
   }
   if (pairs.empty()) {
     throw CalibrationError(dir.string() + (side_by_side
                                                ? ": no images (png, jpg, ...) for --side-by-side"
-                                               : ": no calibration images: expected left*/right* "
-                                                 "image files, left/ and right/ folders, or "
-                                                 "--side-by-side"));
+                                               : ": no calibration images: expected pairs of "
+                                                 "image files named left/right (left01.png, "
+                                                 "0_left.jpg, left-0000.png, ...), left/ and "
+                                                 "right/ folders, or --side-by-side"));
   }
   return pairs;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // The stereo image pairs of a calibration folder, in one of three layouts:
 //
-//   DIR/left01.jpg, DIR/right01.jpg ...   paired by what follows "left"/"right"
-//                                         (OpenCV's sample layout)
+//   DIR/left01.jpg, DIR/right01.jpg ...   names that differ only by left / right: OpenCV's
+//   DIR/0_left.jpg, DIR/left-0000.png     sample, MRPT, ROS camera_calibration (side_names.hpp)
 //   DIR/left/NAME, DIR/right/NAME          paired by file name
 //   DIR/NAME (side_by_side)                each image holds left | right halves
 //
@@ -18,7 +18,7 @@
 namespace vtr::calibration {
 
 struct ImagePair {
-  std::string name;                   ///< "01" for left01.jpg/right01.jpg, the file name otherwise
+  std::string name;  ///< "01" for left01.jpg/right01.jpg (side_names.hpp), the file name otherwise
   std::filesystem::path left, right;  ///< the same file for a side-by-side image
   bool side_by_side = false;
 };

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "vtr/calibration/calibrate_folder.hpp"
@@ -46,6 +47,49 @@ TEST(ImagePairs, PairsTheOpenCvSampleByNumber) {
   EXPECT_EQ(pairs[0].name, "01");
   EXPECT_EQ(pairs[0].left.filename(), "left01.jpg");
   EXPECT_EQ(pairs[13].right.filename(), "right14.jpg");
+}
+
+// MRPT writes 0_left.jpg / 0_right.jpg, ROS camera_calibration left-0000.png / right-0000.png.
+TEST(ImagePairs, PairsMrptAndRosNames) {
+  for (const auto& [left, right, first] : {std::tuple{"%d_left.png", "%d_right.png", "0"},
+                                           {"left-%04d.png", "right-%04d.png", "0000"},
+                                           {"Cam_Left_%d.png", "Cam_Right_%d.png", "Cam_0"}}) {
+    io::testing::TestFolder dir("pairs");
+    char name[64];
+    for (int i = 0; i < 3; ++i) {
+      std::snprintf(name, sizeof name, left, i);
+      writeImage(dir.path() / name, {64, 48});
+      std::snprintf(name, sizeof name, right, i);
+      writeImage(dir.path() / name, {64, 48});
+    }
+    writeImage(dir.path() / "board.png", {64, 48});  // neither side: not a calibration image
+    io::testing::writeText(dir.path() / "ost.yaml", "camera_name: narrow_stereo\n");
+    const auto pairs = listImagePairs(dir.path(), false);
+    ASSERT_EQ(pairs.size(), 3u) << left;
+    EXPECT_EQ(pairs[0].name, first) << left;
+    std::snprintf(name, sizeof name, right, 2);
+    EXPECT_EQ(pairs[2].right.filename(), name);
+    EXPECT_EQ(loadPair(pairs[2]).left.size(), cv::Size(64, 48));
+  }
+}
+
+TEST(ImagePairs, UnpairedAndDoubledImagesAreNamedWithThePartnerLookedFor) {
+  io::testing::TestFolder dir("pairs");
+  writeImage(dir.path() / "0_left.png", {64, 48});
+  writeImage(dir.path() / "0_right.png", {64, 48});
+  writeImage(dir.path() / "1_left.png", {64, 48});
+  EXPECT_EQ(errorOf([&] { listImagePairs(dir.path(), false); }),
+            (dir.path() / "1_left.png").string() +
+                ": no right image to pair it with (no 1_right.png; 2 left images, 1 right)");
+  fs::rename(dir.path() / "1_left.png", dir.path() / "right-7.png");
+  EXPECT_EQ(errorOf([&] { listImagePairs(dir.path(), false); }),
+            (dir.path() / "right-7.png").string() +
+                ": no left image to pair it with (no left-7.png; 1 left images, 2 right)");
+  fs::remove(dir.path() / "right-7.png");
+  writeImage(dir.path() / "0_Left.png", {64, 48});
+  EXPECT_EQ(
+      errorOf([&] { listImagePairs(dir.path(), false); }),
+      (dir.path() / "0_Left.png").string() + " and 0_left.png are both the left image of pair 0");
 }
 
 TEST(ImagePairs, FoldersAndSideBySide) {
@@ -117,6 +161,31 @@ TEST(ImagePairs, UnreadableImageIsNamed) {
   io::testing::writeText(dir.path() / "right1.png", "not a png");
   EXPECT_CONTAINS(errorOf([&] { loadPair(listImagePairs(dir.path(), false).at(0)); }),
                   "left1.png: unreadable or corrupt image");
+}
+
+// cv::imread throws (validateInputImageSize) for a header claiming more pixels than
+// CV_IO_MAX_IMAGE_PIXELS; that escaped as OpenCV's own text, naming no file.
+TEST(ImagePairs, AnImageOpenCvThrowsOnIsNamed) {
+  io::testing::TestFolder dir("pairs");
+  io::testing::writeText(dir.path() / "left1.pgm", std::string("P5\n100000 100000\n255\n") + '\0');
+  writeImage(dir.path() / "right1.pgm", {64, 48});
+  EXPECT_EQ(errorOf([&] { loadPair(listImagePairs(dir.path(), false).at(0)); }),
+            (dir.path() / "left1.pgm").string() +
+                ": OpenCV failed in validateInputImageSize: pixels <= CV_IO_MAX_IMAGE_PIXELS");
+}
+
+// Any cv::Exception becomes a CalibrationError naming what was being worked on.
+TEST(ImagePairs, OpenCvExceptionsBecomeCalibrationErrors) {
+  const std::string error = errorOf([] {
+    orCalibrationError("board.png", [] {
+      std::vector<cv::Point2f> corners;  // a 2x2 pattern: OpenCV refuses it
+      return cv::findChessboardCorners(cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)), {2, 2}, corners);
+    });
+  });
+  EXPECT_EQ(error,
+            "board.png: OpenCV failed in findChessboardCorners: Both width and height of the "
+            "pattern should have bigger than 2");
+  EXPECT_EQ(orCalibrationError("x", [] { return 42; }), 42);
 }
 
 }  // namespace
