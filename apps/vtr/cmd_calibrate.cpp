@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "file_roles.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "vtr/calibration/calibrate_folder.hpp"
@@ -48,6 +49,11 @@ void calibrate(const CalibrateOptions& opt) {
   const std::string page = pagePath(opt);
   requireWritable(opt.out, "--out", true);  // before minutes of work, not after
   requireWritable(page, opt.page.empty() ? "the page (--out with .png)" : "--page", true);
+  FileRoles()
+      .inputFolderOpenForOutputs("--images", opt.images)
+      .output("--out", opt.out)
+      .output(opt.page.empty() ? "the page (--out with .png)" : "--page", page)
+      .check();
   calibration::CalibrationConfig config;
   config.distortion_coefficients = opt.distortion;
   config.alpha = opt.alpha;

@@ -49,6 +49,11 @@ FileRoles& FileRoles::input(const std::string& option, const fs::path& path) {
   return *this;
 }
 
+FileRoles& FileRoles::inputFolderOpenForOutputs(const std::string& option, const fs::path& path) {
+  if (!path.empty()) inputs_.push_back({option, path, option + " " + path.string(), true});
+  return *this;
+}
+
 FileRoles& FileRoles::map(const std::string& option, const fs::path& path) {
   if (path.empty()) return *this;
   input(option, path);
@@ -74,7 +79,7 @@ void FileRoles::check() const {
       if (same(out[o], in[i]))
         throw std::invalid_argument(output + " is the same file as " + input +
                                     ": refusing to overwrite an input (give another path)");
-      if (inside(out[o], in[i]))
+      if (!inputs_[i].outputs_inside && inside(out[o], in[i]))
         throw std::invalid_argument(output + " is inside the input folder " + input +
                                     ": refusing to write into an input (give a path outside it)");
     }

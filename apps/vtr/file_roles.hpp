@@ -14,6 +14,10 @@ class FileRoles {
  public:
   /// A file or folder the command reads (empty paths are ignored).
   FileRoles& input(const std::string& option, const std::filesystem::path& path);
+  /// A folder the command reads whose other files it ignores (calibration images): outputs
+  /// may be written inside it, only not over what it reads.
+  FileRoles& inputFolderOpenForOutputs(const std::string& option,
+                                       const std::filesystem::path& path);
   /// A map store the command reads (or adds experiences to): its sidecars (-wal, -shm,
   /// -journal) are inputs too.
   FileRoles& map(const std::string& option, const std::filesystem::path& path);
@@ -27,6 +31,7 @@ class FileRoles {
     std::string option;
     std::filesystem::path path;
     std::string named;  ///< how a message names it
+    bool outputs_inside = false;
   };
   std::vector<Role> inputs_, outputs_;
 };
