@@ -1,1 +1,1 @@
-vtr_add_module(core)
+vtr_add_module(core DEPS yaml-cpp)
