@@ -1,1 +1,1 @@
-vtr_add_module(config DEPS vtr::runtime yaml-cpp)
+vtr_add_module(config DEPS vtr::core vtr::runtime yaml-cpp)

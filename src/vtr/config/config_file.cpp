@@ -2,13 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <iterator>
-#include <system_error>
-
 #include "vtr/config/config_fields.hpp"
 #include "vtr/config/yaml_reader.hpp"
 #include "vtr/config/yaml_writer.hpp"
+#include "vtr/core/text_file.hpp"
+#include "vtr/core/yaml_text.hpp"
 
 namespace vtr::config {
 namespace {
@@ -29,7 +27,9 @@ constexpr const char* kHeader =
 
 YAML::Node loadYaml(std::string_view yaml, const std::string& source) {
   try {
-    return YAML::Load(std::string(yaml));
+    return loadOneYamlDocument(std::string(yaml));
+  } catch (const ExtraYamlDocument& e) {
+    throw ConfigError(source, e.line(), "", e.what());
   } catch (const YAML::ParserException& e) {
     const std::optional<int> line =
         e.mark.is_null() ? std::nullopt : std::optional<int>(e.mark.line + 1);
@@ -51,15 +51,13 @@ ConfigError::ConfigError(std::string source, std::optional<int> line, std::strin
 
 runtime::Config loadConfigFile(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw ConfigError(name, std::nullopt, "", "config file does not exist");
-  if (std::filesystem::is_directory(file, ec))
-    throw ConfigError(name, std::nullopt, "", "is a folder, not a config file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(name, std::nullopt, "", "cannot open the config file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw ConfigError(name, std::nullopt, "", "cannot read the config file");
+  std::string text;
+  try {
+    text = readTextFile(file, "config", kMaxSettingsFileBytes);
+  } catch (const TextFileError& e) {
+    const bool missing = e.kind() == TextFileProblem::kNotFound;
+    throw ConfigError(name, std::nullopt, "", missing ? "config file does not exist" : e.problem());
+  }
   return parseConfig(text, name);
 }
 

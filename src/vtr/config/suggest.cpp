@@ -28,6 +28,10 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 std::optional<std::string> closestName(std::string_view word,
                                        const std::vector<std::string>& names) {
+  // Names are short: a long word is no typo of one, and its edit distance would cost
+  // word length x name length.
+  constexpr std::size_t kLongestWord = 64;
+  if (word.size() > kLongestWord) return std::nullopt;
   const std::size_t limit = std::max<std::size_t>(1, word.size() / 3);
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;

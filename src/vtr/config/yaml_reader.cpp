@@ -7,6 +7,7 @@
 #include "vtr/config/config_file.hpp"
 #include "vtr/config/scalar_text.hpp"
 #include "vtr/config/suggest.hpp"
+#include "vtr/core/text_file.hpp"
 
 namespace vtr::config {
 namespace {
@@ -94,9 +95,11 @@ double YamlReader::readDouble(const YAML::Node& node, std::string_view key,
                               const Range& range) const {
   requireScalar(node, key, "a number");
   const std::optional<double> value = quoted(node) ? std::nullopt : parseDouble(node.Scalar());
-  if (!value) fail(node, fullKey(key), "expected a number, got '" + node.Scalar() + "'");
-  if (!std::isfinite(*value)) fail(node, fullKey(key), "must be finite, got " + node.Scalar());
-  requireIn(range, *value, node.Scalar(), node, key);
+  if (!value)
+    fail(node, fullKey(key), "expected a number, got '" + quoteForError(node.Scalar()) + "'");
+  if (!std::isfinite(*value))
+    fail(node, fullKey(key), "must be finite, got " + quoteForError(node.Scalar()));
+  requireIn(range, *value, quoteForError(node.Scalar()), node, key);
   return *value;
 }
 
@@ -107,13 +110,13 @@ long long YamlReader::readInteger(const YAML::Node& node, std::string_view key, 
   const IntegerParse parsed =
       quoted(node) ? IntegerParse::kNotAnInteger : parseInteger(node.Scalar(), value);
   if (parsed == IntegerParse::kNotAnInteger)
-    fail(node, fullKey(key), "expected an integer, got '" + node.Scalar() + "'");
+    fail(node, fullKey(key), "expected an integer, got '" + quoteForError(node.Scalar()) + "'");
   if (parsed == IntegerParse::kOutOfRange || value < min || value > max) {
     fail(node, fullKey(key),
          "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
-             node.Scalar());
+             quoteForError(node.Scalar()));
   }
-  requireIn(range, static_cast<double>(value), node.Scalar(), node, key);
+  requireIn(range, static_cast<double>(value), quoteForError(node.Scalar()), node, key);
   return value;
 }
 
@@ -121,7 +124,7 @@ bool YamlReader::readBool(const YAML::Node& node, std::string_view key) const {
   requireScalar(node, key, "true or false");
   bool value = false;
   if (quoted(node) || !YAML::convert<bool>::decode(node, value))
-    fail(node, fullKey(key), "expected true or false, got '" + node.Scalar() + "'");
+    fail(node, fullKey(key), "expected true or false, got '" + quoteForError(node.Scalar()) + "'");
   return value;
 }
 
@@ -136,7 +139,7 @@ std::size_t YamlReader::readChoice(const YAML::Node& node, std::string_view key,
   requireScalar(node, key, ("one of " + joined(choices)).c_str());
   const auto it = std::find(choices.begin(), choices.end(), node.Scalar());
   if (it != choices.end()) return static_cast<std::size_t>(it - choices.begin());
-  std::string problem = "unknown value '" + node.Scalar() + "'";
+  std::string problem = "unknown value '" + quoteForError(node.Scalar()) + "'";
   if (const auto close = closestName(node.Scalar(), choices))
     problem += " (did you mean '" + *close + "'?)";
   fail(node, fullKey(key), problem + "; one of " + joined(choices));
@@ -175,14 +178,14 @@ void YamlReader::rejectUnknownKeys(const Level& level) const {
     const std::string prefix = level.path.empty() ? "" : level.path + ".";
     if (!entry.first.IsScalar()) fail(entry.first, prefix + "?", "a key must be a plain name");
     const std::string& name = entry.first.Scalar();
-    if (!seen.insert(name).second) fail(entry.first, prefix + name, "duplicate key");
+    if (!seen.insert(name).second) fail(entry.first, prefix + quoteForError(name), "duplicate key");
     if (std::find(level.known.begin(), level.known.end(), name) != level.known.end()) continue;
     std::string problem = "unknown key";
     if (const auto close = closestName(name, level.known))
       problem += " (did you mean '" + *close + "'?)";
     else
       problem += "; the keys here are " + joined(level.known);
-    fail(entry.first, prefix + name, problem);
+    fail(entry.first, prefix + quoteForError(name), problem);
   }
 }
 
