@@ -10,7 +10,7 @@ extractor:
   feature_type: orb-upright
   # ORB detector
   orb:
-    # detector candidates before bucketing; >= 1
+    # detector candidates before bucketing; in [1, 20000]
     max_features: 1500
     # scale between pyramid levels; in (1, 4]
     scale_factor: 1.2
@@ -18,19 +18,19 @@ extractor:
     levels: 3
     # FAST corner threshold (grey levels); in [0, 255]
     fast_threshold: 15
-    # border without features (px); >= 0
+    # border without features (px); in [0, 128]
     edge_threshold: 19
-    # descriptor patch (px); >= 2
+    # descriptor patch (px); in [2, 128]
     patch_size: 31
   # spreads left keypoints over the image
   grid:
-    # grid columns; >= 1
+    # grid columns; in [1, 256]
     cols: 16
-    # grid rows; >= 1
+    # grid rows; in [1, 256]
     rows: 6
-    # strongest keypoints kept per cell; >= 1
+    # strongest keypoints kept per cell; in [1, 20000]
     per_cell: 20
-    # a cell the detector leaves with fewer keypoints gets FAST corners of its own up to this many; 0 = off; >= 0
+    # a cell the detector leaves with fewer keypoints gets FAST corners of its own up to this many; 0 = off; in [0, 100]
     fill_per_cell: 5
     # FAST threshold of the fill (grey levels); in [0, 255]
     fill_threshold: 7
@@ -38,7 +38,7 @@ extractor:
   method: patch
   # method patch: SAD search along the row
   patch:
-    # px; >= 0
+    # px; in [0, 254]
     min_disparity: 1
     # px; in [1, 255]
     max_disparity: 160
@@ -46,17 +46,17 @@ extractor:
     half_window: 4
     # best cost must be below this share of the runner-up; in (0, 1]
     uniqueness: 0.85
-    # per pixel, on 8-bit images; >= 0
+    # per pixel, on 8-bit images; in [0, 255]
     max_mean_sad: 25
-    # px; >= 0
+    # px; in [0, 255]
     left_right_tolerance: 1
   # method descriptor: descriptor matching along the row
   stereo:
-    # px; smaller is too far to triangulate; > 0
+    # px; smaller is too far to triangulate; in (0, 4096]
     min_disparity: 0.5
-    # px; > 0
+    # px; in (0, 4096]
     max_disparity: 160.0
-    # at octave 0, scaled per octave; >= 0
+    # at octave 0, scaled per octave; in [0, 100]
     row_tolerance_px: 1.0
     # Hamming; in [0, 256]
     max_distance: 60
@@ -64,40 +64,40 @@ extractor:
     ratio: 0.85
     # match back from right to left
     left_right_check: true
-    # subpixel SAD patch half size; >= 1
+    # subpixel SAD patch half size; in [1, 15]
     sad_half_window: 3
     # integer disparities tried around the match; in [1, 7]
     refine_search_px: 2
-  # px, for the triangulation covariance; > 0
+  # px, for the triangulation covariance; in (0, 100]
   pixel_sigma: 0.5
 
 # stereo visual odometry
 odometry:
-  # search radius around the motion-prior prediction (px); > 0
+  # search radius around the motion-prior prediction (px); in (0, 2000]
   search_radius_px: 40.0
-  # wider radius when the prior failed (px); > 0
+  # wider radius when the prior failed (px); in (0, 2000]
   search_radius_lost_px: 120.0
   # Hamming; in [0, 256]
   max_descriptor_distance: 80
   # best / second best for a match; in (0, 1]
   match_ratio: 0.9
-  # RANSAC iterations; >= 1
+  # RANSAC iterations; in [1, 10000]
   ransac_iterations: 100
-  # RANSAC inlier threshold (px, left and right images); > 0
+  # RANSAC inlier threshold (px, left and right images); in (0, 100]
   ransac_threshold_px: 3.0
-  # fewest inliers for a tracked frame; >= 3
+  # fewest inliers for a tracked frame; in [3, 20000]
   min_inliers: 12
-  # Gauss-Newton iterations; >= 0
+  # Gauss-Newton iterations; in [0, 100]
   refine_iterations: 10
-  # Cauchy loss scale (px); > 0
+  # Cauchy loss scale (px); in (0, 100]
   cauchy_scale_px: 1.0
-  # new keyframe after this translation (m); >= 0
+  # new keyframe after this translation (m); in [0, 1000]
   keyframe_min_translation_m: 0.25
-  # new keyframe after this rotation (deg); >= 0
+  # new keyframe after this rotation (deg); in [0, 180]
   keyframe_min_rotation_deg: 3.0
   # new keyframe when fewer of its features are matched; in [0, 1]
   keyframe_min_match_fraction: 0.3
-  # farther points are not used for motion (m); > 0
+  # farther points are not used for motion (m); in (0, 10000]
   max_depth_m: 80.0
   # refine matches to subpixel against the keyframe image (KLT)
   subpixel_refinement: true
@@ -106,23 +106,23 @@ odometry:
 
 # teach: submaps and their ground planes
 submap_builder:
-  # minimum distance between reference vehicle poses (m); > 0
+  # minimum distance between reference vehicle poses (m); in [0.01, 1000]
   min_spacing_m: 0.5
-  # a submap is finished when its path reaches this (m, at least 2 * min_spacing_m); > 0
+  # a submap is finished when its path reaches this (m, at least 2 * min_spacing_m); in (0, 1000]
   path_length_m: 5.0
   # fraction of the path kept for the next submap; in [0, 0.9]
   overlap: 0.5
-  # landmarks seen in fewer frames are dropped; >= 1
+  # landmarks seen in fewer frames are dropped; in [1, 1000]
   min_track_frames: 2
-  # most landmarks per submap; 0 = no cap; >= 0
+  # most landmarks per submap; 0 = no cap; in [0, 100000]
   max_landmarks: 1600
   # weighted ground-plane fit
   plane:
-    # weight w_i = 1 / (d_i + sigma) (m); > 0
+    # weight w_i = 1 / (d_i + sigma) (m); in (0, 1000]
     sigma_m: 0.01
-    # landmarks farther than this from every reference position get w = 0 (m); > 0
+    # landmarks farther than this from every reference position get w = 0 (m); in (0, 1000]
     tau_m: 1.5
-    # fewest landmarks with w > 0 for a fit; fewer falls back to the vehicle poses; >= 3
+    # fewest landmarks with w > 0 for a fit; fewer falls back to the vehicle poses; in [3, 100000]
     min_weighted_landmarks: 10
     # middle / largest eigenvalue below this is all on a line; in [0, 1)
     min_spread_ratio: 0.001
@@ -133,162 +133,162 @@ submap_builder:
 localization:
   # landmark matching (normal mode)
   match:
-    # search radius while tracking (px); > 0
+    # search radius while tracking (px); in (0, 2000]
     search_radius_px: 30.0
     # Hamming, of 256 bits for ORB; in [0, 256]
     max_distance: 64
     # best < ratio * second best; in (0, 1]
     ratio: 0.85
-    # m; >= 0
+    # m; in [0, 10000]
     min_depth_m: 0.5
-    # m; > 0
+    # m; in (0, 10000]
     max_depth_m: 60.0
-    # disparity within gate_px + gate_ratio * predicted disparity; >= 0
+    # disparity within gate_px + gate_ratio * predicted disparity; in [0, 4096]
     disparity_gate_px: 3.0
-    # see disparity_gate_px; >= 0
+    # see disparity_gate_px; in [0, 10]
     disparity_gate_ratio: 0.3
-    # match at most this many landmarks, evenly spread; 0 = all; >= 0
+    # match at most this many landmarks, evenly spread; 0 = all; in [0, 100000]
     max_candidates: 0
-  # tried first while tracking (px); 0 = off; >= 0
+  # tried first while tracking (px); 0 = off; in [0, 2000]
   narrow_search_radius_px: 10.0
-  # re-match around the estimate with all landmarks (px); 0 = off; >= 0
+  # re-match around the estimate with all landmarks (px); 0 = off; in [0, 2000]
   final_search_radius_px: 5.0
-  # landmarks matched in the first search per landmark set (teach, each experience), evenly spread; 0 = all; >= 0
+  # landmarks matched in the first search per landmark set (teach, each experience), evenly spread; 0 = all; in [0, 100000]
   search_max_candidates: 800
-  # search radius after a dropout (px); > 0
+  # search radius after a dropout (px); in (0, 2000]
   relocalize_search_radius_px: 100.0
   # robust pose from landmark matches
   ransac:
-    # RANSAC samples at most; >= 1
+    # RANSAC samples at most; in [1, 10000]
     max_iterations: 300
-    # RANSAC samples at least; >= 1
+    # RANSAC samples at least; in [1, 10000]
     min_iterations: 30
     # stop when an all-inlier sample is this likely; in (0, 1)
     confidence: 0.999
-    # on |(u, v, uR) residual| (px); > 0
+    # on |(u, v, uR) residual| (px); in (0, 100]
     threshold_px: 3.0
-    # pairwise distances may differ by tol_m + tol_ratio * distance; >= 0
+    # pairwise distances may differ by tol_m + tol_ratio * distance; in [0, 1000]
     rigidity_tol_m: 0.3
-    # see rigidity_tol_m; >= 0
+    # see rigidity_tol_m; in [0, 10]
     rigidity_tol_ratio: 0.15
-    # Gauss-Newton steps per local optimisation; >= 0
+    # Gauss-Newton steps per local optimisation; in [0, 100]
     local_iterations: 5
-    # local optimisation on at most this many inliers; 0 = all; >= 0
+    # local optimisation on at most this many inliers; 0 = all; in [0, 20000]
     local_max_points: 300
-    # Cauchy loss scale (px); > 0
+    # Cauchy loss scale (px); in (0, 100]
     cauchy_scale_px: 1.0
-  # final Gauss-Newton iterations; >= 0
+  # final Gauss-Newton iterations; in [0, 100]
   refine_iterations: 10
-  # Cauchy loss scale (px); > 0
+  # Cauchy loss scale (px); in (0, 100]
   cauchy_scale_px: 1.0
-  # fewest inliers while tracking; >= 3
+  # fewest inliers while tracking; in [3, 20000]
   min_inliers: 20
-  # fewer inliers accepted while tracking when the correction is within the close gates; >= min_inliers: off; >= 3
+  # fewer inliers accepted while tracking when the correction is within the close gates; >= min_inliers: off; in [3, 20000]
   close_min_inliers: 12
-  # see close_min_inliers (m); > 0
+  # see close_min_inliers (m); in (0, 1000]
   close_gate_m: 0.1
-  # see close_min_inliers (deg); > 0
+  # see close_min_inliers (deg); in (0, 180]
   close_gate_deg: 1.5
-  # fewest inliers after a dropout; >= 3
+  # fewest inliers after a dropout; in [3, 20000]
   relocalize_min_inliers: 40
   # repeat: an inlier stays matched to its landmark along its VO track
   carry_matches: true
-  # RMS of the inlier residuals at most (px); > 0
+  # RMS of the inlier residuals at most (px); in (0, 100]
   max_rms_px: 2.0
-  # largest accepted correction of the prior (m); > 0
+  # largest accepted correction of the prior (m); in (0, 1000]
   gate_m: 0.4
-  # largest accepted correction of the prior (deg); > 0
+  # largest accepted correction of the prior (deg); in (0, 180]
   gate_deg: 5.0
-  # gate after a dropout (m); > 0
+  # gate after a dropout (m); in (0, 1000]
   relocalize_gate_m: 2.0
-  # gate after a dropout (deg); > 0
+  # gate after a dropout (deg); in (0, 180]
   relocalize_gate_deg: 20.0
-  # start search: radius around each start hypothesis (px), all candidates; > 0
+  # start search: radius around each start hypothesis (px), all candidates; in (0, 2000]
   search_radius_px: 40.0
-  # start search: smallest RANSAC fit re-matched and checked against relocalize_min_inliers; >= 3
+  # start search: smallest RANSAC fit re-matched and checked against relocalize_min_inliers; in [3, 20000]
   search_min_ransac_inliers: 12
   # RANSAC seed (reseeded per frame)
   seed: 42
 
 # repeat: path tracker speeds and steering gains
 tracker:
-  # m/s on a straight path, small errors; > 0
+  # m/s on a straight path, small errors; in (0, 10]
   nominal_speed: 0.5
-  # m/s, floor of the schedule, at most nominal_speed; >= 0
+  # m/s, floor of the schedule, at most nominal_speed; in [0, 10]
   min_speed: 0.05
-  # m/s^2, limit on increasing |v|; > 0
+  # m/s^2, limit on increasing |v|; in (0, 20]
   max_accel: 0.25
-  # m/s^2, limit on decreasing |v|; > 0
+  # m/s^2, limit on decreasing |v|; in (0, 20]
   max_decel: 0.5
-  # m/s^2, stop profile at the path end; > 0
+  # m/s^2, stop profile at the path end; in (0, 20]
   stop_decel: 0.25
-  # rad/s, |omega| limit; > 0
+  # rad/s, |omega| limit; in (0, 10]
   max_omega: 0.8
-  # m/s^2, |v| <= sqrt(max_lateral_accel / |kappa|); > 0
+  # m/s^2, |v| <= sqrt(max_lateral_accel / |kappa|); in (0, 20]
   max_lateral_accel: 0.1
-  # m ahead searched for the largest |kappa|; >= 0
+  # m ahead searched for the largest |kappa|; in [0, 1000]
   curvature_lookahead: 1.5
-  # m, speed factor (1 - |e_y| / lateral_slowdown); > 0
+  # m, speed factor (1 - |e_y| / lateral_slowdown); in (0, 1000]
   lateral_slowdown: 1.0
-  # rad, speed factor (1 - |e_theta| / heading_slowdown); > 0
+  # rad, speed factor (1 - |e_theta| / heading_slowdown); in (0, 3.141592653589793]
   heading_slowdown: 0.8
   # floor of the error speed factor; in (0, 1]
   min_error_speed_factor: 0.3
-  # 1/m^2, steering gain on e_y; > 0
+  # 1/m^2, steering gain on e_y; in (0, 1000]
   k_lateral: 2.25
-  # 1/m, on e_theta; 2 sqrt(k_lateral) = critical; > 0
+  # 1/m, on e_theta; 2 sqrt(k_lateral) = critical; in (0, 1000]
   k_heading: 3.0
   # clamp of (1 - kappa e_y) near the singularity; in (0, 1]
   min_curvature_denominator: 0.2
-  # m, done this close to the path end; > 0
+  # m, done this close to the path end; in (0, 1000]
   goal_tolerance: 0.03
-  # segments searched either side of the last closest one; >= 1
+  # segments searched either side of the last closest one; in [1, 10000]
   search_window: 10
 
 # repeat: route following, handoffs and safety stops
 route_manager:
-  # m driven on VO alone before a stop; > 0
+  # m driven on VO alone before a stop; in (0, 100000]
   max_unlocalized_distance: 15.0
-  # m from the reference path; > 0
+  # m from the reference path; in (0, 1000]
   max_lateral_error: 0.75
-  # rad; > 0
+  # rad; in (0, 3.141592653589793]
   max_heading_error: 0.5235987755982988
-  # m before the last pose that counts as arrived; keep >= tracker.goal_tolerance; > 0
+  # m before the last pose that counts as arrived; keep >= tracker.goal_tolerance; in (0, 1000]
   end_tolerance: 0.03
-  # segments searched either side of the last closest one; >= 1
+  # segments searched either side of the last closest one; in [1, 10000]
   search_window: 10
 
 # repeat: the start
 repeat:
-  # refuse a start farther than this from the path (m); > 0
+  # refuse a start farther than this from the path (m); in (0, 1000]
   max_start_distance_m: 1.0
-  # after a dropout, the wide relocalizing search only once this far on VO alone (m); >= 0
+  # after a dropout, the wide relocalizing search only once this far on VO alone (m); in [0, 100000]
   relocalize_after_m: 5.0
-  # frames in a row whose well-supported fit was refused only by the tracking gate, with the same correction, before the next relocalizes (the prior is wrong); 0 = never; >= 0
+  # frames in a row whose well-supported fit was refused only by the tracking gate, with the same correction, before the next relocalizes (the prior is wrong); 0 = never; in [0, 100000]
   relocalize_after_refusals: 3
-  # longest a handoff waits for the next submap's preload (s); then a stop, map unusable; > 0
+  # longest a handoff waits for the next submap's preload (s); then a stop, map unusable; in (0, 600]
   preload_timeout_s: 20.0
   # the start search while the vehicle stands still
   start:
-    # frames standing still before a refusal; >= 1
+    # frames standing still before a refusal; in [1, 100000]
     max_frames: 40
-    # searches per frame; >= 1
+    # searches per frame; in [1, 121]
     hypotheses_per_frame: 6
-    # submaps either side of the start submap also searched; >= 0
+    # submaps either side of the start submap also searched; in [0, 20]
     neighbours: 1
-    # start hypotheses moved across the path in steps of this (m); >= 0
+    # start hypotheses moved across the path in steps of this (m); in [0, 1000]
     lateral_m: 0.25
     # steps either side of the path; in [0, 10]
     lateral_steps: 2
-    # and turned in steps of this (deg); >= 0
+    # and turned in steps of this (deg); in [0, 180]
     heading_deg: 5.0
     # steps either way; in [0, 10]
     heading_steps: 2
-    # two frames that agree, each with at least this many inliers, also start; >= 3
+    # two frames that agree, each with at least this many inliers, also start; in [3, 20000]
     agree_min_inliers: 25
-    # agreement in translation (m); > 0
+    # agreement in translation (m); in (0, 1000]
     agree_m: 0.05
-    # agreement in rotation (deg); > 0
+    # agreement in rotation (deg); in (0, 180]
     agree_deg: 1.0
   # experiences: what a pass stores and what it localizes against
   experiences:
@@ -296,44 +296,44 @@ repeat:
     record: true
     # stored experiences matched per frame besides the teach (0 = teach only); in [0, 16]
     select: 4
-    # repeat experiences kept per submap; the least useful is dropped beyond it; >= 1
+    # repeat experiences kept per submap; the least useful is dropped beyond it; in [1, 100]
     max_per_submap: 8
-    # frames on VO alone are stored up to this far past a localized one (m) ...; >= 0
+    # frames on VO alone are stored up to this far past a localized one (m) ...; in [0, 100000]
     dead_reckon_limit_m: 8.0
-    # ... if the next localization corrects VO by at most this (m); > 0
+    # ... if the next localization corrects VO by at most this (m); in (0, 1000]
     max_reacquire_correction_m: 0.1
     # share of a submap's frames with a good pose needed to store its experience; in [0, 1]
     min_usable_fraction: 0.5
-    # fewest landmarks of a stored experience; >= 3
+    # fewest landmarks of a stored experience; in [3, 100000]
     min_landmarks: 100
-    # most landmarks stored (most observed); >= 3
+    # most landmarks stored (most observed); in [3, 100000]
     max_landmarks: 1600
-    # landmarks seen in fewer frames are not stored; >= 1
+    # landmarks seen in fewer frames are not stored; in [1, 1000]
     min_track_frames: 2
-    # experiences are selected again every this many frames; >= 1
+    # experiences are selected again every this many frames; in [1, 100000]
     reselect_frames: 10
     # a frame feature votes for an experience with a descriptor this close (Hamming); in [0, 256]
     vote_distance: 40
-    # frame features that vote; >= 1
+    # frame features that vote; in [1, 20000]
     vote_features: 100
-    # weight of recent success along the pass against the vote share; >= 0
+    # weight of recent success along the pass against the vote share; in [0, 1000]
     success_weight: 1.0
 
 # navigation runtime: frame delivery and timeouts
 runtime:
   # frame delivery: drop late frames (camera) or wait (recording); one of newest_wins, every_frame
   delivery: newest_wins
-  # safety stop after this long without a frame while repeating (s); 0 = off; >= 0
+  # safety stop after this long without a frame while repeating (s); 0 = off; in [0, 600]
   watchdog_s: 0.5
-  # tracker dt of every frame for a source with a fixed period (s); 0 = from stamps; >= 0
+  # tracker dt of every frame for a source with a fixed period (s); 0 = from stamps; in [0, 60]
   fixed_frame_dt_s: 0.0
-  # tracker dt for the first frame after a start or resume (s); > 0
+  # tracker dt for the first frame after a start or resume (s); in (0, 60]
   default_frame_dt_s: 0.1
-  # longer gaps are clamped to this (s); > 0
+  # longer gaps are clamped to this (s); in (0, 60]
   max_frame_dt_s: 1.0
-  # longest a command waits for the processing thread (s); then refused, never run; > 0
+  # longest a command waits for the processing thread (s); then refused, never run; in (0, 600]
   command_timeout_s: 10.0
-  # longest the shutdown waits for the processing thread (s); observers get 0.4 s more; > 0
+  # longest the shutdown waits for the processing thread (s); observers get 0.4 s more; in (0, 600]
   shutdown_timeout_s: 1.0
   # camera faults: black, saturated, frozen, missing, bad stamps
   sensor_faults:
@@ -345,9 +345,9 @@ runtime:
     saturated_mean: 250.0
     # an image byte-identical to the camera's previous one is frozen
     detect_frozen: true
-    # bad frames in a row skipped (last command held); one more stops the pass; >= 0
+    # bad frames in a row skipped (last command held); one more stops the pass; in [0, 100000]
     max_bad_frames: 3
-    # the pass also stops once frames were bad this long since a good one (s); >= 0
+    # the pass also stops once frames were bad this long since a good one (s); in [0, 600]
     max_bad_s: 0.5
-    # frames in a row refused for an out-of-order stamp; one more stops the pass; >= 0
+    # frames in a row refused for an out-of-order stamp; one more stops the pass; in [0, 100000]
     max_bad_stamps: 3

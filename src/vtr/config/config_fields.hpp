@@ -23,6 +23,33 @@ namespace vtr::config {
 /// Format version written as `vtr_config: 1`; optional when reading.
 inline constexpr int kConfigVersion = 1;
 
+// Upper bounds of the keys: every value in range runs on a 2-core robot (an ORB border of
+// 100000 px made OpenCV allocate 60 GB, 2^31 RANSAC iterations gave no frame in 100 s).
+// Each is far beyond what a tuned config uses and well short of what stalls a frame.
+inline constexpr int kMaxFeatures = 20000;             ///< keypoints, inliers, points per frame
+inline constexpr int kMaxBorderPx = 128;               ///< ORB edge_threshold and patch_size
+inline constexpr int kMaxGridCells = 256;              ///< bucketing grid columns or rows
+inline constexpr int kMaxFillPerCell = 100;            ///< FAST fill per grid cell
+inline constexpr double kMaxDisparityPx = 4096.0;      ///< disparities and disparity gates
+inline constexpr double kMaxPixelTolerancePx = 100.0;  ///< thresholds, loss scales, sigmas
+inline constexpr double kMaxSearchRadiusPx = 2000.0;   ///< match search radii
+inline constexpr int kMaxIterations = 10000;           ///< RANSAC samples
+inline constexpr int kMaxRefineIterations = 100;       ///< Gauss-Newton steps
+inline constexpr double kMaxDistanceM = 1000.0;        ///< gates, tolerances, spacings (m)
+inline constexpr double kMaxDepthM = 10000.0;          ///< point depths (m)
+inline constexpr double kMaxRouteM = 100000.0;         ///< distances along a route (m)
+inline constexpr int kMaxLandmarks = 100000;           ///< landmarks per submap or experience
+inline constexpr int kMaxTrackFrames = 1000;           ///< frames a landmark must be seen in
+inline constexpr int kMaxFrames = 100000;              ///< counts of frames
+inline constexpr int kMaxSearchWindow = 10000;         ///< path segments searched either side
+inline constexpr double kMaxSpeed = 10.0;              ///< m/s
+inline constexpr double kMaxAccel = 20.0;              ///< m/s^2
+inline constexpr double kMaxOmega = 10.0;              ///< rad/s
+inline constexpr double kMaxGain = 1000.0;             ///< steering gains
+inline constexpr double kPi = 3.141592653589793;       ///< rad
+inline constexpr double kMaxWaitS = 600.0;             ///< timeouts and fault durations (s)
+inline constexpr double kMaxFrameDtS = 60.0;           ///< frame periods (s)
+
 template <class E>
 struct EnumName {
   std::string_view name;
@@ -39,48 +66,53 @@ inline constexpr std::array<EnumName<runtime::FrameDelivery>, 2> kFrameDeliverie
 
 template <class V>
 void fields(V& v, vision::OrbConfig& c) {
-  v.field("max_features", c.max_features, atLeast(1), "detector candidates before bucketing");
+  v.field("max_features", c.max_features, closed(1, kMaxFeatures),
+          "detector candidates before bucketing");
   v.field("scale_factor", c.scale_factor, openClosed(1.0, 4.0), "scale between pyramid levels");
   v.field("levels", c.levels, closed(1, 16), "pyramid levels");
   v.field("fast_threshold", c.fast_threshold, closed(0, 255),
           "FAST corner threshold (grey levels)");
-  v.field("edge_threshold", c.edge_threshold, atLeast(0), "border without features (px)");
-  v.field("patch_size", c.patch_size, atLeast(2), "descriptor patch (px)");
+  v.field("edge_threshold", c.edge_threshold, closed(0, kMaxBorderPx),
+          "border without features (px)");
+  v.field("patch_size", c.patch_size, closed(2, kMaxBorderPx), "descriptor patch (px)");
 }
 
 template <class V>
 void fields(V& v, vision::GridConfig& c) {
-  v.field("cols", c.cols, atLeast(1), "grid columns");
-  v.field("rows", c.rows, atLeast(1), "grid rows");
-  v.field("per_cell", c.per_cell, atLeast(1), "strongest keypoints kept per cell");
-  v.field("fill_per_cell", c.fill_per_cell, atLeast(0),
+  v.field("cols", c.cols, closed(1, kMaxGridCells), "grid columns");
+  v.field("rows", c.rows, closed(1, kMaxGridCells), "grid rows");
+  v.field("per_cell", c.per_cell, closed(1, kMaxFeatures), "strongest keypoints kept per cell");
+  v.field("fill_per_cell", c.fill_per_cell, closed(0, kMaxFillPerCell),
           "a cell the detector leaves with fewer keypoints gets FAST corners of its own up "
           "to this many; 0 = off");
   v.field("fill_threshold", c.fill_threshold, closed(0, 255),
           "FAST threshold of the fill (grey levels)");
+  v.check([&] { return gridFillError(c, kMaxFeatures); });
 }
 
 template <class V>
 void fields(V& v, vision::PatchStereoConfig& c) {
-  v.field("min_disparity", c.min_disparity, atLeast(0), "px");
+  v.field("min_disparity", c.min_disparity, closed(0, 254), "px");
   v.field("max_disparity", c.max_disparity, closed(1, 255), "px");
   v.field("half_window", c.half_window, closed(1, 7), "SAD patch half size (4 = 9x9)");
   v.field("uniqueness", c.uniqueness, openClosed(0.0, 1.0),
           "best cost must be below this share of the runner-up");
-  v.field("max_mean_sad", c.max_mean_sad, atLeast(0), "per pixel, on 8-bit images");
-  v.field("left_right_tolerance", c.left_right_tolerance, atLeast(0), "px");
+  v.field("max_mean_sad", c.max_mean_sad, closed(0, 255), "per pixel, on 8-bit images");
+  v.field("left_right_tolerance", c.left_right_tolerance, closed(0, 255), "px");
   v.check([&] { return disparityRangeError(c); });
 }
 
 template <class V>
 void fields(V& v, vision::StereoMatchConfig& c) {
-  v.field("min_disparity", c.min_disparity, positive(), "px; smaller is too far to triangulate");
-  v.field("max_disparity", c.max_disparity, positive(), "px");
-  v.field("row_tolerance_px", c.row_tolerance_px, atLeast(0.0), "at octave 0, scaled per octave");
+  v.field("min_disparity", c.min_disparity, openClosed(0.0, kMaxDisparityPx),
+          "px; smaller is too far to triangulate");
+  v.field("max_disparity", c.max_disparity, openClosed(0.0, kMaxDisparityPx), "px");
+  v.field("row_tolerance_px", c.row_tolerance_px, closed(0.0, kMaxPixelTolerancePx),
+          "at octave 0, scaled per octave");
   v.field("max_distance", c.max_distance, closed(0, 256), "Hamming");
   v.field("ratio", c.ratio, openClosed(0.0, 1.0), "best / second best descriptor distance");
   v.field("left_right_check", c.left_right_check, "match back from right to left");
-  v.field("sad_half_window", c.sad_half_window, atLeast(1), "subpixel SAD patch half size");
+  v.field("sad_half_window", c.sad_half_window, closed(1, 15), "subpixel SAD patch half size");
   v.field("refine_search_px", c.refine_search_px, closed(1, 7),
           "integer disparities tried around the match");
   v.check([&] { return disparityRangeError(c); });
@@ -96,30 +128,35 @@ void fields(V& v, vision::StereoExtractorConfig& c) {
   v.section("patch", "method patch: SAD search along the row", [&] { fields(v, c.patch); });
   v.section("stereo", "method descriptor: descriptor matching along the row",
             [&] { fields(v, c.stereo); });
-  v.field("pixel_sigma", c.pixel_sigma, positive(), "px, for the triangulation covariance");
+  v.field("pixel_sigma", c.pixel_sigma, openClosed(0.0, kMaxPixelTolerancePx),
+          "px, for the triangulation covariance");
 }
 
 template <class V>
 void fields(V& v, odometry::OdometryConfig& c) {
-  v.field("search_radius_px", c.search_radius_px, positive(),
+  v.field("search_radius_px", c.search_radius_px, openClosed(0.0, kMaxSearchRadiusPx),
           "search radius around the motion-prior prediction (px)");
-  v.field("search_radius_lost_px", c.search_radius_lost_px, positive(),
+  v.field("search_radius_lost_px", c.search_radius_lost_px, openClosed(0.0, kMaxSearchRadiusPx),
           "wider radius when the prior failed (px)");
   v.field("max_descriptor_distance", c.max_descriptor_distance, closed(0, 256), "Hamming");
   v.field("match_ratio", c.match_ratio, openClosed(0.0, 1.0), "best / second best for a match");
-  v.field("ransac_iterations", c.ransac_iterations, atLeast(1), "RANSAC iterations");
-  v.field("ransac_threshold_px", c.ransac_threshold_px, positive(),
+  v.field("ransac_iterations", c.ransac_iterations, closed(1, kMaxIterations), "RANSAC iterations");
+  v.field("ransac_threshold_px", c.ransac_threshold_px, openClosed(0.0, kMaxPixelTolerancePx),
           "RANSAC inlier threshold (px, left and right images)");
-  v.field("min_inliers", c.min_inliers, atLeast(3), "fewest inliers for a tracked frame");
-  v.field("refine_iterations", c.refine_iterations, atLeast(0), "Gauss-Newton iterations");
-  v.field("cauchy_scale_px", c.cauchy_scale_px, positive(), "Cauchy loss scale (px)");
-  v.field("keyframe_min_translation_m", c.keyframe_min_translation_m, atLeast(0.0),
+  v.field("min_inliers", c.min_inliers, closed(3, kMaxFeatures),
+          "fewest inliers for a tracked frame");
+  v.field("refine_iterations", c.refine_iterations, closed(0, kMaxRefineIterations),
+          "Gauss-Newton iterations");
+  v.field("cauchy_scale_px", c.cauchy_scale_px, openClosed(0.0, kMaxPixelTolerancePx),
+          "Cauchy loss scale (px)");
+  v.field("keyframe_min_translation_m", c.keyframe_min_translation_m, closed(0.0, kMaxDistanceM),
           "new keyframe after this translation (m)");
-  v.field("keyframe_min_rotation_deg", c.keyframe_min_rotation_deg, atLeast(0.0),
+  v.field("keyframe_min_rotation_deg", c.keyframe_min_rotation_deg, closed(0.0, 180.0),
           "new keyframe after this rotation (deg)");
   v.field("keyframe_min_match_fraction", c.keyframe_min_match_fraction, closed(0.0, 1.0),
           "new keyframe when fewer of its features are matched");
-  v.field("max_depth_m", c.max_depth_m, positive(), "farther points are not used for motion (m)");
+  v.field("max_depth_m", c.max_depth_m, openClosed(0.0, kMaxDepthM),
+          "farther points are not used for motion (m)");
   v.field("subpixel_refinement", c.subpixel_refinement,
           "refine matches to subpixel against the keyframe image (KLT)");
   v.field("random_seed", c.random_seed, "RANSAC seed");
@@ -127,10 +164,11 @@ void fields(V& v, odometry::OdometryConfig& c) {
 
 template <class V>
 void fields(V& v, map::GroundPlaneConfig& c) {
-  v.field("sigma_m", c.sigma_m, positive(), "weight w_i = 1 / (d_i + sigma) (m)");
-  v.field("tau_m", c.tau_m, positive(),
+  v.field("sigma_m", c.sigma_m, openClosed(0.0, kMaxDistanceM),
+          "weight w_i = 1 / (d_i + sigma) (m)");
+  v.field("tau_m", c.tau_m, openClosed(0.0, kMaxDistanceM),
           "landmarks farther than this from every reference position get w = 0 (m)");
-  v.field("min_weighted_landmarks", c.min_weighted_landmarks, atLeast(3),
+  v.field("min_weighted_landmarks", c.min_weighted_landmarks, closed(3, kMaxLandmarks),
           "fewest landmarks with w > 0 for a fit; fewer falls back to the vehicle poses");
   v.field("min_spread_ratio", c.min_spread_ratio, closedOpen(0.0, 1.0),
           "middle / largest eigenvalue below this is all on a line");
@@ -140,83 +178,97 @@ void fields(V& v, map::GroundPlaneConfig& c) {
 
 template <class V>
 void fields(V& v, map::SubmapBuilderConfig& c) {
-  v.field("min_spacing_m", c.min_spacing_m, positive(),
+  v.field("min_spacing_m", c.min_spacing_m, closed(0.01, kMaxDistanceM),
           "minimum distance between reference vehicle poses (m)");
-  v.field("path_length_m", c.path_length_m, positive(),
+  v.field("path_length_m", c.path_length_m, openClosed(0.0, kMaxDistanceM),
           "a submap is finished when its path reaches this (m, at least 2 * min_spacing_m)");
   v.field("overlap", c.overlap, closed(0.0, 0.9), "fraction of the path kept for the next submap");
-  v.field("min_track_frames", c.min_track_frames, atLeast(1),
+  v.field("min_track_frames", c.min_track_frames, closed(1, kMaxTrackFrames),
           "landmarks seen in fewer frames are dropped");
-  v.field("max_landmarks", c.max_landmarks, atLeast(0), "most landmarks per submap; 0 = no cap");
+  v.field("max_landmarks", c.max_landmarks, closed(0, kMaxLandmarks),
+          "most landmarks per submap; 0 = no cap");
   v.section("plane", "weighted ground-plane fit", [&] { fields(v, c.plane); });
   v.check([&] { return map::validationError(c); });
 }
 
 template <class V>
 void fields(V& v, localization::LandmarkMatchConfig& c) {
-  v.field("search_radius_px", c.search_radius_px, positive(), "search radius while tracking (px)");
+  v.field("search_radius_px", c.search_radius_px, openClosed(0.0, kMaxSearchRadiusPx),
+          "search radius while tracking (px)");
   v.field("max_distance", c.max_distance, closed(0, 256), "Hamming, of 256 bits for ORB");
   v.field("ratio", c.ratio, openClosed(0.0, 1.0), "best < ratio * second best");
-  v.field("min_depth_m", c.min_depth_m, atLeast(0.0), "m");
-  v.field("max_depth_m", c.max_depth_m, positive(), "m");
-  v.field("disparity_gate_px", c.disparity_gate_px, atLeast(0.0),
+  v.field("min_depth_m", c.min_depth_m, closed(0.0, kMaxDepthM), "m");
+  v.field("max_depth_m", c.max_depth_m, openClosed(0.0, kMaxDepthM), "m");
+  v.field("disparity_gate_px", c.disparity_gate_px, closed(0.0, kMaxDisparityPx),
           "disparity within gate_px + gate_ratio * predicted disparity");
-  v.field("disparity_gate_ratio", c.disparity_gate_ratio, atLeast(0.0), "see disparity_gate_px");
-  v.field("max_candidates", c.max_candidates, atLeast(0),
+  v.field("disparity_gate_ratio", c.disparity_gate_ratio, closed(0.0, 10.0),
+          "see disparity_gate_px");
+  v.field("max_candidates", c.max_candidates, closed(0, kMaxLandmarks),
           "match at most this many landmarks, evenly spread; 0 = all");
 }
 
 template <class V>
 void fields(V& v, localization::LandmarkRansacConfig& c) {
-  v.field("max_iterations", c.max_iterations, atLeast(1), "RANSAC samples at most");
-  v.field("min_iterations", c.min_iterations, atLeast(1), "RANSAC samples at least");
+  v.field("max_iterations", c.max_iterations, closed(1, kMaxIterations), "RANSAC samples at most");
+  v.field("min_iterations", c.min_iterations, closed(1, kMaxIterations), "RANSAC samples at least");
   v.field("confidence", c.confidence, open(0.0, 1.0),
           "stop when an all-inlier sample is this likely");
-  v.field("threshold_px", c.threshold_px, positive(), "on |(u, v, uR) residual| (px)");
-  v.field("rigidity_tol_m", c.rigidity_tol_m, atLeast(0.0),
+  v.field("threshold_px", c.threshold_px, openClosed(0.0, kMaxPixelTolerancePx),
+          "on |(u, v, uR) residual| (px)");
+  v.field("rigidity_tol_m", c.rigidity_tol_m, closed(0.0, kMaxDistanceM),
           "pairwise distances may differ by tol_m + tol_ratio * distance");
-  v.field("rigidity_tol_ratio", c.rigidity_tol_ratio, atLeast(0.0), "see rigidity_tol_m");
-  v.field("local_iterations", c.local_iterations, atLeast(0),
+  v.field("rigidity_tol_ratio", c.rigidity_tol_ratio, closed(0.0, 10.0), "see rigidity_tol_m");
+  v.field("local_iterations", c.local_iterations, closed(0, kMaxRefineIterations),
           "Gauss-Newton steps per local optimisation");
-  v.field("local_max_points", c.local_max_points, atLeast(0),
+  v.field("local_max_points", c.local_max_points, closed(0, kMaxFeatures),
           "local optimisation on at most this many inliers; 0 = all");
-  v.field("cauchy_scale_px", c.cauchy_scale_px, positive(), "Cauchy loss scale (px)");
+  v.field("cauchy_scale_px", c.cauchy_scale_px, openClosed(0.0, kMaxPixelTolerancePx),
+          "Cauchy loss scale (px)");
 }
 
 template <class V>
 void fields(V& v, localization::LocalizationConfig& c) {
   v.section("match", "landmark matching (normal mode)", [&] { fields(v, c.match); });
-  v.field("narrow_search_radius_px", c.narrow_search_radius_px, atLeast(0.0),
+  v.field("narrow_search_radius_px", c.narrow_search_radius_px, closed(0.0, kMaxSearchRadiusPx),
           "tried first while tracking (px); 0 = off");
-  v.field("final_search_radius_px", c.final_search_radius_px, atLeast(0.0),
+  v.field("final_search_radius_px", c.final_search_radius_px, closed(0.0, kMaxSearchRadiusPx),
           "re-match around the estimate with all landmarks (px); 0 = off");
-  v.field("search_max_candidates", c.search_max_candidates, atLeast(0),
+  v.field("search_max_candidates", c.search_max_candidates, closed(0, kMaxLandmarks),
           "landmarks matched in the first search per landmark set (teach, each experience), evenly "
           "spread; 0 = all");
-  v.field("relocalize_search_radius_px", c.relocalize_search_radius_px, positive(),
-          "search radius after a dropout (px)");
+  v.field("relocalize_search_radius_px", c.relocalize_search_radius_px,
+          openClosed(0.0, kMaxSearchRadiusPx), "search radius after a dropout (px)");
   v.section("ransac", "robust pose from landmark matches", [&] { fields(v, c.ransac); });
-  v.field("refine_iterations", c.refine_iterations, atLeast(0), "final Gauss-Newton iterations");
-  v.field("cauchy_scale_px", c.cauchy_scale_px, positive(), "Cauchy loss scale (px)");
-  v.field("min_inliers", c.min_inliers, atLeast(3), "fewest inliers while tracking");
-  v.field("close_min_inliers", c.close_min_inliers, atLeast(3),
+  v.field("refine_iterations", c.refine_iterations, closed(0, kMaxRefineIterations),
+          "final Gauss-Newton iterations");
+  v.field("cauchy_scale_px", c.cauchy_scale_px, openClosed(0.0, kMaxPixelTolerancePx),
+          "Cauchy loss scale (px)");
+  v.field("min_inliers", c.min_inliers, closed(3, kMaxFeatures), "fewest inliers while tracking");
+  v.field("close_min_inliers", c.close_min_inliers, closed(3, kMaxFeatures),
           "fewer inliers accepted while tracking when the correction is within the close "
           "gates; >= min_inliers: off");
-  v.field("close_gate_m", c.close_gate_m, positive(), "see close_min_inliers (m)");
-  v.field("close_gate_deg", c.close_gate_deg, positive(), "see close_min_inliers (deg)");
-  v.field("relocalize_min_inliers", c.relocalize_min_inliers, atLeast(3),
+  v.field("close_gate_m", c.close_gate_m, openClosed(0.0, kMaxDistanceM),
+          "see close_min_inliers (m)");
+  v.field("close_gate_deg", c.close_gate_deg, openClosed(0.0, 180.0),
+          "see close_min_inliers (deg)");
+  v.field("relocalize_min_inliers", c.relocalize_min_inliers, closed(3, kMaxFeatures),
           "fewest inliers after a dropout");
   v.field("carry_matches", c.carry_matches,
           "repeat: an inlier stays matched to its landmark along its VO track");
-  v.field("max_rms_px", c.max_rms_px, positive(), "RMS of the inlier residuals at most (px)");
-  v.field("gate_m", c.gate_m, positive(), "largest accepted correction of the prior (m)");
-  v.field("gate_deg", c.gate_deg, positive(), "largest accepted correction of the prior (deg)");
-  v.field("relocalize_gate_m", c.relocalize_gate_m, positive(), "gate after a dropout (m)");
-  v.field("relocalize_gate_deg", c.relocalize_gate_deg, positive(), "gate after a dropout (deg)");
-  v.field("search_radius_px", c.search_radius_px, positive(),
+  v.field("max_rms_px", c.max_rms_px, openClosed(0.0, kMaxPixelTolerancePx),
+          "RMS of the inlier residuals at most (px)");
+  v.field("gate_m", c.gate_m, openClosed(0.0, kMaxDistanceM),
+          "largest accepted correction of the prior (m)");
+  v.field("gate_deg", c.gate_deg, openClosed(0.0, 180.0),
+          "largest accepted correction of the prior (deg)");
+  v.field("relocalize_gate_m", c.relocalize_gate_m, openClosed(0.0, kMaxDistanceM),
+          "gate after a dropout (m)");
+  v.field("relocalize_gate_deg", c.relocalize_gate_deg, openClosed(0.0, 180.0),
+          "gate after a dropout (deg)");
+  v.field("search_radius_px", c.search_radius_px, openClosed(0.0, kMaxSearchRadiusPx),
           "start search: radius around each start hypothesis (px), all candidates");
   v.field(
-      "search_min_ransac_inliers", c.search_min_ransac_inliers, atLeast(3),
+      "search_min_ransac_inliers", c.search_min_ransac_inliers, closed(3, kMaxFeatures),
       "start search: smallest RANSAC fit re-matched and checked against relocalize_min_inliers");
   v.field("seed", c.seed, "RANSAC seed (reseeded per frame)");
   v.check([&] { return localization::validationError(c); });
@@ -224,61 +276,67 @@ void fields(V& v, localization::LocalizationConfig& c) {
 
 template <class V>
 void fields(V& v, control::PathTrackerConfig& c) {
-  v.field("nominal_speed", c.nominal_speed, positive(), "m/s on a straight path, small errors");
-  v.field("min_speed", c.min_speed, atLeast(0.0),
+  v.field("nominal_speed", c.nominal_speed, openClosed(0.0, kMaxSpeed),
+          "m/s on a straight path, small errors");
+  v.field("min_speed", c.min_speed, closed(0.0, kMaxSpeed),
           "m/s, floor of the schedule, at most nominal_speed");
-  v.field("max_accel", c.max_accel, positive(), "m/s^2, limit on increasing |v|");
-  v.field("max_decel", c.max_decel, positive(), "m/s^2, limit on decreasing |v|");
-  v.field("stop_decel", c.stop_decel, positive(), "m/s^2, stop profile at the path end");
-  v.field("max_omega", c.max_omega, positive(), "rad/s, |omega| limit");
-  v.field("max_lateral_accel", c.max_lateral_accel, positive(),
+  v.field("max_accel", c.max_accel, openClosed(0.0, kMaxAccel), "m/s^2, limit on increasing |v|");
+  v.field("max_decel", c.max_decel, openClosed(0.0, kMaxAccel), "m/s^2, limit on decreasing |v|");
+  v.field("stop_decel", c.stop_decel, openClosed(0.0, kMaxAccel),
+          "m/s^2, stop profile at the path end");
+  v.field("max_omega", c.max_omega, openClosed(0.0, kMaxOmega), "rad/s, |omega| limit");
+  v.field("max_lateral_accel", c.max_lateral_accel, openClosed(0.0, kMaxAccel),
           "m/s^2, |v| <= sqrt(max_lateral_accel / |kappa|)");
-  v.field("curvature_lookahead", c.curvature_lookahead, atLeast(0.0),
+  v.field("curvature_lookahead", c.curvature_lookahead, closed(0.0, kMaxDistanceM),
           "m ahead searched for the largest |kappa|");
-  v.field("lateral_slowdown", c.lateral_slowdown, positive(),
+  v.field("lateral_slowdown", c.lateral_slowdown, openClosed(0.0, kMaxDistanceM),
           "m, speed factor (1 - |e_y| / lateral_slowdown)");
-  v.field("heading_slowdown", c.heading_slowdown, positive(),
+  v.field("heading_slowdown", c.heading_slowdown, openClosed(0.0, kPi),
           "rad, speed factor (1 - |e_theta| / heading_slowdown)");
   v.field("min_error_speed_factor", c.min_error_speed_factor, openClosed(0.0, 1.0),
           "floor of the error speed factor");
-  v.field("k_lateral", c.k_lateral, positive(), "1/m^2, steering gain on e_y");
-  v.field("k_heading", c.k_heading, positive(), "1/m, on e_theta; 2 sqrt(k_lateral) = critical");
+  v.field("k_lateral", c.k_lateral, openClosed(0.0, kMaxGain), "1/m^2, steering gain on e_y");
+  v.field("k_heading", c.k_heading, openClosed(0.0, kMaxGain),
+          "1/m, on e_theta; 2 sqrt(k_lateral) = critical");
   v.field("min_curvature_denominator", c.min_curvature_denominator, openClosed(0.0, 1.0),
           "clamp of (1 - kappa e_y) near the singularity");
-  v.field("goal_tolerance", c.goal_tolerance, positive(), "m, done this close to the path end");
-  v.field("search_window", c.search_window, atLeast(1),
+  v.field("goal_tolerance", c.goal_tolerance, openClosed(0.0, kMaxDistanceM),
+          "m, done this close to the path end");
+  v.field("search_window", c.search_window, closed(1, kMaxSearchWindow),
           "segments searched either side of the last closest one");
   v.check([&] { return control::validationError(c); });
 }
 
 template <class V>
 void fields(V& v, navigation::RouteManagerConfig& c) {
-  v.field("max_unlocalized_distance", c.max_unlocalized_distance, positive(),
+  v.field("max_unlocalized_distance", c.max_unlocalized_distance, openClosed(0.0, kMaxRouteM),
           "m driven on VO alone before a stop");
-  v.field("max_lateral_error", c.max_lateral_error, positive(), "m from the reference path");
-  v.field("max_heading_error", c.max_heading_error, positive(), "rad");
-  v.field("end_tolerance", c.end_tolerance, positive(),
+  v.field("max_lateral_error", c.max_lateral_error, openClosed(0.0, kMaxDistanceM),
+          "m from the reference path");
+  v.field("max_heading_error", c.max_heading_error, openClosed(0.0, kPi), "rad");
+  v.field("end_tolerance", c.end_tolerance, openClosed(0.0, kMaxDistanceM),
           "m before the last pose that counts as arrived; keep >= tracker.goal_tolerance");
-  v.field("search_window", c.search_window, atLeast(1),
+  v.field("search_window", c.search_window, closed(1, kMaxSearchWindow),
           "segments searched either side of the last closest one");
   v.check([&] { return navigation::validationError(c); });
 }
 
 template <class V>
 void fields(V& v, navigation::StartSearchConfig& c) {
-  v.field("max_frames", c.max_frames, atLeast(1), "frames standing still before a refusal");
-  v.field("hypotheses_per_frame", c.hypotheses_per_frame, atLeast(1), "searches per frame");
-  v.field("neighbours", c.neighbours, atLeast(0),
+  v.field("max_frames", c.max_frames, closed(1, kMaxFrames),
+          "frames standing still before a refusal");
+  v.field("hypotheses_per_frame", c.hypotheses_per_frame, closed(1, 121), "searches per frame");
+  v.field("neighbours", c.neighbours, closed(0, 20),
           "submaps either side of the start submap also searched");
-  v.field("lateral_m", c.lateral_m, atLeast(0.0),
+  v.field("lateral_m", c.lateral_m, closed(0.0, kMaxDistanceM),
           "start hypotheses moved across the path in steps of this (m)");
   v.field("lateral_steps", c.lateral_steps, closed(0, 10), "steps either side of the path");
-  v.field("heading_deg", c.heading_deg, atLeast(0.0), "and turned in steps of this (deg)");
+  v.field("heading_deg", c.heading_deg, closed(0.0, 180.0), "and turned in steps of this (deg)");
   v.field("heading_steps", c.heading_steps, closed(0, 10), "steps either way");
-  v.field("agree_min_inliers", c.agree_min_inliers, atLeast(3),
+  v.field("agree_min_inliers", c.agree_min_inliers, closed(3, kMaxFeatures),
           "two frames that agree, each with at least this many inliers, also start");
-  v.field("agree_m", c.agree_m, positive(), "agreement in translation (m)");
-  v.field("agree_deg", c.agree_deg, positive(), "agreement in rotation (deg)");
+  v.field("agree_m", c.agree_m, openClosed(0.0, kMaxDistanceM), "agreement in translation (m)");
+  v.field("agree_deg", c.agree_deg, openClosed(0.0, 180.0), "agreement in rotation (deg)");
   v.check([&] { return navigation::validationError(c); });
 }
 
@@ -287,24 +345,27 @@ void fields(V& v, navigation::ExperienceConfig& c) {
   v.field("record", c.record, "store this pass's experience of each submap it drives through");
   v.field("select", c.select, closed(0, 16),
           "stored experiences matched per frame besides the teach (0 = teach only)");
-  v.field("max_per_submap", c.max_per_submap, atLeast(1),
+  v.field("max_per_submap", c.max_per_submap, closed(1, 100),
           "repeat experiences kept per submap; the least useful is dropped beyond it");
-  v.field("dead_reckon_limit_m", c.dead_reckon_limit_m, atLeast(0.0),
+  v.field("dead_reckon_limit_m", c.dead_reckon_limit_m, closed(0.0, kMaxRouteM),
           "frames on VO alone are stored up to this far past a localized one (m) ...");
-  v.field("max_reacquire_correction_m", c.max_reacquire_correction_m, positive(),
+  v.field("max_reacquire_correction_m", c.max_reacquire_correction_m,
+          openClosed(0.0, kMaxDistanceM),
           "... if the next localization corrects VO by at most this (m)");
   v.field("min_usable_fraction", c.min_usable_fraction, closed(0.0, 1.0),
           "share of a submap's frames with a good pose needed to store its experience");
-  v.field("min_landmarks", c.min_landmarks, atLeast(3), "fewest landmarks of a stored experience");
-  v.field("max_landmarks", c.max_landmarks, atLeast(3), "most landmarks stored (most observed)");
-  v.field("min_track_frames", c.min_track_frames, atLeast(1),
+  v.field("min_landmarks", c.min_landmarks, closed(3, kMaxLandmarks),
+          "fewest landmarks of a stored experience");
+  v.field("max_landmarks", c.max_landmarks, closed(3, kMaxLandmarks),
+          "most landmarks stored (most observed)");
+  v.field("min_track_frames", c.min_track_frames, closed(1, kMaxTrackFrames),
           "landmarks seen in fewer frames are not stored");
-  v.field("reselect_frames", c.reselect_frames, atLeast(1),
+  v.field("reselect_frames", c.reselect_frames, closed(1, kMaxFrames),
           "experiences are selected again every this many frames");
   v.field("vote_distance", c.vote_distance, closed(0, 256),
           "a frame feature votes for an experience with a descriptor this close (Hamming)");
-  v.field("vote_features", c.vote_features, atLeast(1), "frame features that vote");
-  v.field("success_weight", c.success_weight, atLeast(0.0),
+  v.field("vote_features", c.vote_features, closed(1, kMaxFeatures), "frame features that vote");
+  v.field("success_weight", c.success_weight, closed(0.0, 1000.0),
           "weight of recent success along the pass against the vote share");
   v.check([&] { return navigation::validationError(c); });
 }
@@ -312,15 +373,15 @@ void fields(V& v, navigation::ExperienceConfig& c) {
 /// Only the start of a repeat; its tracker, route and localization are sections of their own.
 template <class V>
 void fields(V& v, navigation::RepeatConfig& c) {
-  v.field("max_start_distance_m", c.max_start_distance_m, positive(),
+  v.field("max_start_distance_m", c.max_start_distance_m, openClosed(0.0, kMaxDistanceM),
           "refuse a start farther than this from the path (m)");
-  v.field("relocalize_after_m", c.relocalize_after_m, atLeast(0.0),
+  v.field("relocalize_after_m", c.relocalize_after_m, closed(0.0, kMaxRouteM),
           "after a dropout, the wide relocalizing search only once this far on VO alone (m)");
-  v.field("relocalize_after_refusals", c.relocalize_after_refusals, atLeast(0),
+  v.field("relocalize_after_refusals", c.relocalize_after_refusals, closed(0, kMaxFrames),
           "frames in a row whose well-supported fit was refused only by the tracking gate, "
           "with the same correction, before the next relocalizes (the prior is wrong); 0 = "
           "never");
-  v.field("preload_timeout_s", c.preload_timeout_s, positive(),
+  v.field("preload_timeout_s", c.preload_timeout_s, openClosed(0.0, kMaxWaitS),
           "longest a handoff waits for the next submap's preload (s); then a stop, map "
           "unusable");
   v.section("start", "the start search while the vehicle stands still",
@@ -337,11 +398,11 @@ void fields(V& v, runtime::SensorFaultConfig& c) {
   v.field("saturated_mean", c.saturated_mean, closed(0.0, 255.0), "... above this, saturated");
   v.field("detect_frozen", c.detect_frozen,
           "an image byte-identical to the camera's previous one is frozen");
-  v.field("max_bad_frames", c.max_bad_frames, atLeast(0),
+  v.field("max_bad_frames", c.max_bad_frames, closed(0, kMaxFrames),
           "bad frames in a row skipped (last command held); one more stops the pass");
-  v.field("max_bad_s", c.max_bad_s, atLeast(0.0),
+  v.field("max_bad_s", c.max_bad_s, closed(0.0, kMaxWaitS),
           "the pass also stops once frames were bad this long since a good one (s)");
-  v.field("max_bad_stamps", c.max_bad_stamps, atLeast(0),
+  v.field("max_bad_stamps", c.max_bad_stamps, closed(0, kMaxFrames),
           "frames in a row refused for an out-of-order stamp; one more stops the pass");
   v.check([&] { return runtime::validationError(c); });
 }
@@ -350,16 +411,17 @@ template <class V>
 void fields(V& v, runtime::RuntimeConfig& c) {
   v.field("delivery", c.delivery, kFrameDeliveries,
           "frame delivery: drop late frames (camera) or wait (recording)");
-  v.field("watchdog_s", c.watchdog_s, atLeast(0.0),
+  v.field("watchdog_s", c.watchdog_s, closed(0.0, kMaxWaitS),
           "safety stop after this long without a frame while repeating (s); 0 = off");
-  v.field("fixed_frame_dt_s", c.fixed_frame_dt_s, atLeast(0.0),
+  v.field("fixed_frame_dt_s", c.fixed_frame_dt_s, closed(0.0, kMaxFrameDtS),
           "tracker dt of every frame for a source with a fixed period (s); 0 = from stamps");
-  v.field("default_frame_dt_s", c.default_frame_dt_s, positive(),
+  v.field("default_frame_dt_s", c.default_frame_dt_s, openClosed(0.0, kMaxFrameDtS),
           "tracker dt for the first frame after a start or resume (s)");
-  v.field("max_frame_dt_s", c.max_frame_dt_s, positive(), "longer gaps are clamped to this (s)");
-  v.field("command_timeout_s", c.command_timeout_s, positive(),
+  v.field("max_frame_dt_s", c.max_frame_dt_s, openClosed(0.0, kMaxFrameDtS),
+          "longer gaps are clamped to this (s)");
+  v.field("command_timeout_s", c.command_timeout_s, openClosed(0.0, kMaxWaitS),
           "longest a command waits for the processing thread (s); then refused, never run");
-  v.field("shutdown_timeout_s", c.shutdown_timeout_s, positive(),
+  v.field("shutdown_timeout_s", c.shutdown_timeout_s, openClosed(0.0, kMaxWaitS),
           "longest the shutdown waits for the processing thread (s); observers get 0.4 s more");
   v.section("sensor_faults", "camera faults: black, saturated, frozen, missing, bad stamps",
             [&] { fields(v, c.sensor_faults); });

@@ -110,14 +110,15 @@ TEST(ConfigFile, NonFiniteNumbersAreRefused) {
 
 TEST(ConfigFile, OutOfRangeValuesAreRefused) {
   expectError("localization: {ransac: {threshold_px: -1}}", "localization.ransac.threshold_px",
-              "must be > 0, got -1");
+              "must be in (0, 100], got -1");
   expectError("submap_builder: {overlap: 0.95}", "submap_builder.overlap", "must be in [0, 0.9]");
   expectError("extractor: {patch: {half_window: 8}}", "extractor.patch.half_window",
               "must be in [1, 7], got 8");
   expectError("odometry: {min_inliers: 99999999999}", "odometry.min_inliers", "must be in [");
   expectError("odometry: {random_seed: -1}", "odometry.random_seed", "must be in [0, 4294967295]");
-  expectError("tracker: {search_window: 0}", "tracker.search_window", "must be >= 1");
-  expectError("runtime: {watchdog_s: -0.1}", "runtime.watchdog_s", "must be >= 0");
+  expectError("tracker: {search_window: 0}", "tracker.search_window",
+              "must be in [1, 10000], got 0");
+  expectError("runtime: {watchdog_s: -0.1}", "runtime.watchdog_s", "must be in [0, 600], got -0.1");
 }
 
 TEST(ConfigFile, CrossFieldRulesOfTheAlgorithmsNameTheKey) {

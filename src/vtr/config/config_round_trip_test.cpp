@@ -60,11 +60,11 @@ TEST(ConfigRoundTrip, DoublesSurviveExactly) {
   runtime::Config c;
   c.repeat.tracker.k_heading = 0.1 + 0.2;  // 0.30000000000000004
   c.repeat.localization.gate_deg = 1e-300;
-  c.front_end.odometry.max_depth_m = 123456789.125;
+  c.front_end.odometry.max_depth_m = 9876.0078125;
   const runtime::Config back = parseConfig(toYaml(c), "exact");
   EXPECT_EQ(back.repeat.tracker.k_heading, 0.1 + 0.2);
   EXPECT_EQ(back.repeat.localization.gate_deg, 1e-300);
-  EXPECT_EQ(back.front_end.odometry.max_depth_m, 123456789.125);
+  EXPECT_EQ(back.front_end.odometry.max_depth_m, 9876.0078125);
 }
 
 // A field added to a config struct but not to config_fields.hpp could not be configured:

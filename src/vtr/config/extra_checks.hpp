@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "vtr/vision/grid_bucketing.hpp"
 #include "vtr/vision/patch_stereo_matcher.hpp"
 #include "vtr/vision/stereo_matcher.hpp"
 
@@ -12,6 +13,10 @@ namespace vtr::config {
 
 /// PatchStereoMatcher's rule: min_disparity < max_disparity, at most 256 disparities.
 std::optional<std::string> disparityRangeError(const vision::PatchStereoConfig& config);
+
+/// The grid's fill adds up to cols x rows x fill_per_cell corners a frame: at most
+/// `max_keypoints`.
+std::optional<std::string> gridFillError(const vision::GridConfig& config, int max_keypoints);
 
 /// StereoMatcher: min_disparity < max_disparity.
 std::optional<std::string> disparityRangeError(const vision::StereoMatchConfig& config);

@@ -66,6 +66,40 @@ std::vector<std::pair<std::string, std::string>> flatFields(S config) {
   return flat.fields;
 }
 
+/// Every numeric field as (full key, range), in table order; bools, strings and enums are
+/// left out.
+class NumericRanges {
+ public:
+  template <class T>
+  void field(std::string_view key, const T&, Range range, std::string_view) {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      std::string full;
+      for (const std::string& p : path_) full += p + ".";
+      ranges.emplace_back(full + std::string(key), range);
+    }
+  }
+  template <class T>
+  void field(std::string_view key, const T& value, std::string_view comment) {
+    field(key, value, anyValue(), comment);
+  }
+  template <class E, std::size_t N>
+  void field(std::string_view, const E&, const std::array<EnumName<E>, N>&, std::string_view) {}
+  template <class F>
+  void section(std::string_view key, std::string_view, F&& body) {
+    path_.emplace_back(key);
+    body();
+    path_.pop_back();
+  }
+  template <class F>
+  void check(F&&) {}
+  void marker(std::string_view, int, std::string_view) {}
+
+  std::vector<std::pair<std::string, Range>> ranges;
+
+ private:
+  std::vector<std::string> path_;
+};
+
 /// Moves every field to another value inside its range: numbers up by a quarter (or
 /// towards the lower bound when that leaves the range), bools flipped, enums to the next
 /// name. Enums with one name stay; `unchanged` counts them.
