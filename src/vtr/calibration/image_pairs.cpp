@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vtr/calibration/calibration_error.hpp"
+#include "vtr/io/image_header.hpp"
 
 namespace vtr::calibration {
 namespace {
@@ -75,6 +76,8 @@ std::vector<ImagePair> folderPairs(const fs::path& dir) {
 }
 
 cv::Mat readGray(const fs::path& file) {
+  if (const std::optional<std::string> refusal = io::imageDecodeRefusal(file, {}))
+    throw CalibrationError(file.string() + ": " + *refusal);
   const cv::Mat image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
   if (image.empty()) throw CalibrationError(file.string() + ": unreadable or corrupt image");
   return image;

@@ -3,11 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <system_error>
 
+#include "vtr/core/text_file.hpp"
+#include "vtr/core/yaml_text.hpp"
+#include "vtr/io/image_header.hpp"
 #include "vtr/io/stereo_dataset.hpp"
 
 namespace vtr::io {
@@ -27,6 +29,23 @@ fs::file_type typeOf(const fs::path& path, const std::string& what) {
   return status.type();
 }
 
+const char* kindOf(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory:
+      return "a folder";
+    case fs::file_type::fifo:
+      return "a FIFO";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
+  }
+}
+
 }  // namespace
 
 void requireDirectory(const fs::path& dir, const std::string& what) {
@@ -36,13 +55,17 @@ void requireDirectory(const fs::path& dir, const std::string& what) {
 }
 
 void requireFile(const fs::path& file, const std::string& what) {
-  if (typeOf(file, what + " file") != fs::file_type::regular) {
+  const fs::file_type type = typeOf(file, what + " file");
+  if (type == fs::file_type::regular) return;
+  if (type == fs::file_type::not_found)
     throw DatasetError(file.string() + ": " + what + " file not found");
-  }
+  throw DatasetError(file.string() + ": is " + kindOf(type) + ", not a regular " + what + " file");
 }
 
 cv::Mat readGrayImage(const fs::path& file, cv::Size expected) {
   requireFile(file, "image");
+  if (const std::optional<std::string> refusal = imageDecodeRefusal(file, expected))
+    throw DatasetError(file.string() + ": " + *refusal);
   cv::Mat image;
   try {
     image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
@@ -117,22 +140,48 @@ void checkTimestampCount(std::size_t timestamps, const fs::path& next_frame, con
                      " has none): one line per frame, in order");
 }
 
-std::vector<std::string> readLines(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw DatasetError(file.string() + ": cannot open file");
+std::string readText(const fs::path& file, const std::string& what, std::uintmax_t max_bytes) {
+  try {
+    return readTextFile(file, what, max_bytes);
+  } catch (const TextFileError& e) {
+    throw DatasetError(e.what());
+  }
+}
+
+std::vector<std::string> readLines(const fs::path& file, const std::string& what,
+                                   std::uintmax_t max_bytes) {
+  const std::string text = readText(file, what, max_bytes);
   std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.emplace_back(line);
+    start = end + 1;
   }
   return lines;
+}
+
+YAML::Node parseYaml(const std::string& text, const fs::path& file) {
+  try {
+    return loadOneYamlDocument(text);
+  } catch (const ExtraYamlDocument& e) {
+    throw DatasetError(file.string() + ": " + e.what());
+  } catch (const YAML::Exception& e) {
+    throw DatasetError(file.string() + ": not valid YAML: " + e.what());
+  }
+}
+
+YAML::Node loadYamlFile(const fs::path& file, const std::string& what) {
+  return parseYaml(readText(file, what, kMaxSettingsFileBytes), file);
 }
 
 CalibText readCalibText(const fs::path& file) {
   requireFile(file, "calibration");
   CalibText calib;
-  for (const std::string& line : readLines(file)) {
+  for (const std::string& line : readLines(file, "calibration", kMaxSettingsFileBytes)) {
     const std::size_t colon = line.find(':');
     if (colon == std::string::npos) continue;
     const std::string key = line.substr(0, colon);

@@ -1,6 +1,9 @@
 #pragma once
 // Small checked file helpers shared by the dataset readers: each throws
 // DatasetError naming the file and the problem.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <opencv2/core.hpp>
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "vtr/camera/stereo_rig.hpp"
+#include "vtr/core/text_file.hpp"
 #include "vtr/geometry/se3.hpp"
 
 namespace vtr::io {
@@ -18,8 +22,9 @@ void requireDirectory(const std::filesystem::path& dir, const std::string& what)
 /// Throws unless `file` is an existing regular file.
 void requireFile(const std::filesystem::path& file, const std::string& what);
 
-/// Reads an 8-bit gray image; throws when it is missing, unreadable or not
-/// `expected` pixels in size (an empty size skips the size check).
+/// Reads an 8-bit gray image; throws when it is missing, unreadable, not `expected` pixels in
+/// size (an empty size skips the size check) or over kMaxImagePixels (image_header.hpp). The
+/// size is checked from the file's header, before decoding.
 cv::Mat readGrayImage(const std::filesystem::path& file, cv::Size expected);
 
 /// validateOrThrow() of the rig, as a DatasetError naming `source`.
@@ -62,7 +67,21 @@ void checkTimestampOrder(double t, const std::optional<double>& previous,
 void checkTimestampCount(std::size_t timestamps, const std::filesystem::path& next_frame,
                          const std::filesystem::path& file);
 
-/// Lines of a text file (throws if it cannot be opened).
-std::vector<std::string> readLines(const std::filesystem::path& file);
+/// readTextFile (vtr/core/text_file.hpp) of a dataset's file: a regular file of at most
+/// `max_bytes`, refused as a DatasetError naming it otherwise.
+std::string readText(const std::filesystem::path& file, const std::string& what,
+                     std::uintmax_t max_bytes);
+
+/// Lines of a text table (timestamps, image lists, trajectories): a regular file of at most
+/// `max_bytes`; throws DatasetError naming it otherwise ("<file>: <what> file is ...").
+std::vector<std::string> readLines(const std::filesystem::path& file,
+                                   const std::string& what = "text",
+                                   std::uintmax_t max_bytes = kMaxTableFileBytes);
+
+/// The one YAML document of `text` read from `file` (rig, calibration); throws DatasetError
+/// naming the file for YAML that does not parse or holds a second document.
+YAML::Node parseYaml(const std::string& text, const std::filesystem::path& file);
+/// parseYaml of readText(file, what, kMaxSettingsFileBytes).
+YAML::Node loadYamlFile(const std::filesystem::path& file, const std::string& what);
 
 }  // namespace vtr::io

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "vtr/io/dataset_files.hpp"
@@ -16,17 +15,13 @@ namespace fs = std::filesystem;
 /// yaml-cpp rejects OpenCV's "%YAML:1.0" directive: drop it.
 YAML::Node loadOpenCvYaml(const fs::path& file) {
   requireFile(file, "camera calibration");
-  std::ifstream in(file);
-  std::stringstream text;
+  std::istringstream in(readText(file, "camera calibration", kMaxSettingsFileBytes));
+  std::string text;
   std::string line;
   while (std::getline(in, line)) {
-    if (!line.starts_with("%YAML")) text << line << "\n";
+    if (!line.starts_with("%YAML")) text += line + "\n";
   }
-  try {
-    return YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw DatasetError(file.string() + ": not valid YAML: " + e.what());
-  }
+  return parseYaml(text, file);
 }
 
 /// The node of `key` (T_BS: its `data`), which must be there.

@@ -26,7 +26,7 @@ std::map<std::int64_t, std::string> readImageList(const fs::path& cam) {
   const fs::path file = cam / "data.csv";
   requireFile(file, "image list");
   std::map<std::int64_t, std::string> rows;
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "image list");
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& line = lines[i];
     if (line.empty() || line[0] == '#') continue;
@@ -50,7 +50,7 @@ std::vector<StampedPose> readBodyPoses(const fs::path& folder, std::string* sour
   const fs::path csv = folder / "data.csv";
   if (fs::exists(csv)) {
     std::vector<StampedPose> poses;
-    const auto lines = readLines(csv);
+    const auto lines = readLines(csv, "ground truth");
     for (std::size_t i = 0; i < lines.size(); ++i) {
       std::vector<double> v;
       if (lines[i].empty() || lines[i][0] == '#') continue;

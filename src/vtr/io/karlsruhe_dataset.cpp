@@ -50,7 +50,7 @@ camera::StereoRig readRig(const fs::path& file, const fs::path& first_image) {
 std::vector<std::vector<double>> readInsRows(const fs::path& file, std::size_t count) {
   std::vector<std::vector<double>> rows;
   if (!fs::exists(file)) return rows;
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "insdata");
   for (std::size_t i = 0; i < lines.size() && rows.size() < count; ++i) {
     std::vector<double> v;
     if (lines[i].empty() || lines[i][0] == '#') continue;

@@ -69,7 +69,7 @@ std::vector<double> readTimestamps(const fs::path& camera) {
   const fs::path file = camera / "timestamps.txt";
   requireFile(file, "timestamps");
   std::vector<double> times;
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "timestamps");
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const double t = parseKittiTimestamp(lines[i], file.string() + ":" + std::to_string(i + 1));
@@ -95,7 +95,7 @@ std::vector<fs::path> frameFiles(const fs::path& folder, std::size_t count) {
 
 OxtsPacket readOxts(const fs::path& file) {
   requireFile(file, "oxts");
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "oxts");
   std::vector<double> v;
   if (lines.empty() || !parseNumbers(lines[0], &v) || v.size() < 6) {
     throw DatasetError(file.string() + ": malformed oxts record (need lat lon alt roll pitch yaw)");
@@ -122,7 +122,7 @@ std::vector<Transform> readImuPoses(const fs::path& calib_dir, std::string* sour
   const fs::path file = calib_dir / "gt_poses_imu_from_oxts_kitti_format.txt";
   if (!fs::exists(file)) return {};
   std::vector<Transform> poses;
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "ground truth");
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::vector<double> v;
     if (lines[i].empty()) continue;

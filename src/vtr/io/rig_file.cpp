@@ -15,14 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-YAML::Node parse(const fs::path& file) {
-  requireFile(file, "rig");
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw DatasetError(file.string() + ": not valid YAML: " + e.what());
-  }
-}
+YAML::Node parse(const fs::path& file) { return loadYamlFile(file, "rig"); }
 
 cv::Size imageSize(const RigReader& r, const std::string& group) {
   const cv::Size size(r.get<int>(group + ".width", "an integer"),

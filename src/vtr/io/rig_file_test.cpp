@@ -1,6 +1,7 @@
 #include "vtr/io/rig_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <fstream>
 #include <iterator>
@@ -188,6 +189,34 @@ TEST(RigFile, MissingFileIsNamed) {
   } catch (const DatasetError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/rig.yaml"), std::string::npos);
   }
+}
+
+TEST(RigFile, ASecondYamlDocumentIsRefused) {
+  testing::TestFolder dir("rig");
+  EXPECT_EQ(loadError(kGood + "---\nbaseline: 0.5\n", dir),
+            (dir.path() / "rig.yaml").string() +
+                ": holds 2 YAML documents (the second starts at line 5, '---'); vtr reads one");
+}
+
+TEST(RigFile, FifosDevicesAndHugeFilesAreRefusedWithoutReadingThem) {
+  testing::TestFolder dir("rig");
+  const auto fifo = dir.path() / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto errorOf = [](const std::filesystem::path& file) -> std::string {
+    try {
+      readRigFile(file);
+    } catch (const DatasetError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(errorOf(fifo), fifo.string() + ": is a FIFO, not a regular rig file");
+  EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: is a character device, not a regular rig file");
+  const auto big = dir.path() / "big.yaml";
+  testing::writeText(big, kGood + "# " + std::string(std::size_t{2} << 20, 'x') + "\n");
+  EXPECT_EQ(errorOf(big), big.string() + ": rig file is " +
+                              std::to_string(std::filesystem::file_size(big)) +
+                              " bytes, more than the cap of 1048576 bytes (1 MiB)");
 }
 
 }  // namespace

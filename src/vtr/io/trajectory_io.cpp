@@ -80,7 +80,7 @@ void writeTrajectory(const fs::path& file, const std::vector<StampedPose>& poses
 
 std::vector<StampedPose> readTrajectory(const fs::path& file, TrajectoryFormat format) {
   if (!fs::is_regular_file(file)) throw std::runtime_error(file.string() + ": file not found");
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "trajectory");
   std::vector<StampedPose> poses;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (!isDataLine(lines[i])) continue;
@@ -97,7 +97,7 @@ std::vector<StampedPose> readTrajectory(const fs::path& file, TrajectoryFormat f
 
 std::optional<TrajectoryFormat> detectTrajectoryFormat(const fs::path& file) {
   if (!fs::is_regular_file(file)) throw std::runtime_error(file.string() + ": file not found");
-  for (const std::string& line : readLines(file)) {
+  for (const std::string& line : readLines(file, "trajectory")) {
     if (!isDataLine(line)) continue;
     std::vector<double> v;
     if (!parseNumbers(line, &v)) return std::nullopt;

@@ -29,7 +29,7 @@ fs::path frameFile(const fs::path& folder, std::size_t i) {
 std::vector<double> readTimes(const fs::path& file) {
   requireFile(file, "timestamps");
   std::vector<double> times;
-  const auto lines = readLines(file);
+  const auto lines = readLines(file, "timestamps");
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::vector<double> v;
     if (lines[i].empty() || lines[i][0] == '#') continue;

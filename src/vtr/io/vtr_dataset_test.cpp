@@ -1,6 +1,7 @@
 #include "vtr/io/vtr_dataset.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -171,6 +172,23 @@ TEST(VtrDataset, TimestampsMustCoverEveryFrameInOrder) {
   EXPECT_CONTAINS(error, "times.txt:3: timestamp 0.100000000 is not after the one before");
   testing::writeText(dir.path() / "times.txt", "0\n0.1\nnan\n");
   EXPECT_CONTAINS(errorOf([&] { openDataset(dir.path()); }), "times.txt:3");
+}
+
+TEST(VtrDataset, ATimestampsFifoOrHugeFileIsRefusedWithoutReadingIt) {
+  testing::TestFolder dir("vtr");
+  writeSmallDataset(dir.path(), std::nullopt);
+  const fs::path times = dir.path() / "times.txt";
+  fs::remove(times);
+  ASSERT_EQ(::mkfifo(times.c_str(), 0600), 0);  // would block a reader forever
+  EXPECT_EQ(errorOf([&] { openDataset(dir.path()); }),
+            times.string() + ": is a FIFO, not a regular timestamps file");
+  fs::remove(times);
+  testing::writeText(times, "0\n0.1\n0.2\n");
+  fs::resize_file(times, std::uintmax_t{65} << 20);  // sparse: nothing written to the disk
+  EXPECT_EQ(errorOf([&] { openDataset(dir.path()); }),
+            times.string() +
+                ": timestamps file is 68157440 bytes (65 MiB), more than the cap "
+                "of 67108864 bytes (64 MiB)");
 }
 
 TEST(VtrDataset, BadTimesAndGroundTruthAreNamed) {

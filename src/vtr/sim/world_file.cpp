@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "vtr/core/text_file.hpp"
+#include "vtr/core/yaml_text.hpp"
 #include "vtr/sim/route_generator.hpp"
 
 namespace vtr::sim {
@@ -42,7 +44,7 @@ class Reader {
         continue;
       std::string list;
       for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
-      fail(join(where, key), "unknown key (known here: " + list + ")");
+      fail(join(where, quoteForError(key)), "unknown key (known here: " + list + ")");
     }
   }
   /// A finite number in [lo, hi]; `fallback` when the key is absent.
@@ -66,7 +68,8 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(key, "expected a number");
     }
-    if (!std::isfinite(x)) fail(key, "must be a finite number, got " + v.as<std::string>());
+    if (!std::isfinite(x))
+      fail(key, "must be a finite number, got " + quoteForError(v.as<std::string>()));
     if (x < lo || x > hi)
       fail(key, "must be in [" + text(lo) + ", " + text(hi) + "], got " + text(x));
     return x;
@@ -275,7 +278,7 @@ Material parseMaterial(const std::string& name, const std::string& where) {
   for (int i = 0; i < static_cast<int>(Material::kCount); ++i) {
     if (name == materialName(static_cast<Material>(i))) return static_cast<Material>(i);
   }
-  throw std::invalid_argument(where + ": unknown material '" + name +
+  throw std::invalid_argument(where + ": unknown material '" + quoteForError(name) +
                               "' (flat, gravel, soil, grass, concrete, wall, asphalt, rock)");
 }
 
@@ -287,10 +290,13 @@ const char* materialName(Material m) {
 }
 
 WorldSpec loadWorldFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::invalid_argument(path + ": world file not found");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = loadOneYamlDocument(readTextFile(path, "world", kMaxSettingsFileBytes));
+  } catch (const TextFileError& e) {
+    throw std::invalid_argument(e.what());
+  } catch (const ExtraYamlDocument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(path + ": not valid YAML: " + e.what());
   }

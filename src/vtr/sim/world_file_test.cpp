@@ -2,6 +2,8 @@
 #include "vtr/sim/world_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -172,6 +174,41 @@ TEST(WorldFile, RefusesAMisspeltKeyNamingTheKnownOnes) {
   EXPECT_NE(error.find("vtr_world_typo4.yaml: terrain.?: a key must be a plain name"),
             std::string::npos)
       << error;
+}
+
+TEST(WorldFile, ASecondYamlDocumentIsRefused) {
+  const std::string error = loadError(
+      "vtr_world_two_documents.yaml",
+      "vtr_world: 1\nroute: {waypoints: [[0,0],[5,0]]}\n---\nroute: {waypoints: [[0,0]]}\n");
+  EXPECT_NE(error.find("vtr_world_two_documents.yaml: holds 2 YAML documents (the second starts "
+                       "at line 3, '---'); vtr reads one"),
+            std::string::npos)
+      << error;
+}
+
+TEST(WorldFile, FifosDevicesAndHugeFilesAreRefusedWithoutReadingThem) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vtr_world_limits_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto errorOf = [](const std::string& file) -> std::string {
+    try {
+      loadWorldFile(file);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string fifo = (dir / "fifo.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf(fifo), fifo + ": is a FIFO, not a regular world file");
+  EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: is a character device, not a regular world file");
+  const std::string big = (dir / "big.yaml").string();
+  std::ofstream(big) << "# " << std::string(std::size_t{1} << 20, 'x') << "\n";
+  EXPECT_EQ(errorOf(big),
+            big + ": world file is 1048579 bytes, more than the cap of 1048576 " + "bytes (1 MiB)");
+  EXPECT_EQ(errorOf((dir / "none.yaml").string()),
+            (dir / "none.yaml").string() + ": world file not found");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RouteGenerator, LengthAndSeedAreHonoured) {
