@@ -363,7 +363,7 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
     throw RepeatRefused("map " + store_->file().string() + " was taught with '" +
                         vision::toString(taught) + "' features, the front end makes '" +
                         vision::toString(tracked.frame.feature_type) +
-                        "' (set front_end.extractor.feature_type to repeat it)");
+                        "' (set extractor.feature_type in the config to repeat it)");
   if (!search_) {
     start_loaded_ = load(first);
     current_ = start_loaded_.submap;

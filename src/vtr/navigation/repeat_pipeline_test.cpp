@@ -257,6 +257,22 @@ TEST_F(RepeatPipelineTest, AcceptsAStartAtTheRoute) {
   EXPECT_GT(r.command.v, 0.0);
 }
 
+TEST_F(RepeatPipelineTest, FramesOfAnotherFeatureTypeAreRefusedNamingTheConfigKey) {
+  RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kForward);
+  map::testing::SyntheticFrame f = route_->observedFrame(0, kRig);
+  ASSERT_EQ(f.frame.feature_type, vision::FeatureType::kOrbUpright);  // as the map was taught
+  f.frame.feature_type = vision::FeatureType::kOrb;
+  try {
+    repeat.process({f.frame, f.estimate}, 0.1);
+    FAIL() << "a frame of another feature type was accepted";
+  } catch (const RepeatRefused& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "map " + store().string() +
+                  " was taught with 'orb-upright' features, the front end makes 'orb' (set "
+                  "extractor.feature_type in the config to repeat it)");
+  }
+}
+
 TEST_F(RepeatPipelineTest, ReverseStartsAtTheEndAndDrivesBackwards) {
   RepeatPipeline repeat(openRepeatStore(store()), kRig, control::Direction::kReverse);
   const map::testing::SyntheticFrame f = route_->observedFrame(route_->frameCount() - 1, kRig);
