@@ -46,6 +46,7 @@ function(vtr_fuzz_library name)
   target_precompile_headers(${name} REUSE_FROM vtr_fuzz_pch_library)
 endfunction()
 
+vtr_fuzz_library(vtr_fuzz_core SOURCES core/text_file.cpp core/yaml_text.cpp LIBS yaml-cpp)
 vtr_fuzz_library(vtr_fuzz_geometry SOURCES geometry/se3.cpp geometry/rotations.cpp LIBS Eigen3::Eigen)
 vtr_fuzz_library(vtr_fuzz_camera SOURCES camera/stereo_rig.cpp camera/raw_stereo.cpp
                  LIBS vtr_fuzz_geometry opencv_core opencv_imgproc opencv_calib3d)
@@ -53,8 +54,8 @@ vtr_fuzz_library(vtr_fuzz_io
   SOURCES io/dataset_files.cpp io/rig_file.cpp io/rig_reader.cpp io/trajectory_io.cpp
           io/kitti_raw_dataset.cpp io/euroc_calibration.cpp io/euroc_dataset.cpp
           io/karlsruhe_dataset.cpp io/vtr_dataset.cpp io/file_stereo_dataset.cpp
-          io/pose_interpolation.cpp io/stereo_dataset.cpp
-  LIBS vtr_fuzz_camera opencv_imgcodecs yaml-cpp)
+          io/pose_interpolation.cpp io/stereo_dataset.cpp io/image_header.cpp
+  LIBS vtr_fuzz_core vtr_fuzz_camera opencv_imgcodecs yaml-cpp)
 vtr_fuzz_library(vtr_fuzz_map
   SOURCES map/submap_codec.cpp map/map_metadata.cpp map/map_store.cpp map/map_store_teach.cpp
           map/map_store_experiences.cpp map/sqlite_db.cpp map/map_schema.cpp
@@ -64,7 +65,7 @@ vtr_fuzz_library(vtr_fuzz_map
 vtr_fuzz_library(vtr_fuzz_sim
   SOURCES sim/world_file.cpp sim/route.cpp sim/route_generator.cpp sim/world.cpp sim/terrain.cpp
           sim/top_down_map.cpp sim/rover.cpp
-  LIBS vtr_fuzz_camera yaml-cpp)
+  LIBS vtr_fuzz_core vtr_fuzz_camera yaml-cpp)
 set_source_files_properties(${vtr_src}/sim/world_file.cpp PROPERTIES
   COMPILE_DEFINITIONS VTR_WORLDS_DIR="${PROJECT_SOURCE_DIR}/config/worlds")
 vtr_fuzz_library(vtr_fuzz_config
@@ -73,7 +74,7 @@ vtr_fuzz_library(vtr_fuzz_config
           map/submap_builder_config.cpp localization/localization_config.cpp
           control/path_tracker_config.cpp navigation/route_types.cpp navigation/start_search.cpp
           navigation/experience_config.cpp runtime/sensor_health.cpp
-  LIBS vtr_fuzz_geometry opencv_core yaml-cpp)
+  LIBS vtr_fuzz_core vtr_fuzz_geometry opencv_core yaml-cpp)
 
 add_library(vtr_fuzz_support STATIC fuzz_support.cpp recording.cpp map_fixtures.cpp)
 target_link_libraries(vtr_fuzz_support PUBLIC vtr_fuzz_map)

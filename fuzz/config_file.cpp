@@ -1,4 +1,5 @@
-// Fuzz target: the config reader (config/config_file.hpp), YAML text to runtime::Config. A
+// Fuzz target: the config reader (config/config_file.hpp), a YAML file to runtime::Config,
+// read as `--config FILE` reads it (the size-capped readTextFile, one YAML document). A
 // config read back is printed (toYaml) and read again: it must give the same text.
 #include "vtr/config/config_file.hpp"
 
@@ -6,11 +7,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using vtr::config::ConfigError;
-  const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const std::string source = "fuzz-config.yaml";
+  const auto file = vtr::fuzz::writeScratchFile("config.yaml", data, size);
   vtr::runtime::Config config;
-  if (!vtr::fuzz::readsOrRefuses<ConfigError>(
-          [&] { config = vtr::config::parseConfig(text, source); }, source))
+  if (!vtr::fuzz::readsOrRefuses<ConfigError>([&] { config = vtr::config::loadConfigFile(file); },
+                                              file.string()))
     return 0;
   vtr::fuzz::mustSucceed(
       [&] {

@@ -1,5 +1,6 @@
-// Fuzz target: the rig file reader (io/rig_file.hpp). The input is rig.yaml. A rig read back
-// is written and read again: the round trip must give the same rig.
+// Fuzz target: the rig file reader (io/rig_file.hpp), through the file as --rig reads it (the
+// size-capped readTextFile, one YAML document). A rig read back is written and read again:
+// the round trip must give the same rig.
 #include "vtr/io/rig_file.hpp"
 
 #include "fuzz_support.hpp"

@@ -1,4 +1,5 @@
-// Fuzz target: the world file reader (sim/world_file.hpp). The input is the world YAML.
+// Fuzz target: the world file reader (sim/world_file.hpp). The input is the world YAML, read
+// from a file through the size-capped readTextFile as `--world FILE` reads it.
 #include "vtr/sim/world_file.hpp"
 
 #include <stdexcept>

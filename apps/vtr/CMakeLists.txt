@@ -19,6 +19,11 @@ if(VTR_BUILD_TESTS)
   add_test(NAME Cli.BadInput
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_bad_input_test.sh $<TARGET_FILE:vtr>
                    ${PROJECT_SOURCE_DIR}/../shared/data)
+  # Devices, FIFOs, huge files and images, multi-document YAML and unrunnable config values.
+  add_test(NAME Cli.FileLimits
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_file_limits_test.sh $<TARGET_FILE:vtr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(Cli.FileLimits PROPERTIES TIMEOUT 300)
   # SIGINT / SIGTERM during teach and repeat: a clean stop, one line, exit 130 / 143.
   add_test(NAME Cli.Signals
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_signal_test.sh $<TARGET_FILE:vtr>
