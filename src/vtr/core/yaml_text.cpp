@@ -1,7 +1,7 @@
 #include "vtr/core/yaml_text.hpp"
 
+#include <cctype>
 #include <string_view>
-#include <vector>
 
 namespace vtr {
 namespace {
@@ -12,24 +12,51 @@ std::string describe(std::size_t documents, std::optional<int> line) {
   return out + "; vtr reads one";
 }
 
-/// 0-based start of each line of `text`.
-std::vector<std::size_t> lineStarts(std::string_view text) {
-  std::vector<std::size_t> starts{0};
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') starts.push_back(i + 1);
-  return starts;
+/// `line` is the marker `marker` ("---" or "..."): at column 0, then a space or the end.
+bool isMarker(std::string_view line, std::string_view marker) {
+  return line.starts_with(marker) &&
+         (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
 }
 
-/// The 1-based line of the '---' that starts the second document: the last one at or
-/// before `content_line` (0-based, the document's first node), or the last one of the text.
-std::optional<int> separatorLine(std::string_view text, std::optional<int> content_line) {
-  const std::vector<std::size_t> starts = lineStarts(text);
-  int last = static_cast<int>(starts.size()) - 1;
-  if (content_line && *content_line < last) last = *content_line;
-  for (int i = last; i >= 0; --i) {
-    if (text.substr(starts[static_cast<std::size_t>(i)]).starts_with("---")) return i + 1;
+/// A line that is blank or only a comment.
+bool isBlank(std::string_view line) {
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  return first == std::string_view::npos || line[first] == '#';
+}
+
+struct DocumentCount {
+  std::size_t documents = 0;
+  std::optional<int> second_line;  ///< 1-based
+};
+
+/// Counts documents from the lines: a "---" at column 0 starts one (in YAML it also ends a
+/// block scalar, and quoted scalars may not hold it), text after "..." starts another. Read
+/// from the text because yaml-cpp's LoadAll never returns on some malformed input (", A"),
+/// which Load refuses or reads as one document.
+DocumentCount countDocuments(std::string_view text) {
+  DocumentCount count;
+  bool in_document = false;  // after a "---" or content, before a "..."
+  int line_number = 0;
+  const auto startDocument = [&] {
+    ++count.documents;
+    if (count.documents == 2) count.second_line = line_number;
+    in_document = true;
+  };
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(at, end - at);
+    at = end + 1;
+    ++line_number;
+    if (isMarker(line, "---")) {
+      startDocument();
+    } else if (isMarker(line, "...")) {
+      in_document = false;
+    } else if (!in_document && !isBlank(line) && !line.starts_with('%')) {
+      startDocument();
+    }
   }
-  return content_line ? std::optional<int>(*content_line + 1) : std::nullopt;
+  return count;
 }
 
 }  // namespace
@@ -38,12 +65,9 @@ ExtraYamlDocument::ExtraYamlDocument(std::size_t documents, std::optional<int> l
     : std::runtime_error(describe(documents, line)), documents_(documents), line_(line) {}
 
 YAML::Node loadOneYamlDocument(const std::string& text) {
-  std::vector<YAML::Node> documents = YAML::LoadAll(text);
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() == 1) return documents.front();
-  const YAML::Mark mark = documents[1].Mark();
-  const std::optional<int> content = mark.is_null() ? std::nullopt : std::optional<int>(mark.line);
-  throw ExtraYamlDocument(documents.size(), separatorLine(text, content));
+  const DocumentCount count = countDocuments(text);
+  if (count.documents > 1) throw ExtraYamlDocument(count.documents, count.second_line);
+  return YAML::Load(text);
 }
 
 }  // namespace vtr

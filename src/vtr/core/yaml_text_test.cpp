@@ -38,6 +38,25 @@ TEST(YamlText, ASecondDocumentIsRefusedWithItsLine) {
   EXPECT_EQ(errorOf("a: 1\n---\n").line(), 2);
 }
 
+TEST(YamlText, MarkersInsideTheDocumentAndAfterItsEnd) {
+  EXPECT_EQ(loadOneYamlDocument("%YAML 1.2\n---\na: |\n  ---\n  text\n")["a"].as<std::string>(),
+            "---\ntext\n");  // indented: text of the block scalar, no marker
+  EXPECT_EQ(errorOf("a: 1\n...\nb: 2\n").line(), 3);  // a bare document after the end
+  EXPECT_EQ(errorOf("a: 1\n...\n---\nb: 2\n").line(), 3);
+  EXPECT_EQ(loadOneYamlDocument("a: 1\n...\n# only a comment after the end\n")["a"].as<int>(), 1);
+}
+
+// Found by fuzz/rig_file.cpp: yaml-cpp's LoadAll never returned on these (1.5 GB in 10 s).
+TEST(YamlText, InputThatHangsYamlCppLoadAllReturns) {
+  for (const char* text : {", A raw# ", "\x00,vtr_stereo_rig: 1\n", "# c\nx: , high\n, y\n"}) {
+    try {
+      loadOneYamlDocument(text);
+    } catch (const YAML::Exception&) {
+    }
+  }
+  SUCCEED();
+}
+
 TEST(YamlText, BadYamlIsAYamlException) {
   EXPECT_THROW(loadOneYamlDocument("a: [1, 2\n"), YAML::Exception);
 }
