@@ -30,6 +30,11 @@ if(VTR_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/../shared/data)
   set_tests_properties(Cli.OutputFolders Cli.MapInfo PROPERTIES TIMEOUT 600
                        ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Devices, FIFOs, huge files and images, multi-document YAML and unrunnable config values.
+  add_test(NAME Cli.FileLimits
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_file_limits_test.sh $<TARGET_FILE:vtr>
+                   ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(Cli.FileLimits PROPERTIES TIMEOUT 300)
   # SIGINT / SIGTERM during teach and repeat: a clean stop, one line, exit 130 / 143.
   add_test(NAME Cli.Signals
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_signal_test.sh $<TARGET_FILE:vtr>

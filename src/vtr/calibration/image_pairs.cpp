@@ -7,6 +7,7 @@
 
 #include "vtr/calibration/calibration_error.hpp"
 #include "vtr/calibration/side_names.hpp"
+#include "vtr/io/image_header.hpp"
 
 namespace vtr::calibration {
 namespace {
@@ -103,6 +104,8 @@ std::vector<ImagePair> folderPairs(const fs::path& dir) {
 }
 
 cv::Mat readGray(const fs::path& file) {
+  if (const std::optional<std::string> refusal = io::imageDecodeRefusal(file, {}))
+    throw CalibrationError(file.string() + ": " + *refusal);
   // imread throws when a header claims more than CV_IO_MAX_IMAGE_PIXELS.
   const cv::Mat image = orCalibrationError(
       file.string(), [&] { return cv::imread(file.string(), cv::IMREAD_GRAYSCALE); });
