@@ -177,13 +177,13 @@ expect "calibrate: board OpenCV refuses" "--board 2x2: each side needs 3 to 100 
   calibrate --images "$BOARDS/chessboard" --board 2x2 --square 0.025 --out "$WORK/r.yaml"
 expect "calibrate: tiny square" "--square 1e-300: the side of a square must be 0.001 to 1 m (1 mm to 1 m)" -- \
   calibrate --images "$BOARDS/chessboard" --board 9x6 --square 1e-300 --out "$WORK/r.yaml"
-# An image OpenCV throws on (a header claiming 10^10 pixels) is named.
+# An image OpenCV would throw on (a header claiming 10^10 pixels) is refused from its header.
 calib_dir huge-header "$BOARDS/chessboard/left01.jpg" "$BOARDS/chessboard/right01.jpg" \
   "$BOARDS/chessboard/left02.jpg" "$BOARDS/chessboard/right02.jpg"
 printf 'P5\n100000 100000\n255\n\0' > "$WORK/huge-header/left03.pgm"
 cp "$WORK/huge-header/right01.jpg" "$WORK/huge-header/right03.pgm"
 expect "calibrate: image OpenCV throws on" \
-  "huge-header/left03.pgm: OpenCV failed in validateInputImageSize" -- \
+  "huge-header/left03.pgm: image is 100000x100000 (10000000000 pixels), more than the cap" -- \
   calibrate --images "$WORK/huge-header" --board 9x6 --square 0.025 --out "$WORK/r.yaml"
 # --out is checked before any work: a folder, or a path ending in /, is refused at once, and
 # nothing of the calibration is printed before the refusal.

@@ -164,14 +164,15 @@ TEST(ImagePairs, UnreadableImageIsNamed) {
 }
 
 // cv::imread throws (validateInputImageSize) for a header claiming more pixels than
-// CV_IO_MAX_IMAGE_PIXELS; that escaped as OpenCV's own text, naming no file.
+// CV_IO_MAX_IMAGE_PIXELS; that escaped as OpenCV's own text, naming no file. The header is
+// now read first (io/image_header.hpp) and the image refused before OpenCV sees it.
 TEST(ImagePairs, AnImageOpenCvThrowsOnIsNamed) {
   io::testing::TestFolder dir("pairs");
   io::testing::writeText(dir.path() / "left1.pgm", std::string("P5\n100000 100000\n255\n") + '\0');
   writeImage(dir.path() / "right1.pgm", {64, 48});
   EXPECT_EQ(errorOf([&] { loadPair(listImagePairs(dir.path(), false).at(0)); }),
             (dir.path() / "left1.pgm").string() +
-                ": OpenCV failed in validateInputImageSize: pixels <= CV_IO_MAX_IMAGE_PIXELS");
+                ": image is 100000x100000 (10000000000 pixels), more than the cap of 50000000");
 }
 
 // Any cv::Exception becomes a CalibrationError naming what was being worked on.

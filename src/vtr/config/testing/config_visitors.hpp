@@ -17,8 +17,32 @@
 
 namespace vtr::config::testing {
 
+/// What the visitors below share: the dotted key of the section they are in.
+class KeyPath {
+ public:
+  template <class F>
+  void section(std::string_view key, std::string_view, F&& body) {
+    path_.emplace_back(key);
+    body();
+    path_.pop_back();
+  }
+  template <class F>
+  void check(F&&) {}
+  void marker(std::string_view, int, std::string_view) {}
+
+ protected:
+  std::string fullKey(std::string_view key) const {
+    std::string full;
+    for (const std::string& p : path_) full += p + ".";
+    return full + std::string(key);
+  }
+
+ private:
+  std::vector<std::string> path_;
+};
+
 /// Every field of a config as (full key, exact value text), in table order.
-class FlatFields {
+class FlatFields : public KeyPath {
  public:
   template <class T>
   void field(std::string_view key, const T& value, Range, std::string_view) {
@@ -38,25 +62,13 @@ class FlatFields {
              std::string_view) {
     add(key, std::to_string(static_cast<long long>(value)));
   }
-  template <class F>
-  void section(std::string_view key, std::string_view, F&& body) {
-    path_.emplace_back(key);
-    body();
-    path_.pop_back();
-  }
-  template <class F>
-  void check(F&&) {}
-  void marker(std::string_view, int, std::string_view) {}
 
   std::vector<std::pair<std::string, std::string>> fields;
 
  private:
   void add(std::string_view key, std::string value) {
-    std::string full;
-    for (const std::string& p : path_) full += p + ".";
-    fields.emplace_back(full + std::string(key), std::move(value));
+    fields.emplace_back(fullKey(key), std::move(value));
   }
-  std::vector<std::string> path_;
 };
 
 template <class S>
@@ -68,15 +80,12 @@ std::vector<std::pair<std::string, std::string>> flatFields(S config) {
 
 /// Every numeric field as (full key, range), in table order; bools, strings and enums are
 /// left out.
-class NumericRanges {
+class NumericRanges : public KeyPath {
  public:
   template <class T>
   void field(std::string_view key, const T&, Range range, std::string_view) {
-    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-      std::string full;
-      for (const std::string& p : path_) full += p + ".";
-      ranges.emplace_back(full + std::string(key), range);
-    }
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
+      ranges.emplace_back(fullKey(key), range);
   }
   template <class T>
   void field(std::string_view key, const T& value, std::string_view comment) {
@@ -84,20 +93,8 @@ class NumericRanges {
   }
   template <class E, std::size_t N>
   void field(std::string_view, const E&, const std::array<EnumName<E>, N>&, std::string_view) {}
-  template <class F>
-  void section(std::string_view key, std::string_view, F&& body) {
-    path_.emplace_back(key);
-    body();
-    path_.pop_back();
-  }
-  template <class F>
-  void check(F&&) {}
-  void marker(std::string_view, int, std::string_view) {}
 
   std::vector<std::pair<std::string, Range>> ranges;
-
- private:
-  std::vector<std::string> path_;
 };
 
 /// Moves every field to another value inside its range: numbers up by a quarter (or
