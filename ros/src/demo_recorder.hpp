@@ -36,7 +36,6 @@ class DemoRecorder {
   vtr_msgs::Status status() const;
 
  private:
-  ros::Subscriber truth_sub_, status_sub_, sim_sub_, info_sub_, cmd_sub_;
   std::map<double, double> info_wall_;  ///< stamp -> wall arrival
   std::vector<double> latencies_;
   mutable std::mutex mutex_;
@@ -44,6 +43,10 @@ class DemoRecorder {
   std::vector<vtr_msgs::Status> frames_;
   vtr_msgs::Status status_;
   vtr_msgs::SimStatus sim_;
+  // Last, so destroyed first: ~Subscriber waits for a callback in flight, and the callbacks
+  // use everything above (declared first, they outlived it: a callback running while the
+  // client ended wrote into a destroyed map and the demo hung at its end).
+  ros::Subscriber truth_sub_, status_sub_, sim_sub_, info_sub_, cmd_sub_;
 };
 
 }  // namespace vtr::ros_edge

@@ -67,6 +67,11 @@ sources::SimRobotConfig robotConfig(const SimNodeParams& p) {
 
 }  // namespace
 
+SimNode::~SimNode() {
+  cmd_vel_.shutdown();
+  for (ros::ServiceServer& service : services_) service.shutdown();
+}
+
 SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, SimNodeParams params)
     : params_(std::move(params)),
       robot_(

@@ -47,6 +47,11 @@ SimNodeParams readSimParams(const ros::NodeHandle& private_nh);
 class SimNode {
  public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, SimNodeParams params);
+  /// Stops the callbacks first (~Subscriber waits for one in flight): they use the members
+  /// declared after them.
+  ~SimNode();
+  SimNode(const SimNode&) = delete;
+  SimNode& operator=(const SimNode&) = delete;
   /// Renders, publishes and drives until ROS shuts down.
   void run();
 
