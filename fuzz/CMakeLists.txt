@@ -54,17 +54,17 @@ vtr_fuzz_library(vtr_fuzz_io
   SOURCES io/dataset_files.cpp io/rig_file.cpp io/rig_reader.cpp io/trajectory_io.cpp
           io/kitti_raw_dataset.cpp io/euroc_calibration.cpp io/euroc_dataset.cpp
           io/karlsruhe_dataset.cpp io/vtr_dataset.cpp io/file_stereo_dataset.cpp
-          io/pose_interpolation.cpp io/stereo_dataset.cpp io/image_header.cpp
+          io/pose_interpolation.cpp io/stereo_dataset.cpp io/image_header.cpp io/output_file.cpp
   LIBS vtr_fuzz_core vtr_fuzz_camera opencv_imgcodecs yaml-cpp)
 vtr_fuzz_library(vtr_fuzz_map
   SOURCES map/submap_codec.cpp map/map_metadata.cpp map/map_store.cpp map/map_store_teach.cpp
           map/map_store_experiences.cpp map/sqlite_db.cpp map/map_schema.cpp
           map/map_migration.cpp map/experience.cpp map/experience_table.cpp map/file_lock.cpp
-          map/submap_table.cpp vision/stereo_frame.cpp
+          map/submap_table.cpp map/wal_guard.cpp map/map_store_files.cpp vision/stereo_frame.cpp
   LIBS vtr_fuzz_camera SQLite::SQLite3)
 vtr_fuzz_library(vtr_fuzz_sim
   SOURCES sim/world_file.cpp sim/route.cpp sim/route_generator.cpp sim/world.cpp sim/terrain.cpp
-          sim/top_down_map.cpp sim/rover.cpp
+          sim/top_down_map.cpp sim/rover.cpp sim/route_clearance.cpp
   LIBS vtr_fuzz_core vtr_fuzz_camera yaml-cpp)
 set_source_files_properties(${vtr_src}/sim/world_file.cpp PROPERTIES
   COMPILE_DEFINITIONS VTR_WORLDS_DIR="${PROJECT_SOURCE_DIR}/config/worlds")
