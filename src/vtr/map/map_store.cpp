@@ -76,9 +76,11 @@ MapStore MapStore::open(const fs::path& file) {
     auto state = std::make_unique<State>();
     state->file = file;
     state->db = std::make_unique<SqliteDb>(file, SqliteDb::Mode::kReadOnly);
-    state->format_version = schema::checkIdentity(*state->db);
-    state->opened_version = state->format_version;
-    state->metadata = schema::readMetadata(*state->db, state->format_version);
+    inReadTransaction(*state->db, [&] {  // one snapshot: an upgrade may commit meanwhile
+      state->format_version = schema::checkIdentity(*state->db);
+      state->opened_version = state->format_version;
+      state->metadata = schema::readMetadata(*state->db, state->format_version);
+    });
     return MapStore(std::move(state));
   };
   try {
@@ -110,8 +112,10 @@ MapStore MapStore::openForExperiences(const fs::path& file, const ExperienceStor
   if (sqlite3_db_readonly(db.handle(), "main") == 1)
     db.fail("cannot open for writing (the file or its folder is read-only)");
   try {
-    state->opened_version = schema::checkIdentity(db);
-    state->metadata = schema::readMetadata(db, state->opened_version);
+    inReadTransaction(db, [&] {  // one snapshot: another upgrade may commit meanwhile
+      state->opened_version = schema::checkIdentity(db);
+      state->metadata = schema::readMetadata(db, state->opened_version);
+    });
   } catch (const MapStoreError& e) {
     throw refusal(file, e);
   }

@@ -61,6 +61,20 @@ void inTransaction(SqliteDb& db, F&& f) {
   }
 }
 
+/// Runs the reads of `f` inside BEGIN ... COMMIT: one consistent snapshot of the store, even
+/// while another connection commits.
+template <typename F>
+void inReadTransaction(SqliteDb& db, F&& f) {
+  db.exec("BEGIN");
+  try {
+    f();
+    db.exec("COMMIT");
+  } catch (...) {
+    db.rollbackQuietly();
+    throw;
+  }
+}
+
 class SqliteStatement {
  public:
   SqliteStatement(SqliteDb& db, const std::string& sql);
