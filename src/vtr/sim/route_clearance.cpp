@@ -1,5 +1,7 @@
 #include "vtr/sim/route_clearance.hpp"
 
+#include "vtr/sim/object_footprint.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,82 +11,7 @@
 namespace vtr::sim {
 namespace {
 
-/// A rock's mesh reaches 1.2 radii sideways and 0.84 radii up and down from its centre,
-/// which sits 0.3 radii above the ground (scene_streamer.cpp, mesh.cpp appendRock).
-constexpr double kRockReach = 1.2;
-constexpr double kRockHalfHeight = 0.84;
-constexpr double kRockCentreHeight = 0.3;
 constexpr double kCell = 5.0;  ///< metres, cells of the route's segment grid
-
-/// Where along a segment (t in [0, 1]) it comes closest to a footprint, and how close.
-struct SegmentApproach {
-  double t = 0.0;
-  double distance = 0.0;
-};
-
-double pointToRectangle(const Vec2& p, const Vec2& half) {
-  return (p.cwiseAbs() - half).cwiseMax(0.0).norm();
-}
-
-SegmentApproach pointToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-  return {t, (a + t * ab - p).norm()};
-}
-
-/// Liang-Barsky: the first t at which segment a-b is inside the rectangle |x| <= half.
-std::optional<double> entersRectangle(const Vec2& a, const Vec2& b, const Vec2& half) {
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d = b - a;
-  for (int i = 0; i < 2; ++i) {
-    for (double side : {-1.0, 1.0}) {  // inside: side * (a + t d)_i <= half_i
-      const double q = half(i) - side * a(i);
-      const double p = side * d(i);
-      if (std::abs(p) < 1e-15) {
-        if (q < 0.0) return std::nullopt;
-        continue;
-      }
-      const double t = q / p;
-      if (p < 0.0) t0 = std::max(t0, t);
-      if (p > 0.0) t1 = std::min(t1, t);
-    }
-  }
-  if (t0 > t1) return std::nullopt;
-  return t0;
-}
-
-SegmentApproach segmentToBox(const Object& box, Vec2 a, Vec2 b) {
-  const Eigen::Rotation2Dd C_b_w(-box.yaw);
-  a = C_b_w * (a - box.centre);
-  b = C_b_w * (b - box.centre);
-  const Vec2 half(0.5 * box.size.x(), 0.5 * box.size.y());
-  if (const auto t = entersRectangle(a, b, half)) return {*t, 0.0};
-  SegmentApproach best{0.0, pointToRectangle(a, half)};
-  if (const double d = pointToRectangle(b, half); d < best.distance) best = {1.0, d};
-  for (double x : {-half.x(), half.x()}) {
-    for (double y : {-half.y(), half.y()}) {
-      const SegmentApproach c = pointToSegment(Vec2(x, y), a, b);
-      if (c.distance < best.distance) best = c;
-    }
-  }
-  return best;
-}
-
-SegmentApproach segmentToDisc(const Vec2& centre, double radius, const Vec2& a, const Vec2& b) {
-  const SegmentApproach c = pointToSegment(centre, a, b);
-  if (c.distance >= radius) return {c.t, c.distance - radius};
-  // Inside: the first t with |a + t (b - a) - centre| = radius (or 0 when a is inside).
-  const Vec2 d = b - a, f = a - centre;
-  const double qa = std::max(d.squaredNorm(), 1e-12), qb = 2.0 * f.dot(d);
-  const double qc = f.squaredNorm() - radius * radius;
-  const double t = (-qb - std::sqrt(std::max(qb * qb - 4.0 * qa * qc, 0.0))) / (2.0 * qa);
-  return {std::clamp(t, 0.0, 1.0), 0.0};
-}
-
-double footprintRadius(const Object& o) {
-  return o.kind == Object::Kind::kRock ? kRockReach * o.size.x()
-                                       : 0.5 * std::hypot(o.size.x(), o.size.y());
-}
 
 /// The route's segments (point i to i + 1) bucketed by the grid cells of their ends.
 class SegmentGrid {
@@ -139,8 +66,7 @@ std::optional<RouteApproach> closestApproach(const Route& route, const SegmentGr
   // A segment within reach has an end within reach + its length (0.1 m by default).
   for (std::size_t i : grid.near(o.centre, radius + reach + 1.0)) {
     const Vec2 a(p[i].x, p[i].y), b(p[i + 1].x, p[i + 1].y);
-    const SegmentApproach c = o.kind == Object::Kind::kRock ? segmentToDisc(o.centre, radius, a, b)
-                                                            : segmentToBox(o, a, b);
+    const SegmentApproach c = segmentToObject(o, a, b);
     if (c.distance >= reach || (best && c.distance >= best->distance)) continue;
     best = RouteApproach{p[i].s + c.t * (p[i + 1].s - p[i].s), c.distance};
   }
@@ -150,15 +76,8 @@ std::optional<RouteApproach> closestApproach(const Route& route, const SegmentGr
 /// True when the object's height range overlaps the rover's at `s` along the route.
 bool inTheWay(const World& world, const Object& o, double s, const RouteClearanceConfig& c) {
   const double ground = world.route().at(s).z;
-  const double at_object = world.groundHeight(o.centre.x(), o.centre.y());
-  double bottom = o.on_ground ? at_object : o.base_z;
-  double top = bottom + o.size.z();
-  if (o.kind == Object::Kind::kRock) {
-    const double centre = at_object + kRockCentreHeight * o.size.x();
-    bottom = centre - kRockHalfHeight * o.size.x();
-    top = centre + kRockHalfHeight * o.size.x();
-  }
-  return bottom < ground + c.rover_height && top > ground;
+  const HeightRange h = objectHeightRange(world, o);
+  return h.bottom < ground + c.rover_height && h.top > ground;
 }
 
 std::string number(const char* format, double x) {
