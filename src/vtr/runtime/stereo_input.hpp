@@ -6,6 +6,7 @@
 // a clone). Ground truth, when the source knows it (the simulator, a recording with ground
 // truth), rides along for observers that measure errors; navigation never reads it.
 #include <opencv2/core.hpp>
+#include <cstddef>
 #include <optional>
 
 #include "vtr/camera/stereo_pair.hpp"
@@ -16,6 +17,11 @@ namespace vtr::runtime {
 struct GroundTruth {
   geometry::Transform T_w_v = geometry::Transform::Identity();  ///< true vehicle pose
   geometry::Transform T_w_c = geometry::Transform::Identity();  ///< true left camera pose
+  /// Simulator only: the rover's contacts with objects so far (sim::Simulator::collisions) ...
+  std::size_t collisions = 0;
+  /// ... and the closest its body came to an object put on the route for this pass since
+  /// the last frame (m; none: no such object stands).
+  std::optional<double> obstacle_clearance_m;
 };
 
 struct StereoInput {

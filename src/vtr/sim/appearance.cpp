@@ -28,10 +28,16 @@ AppearanceConfig parseChanges(const std::string& list, std::uint64_t seed) {
       c.blur = true;
     else if (item == "lowlight" || item == "low-light")
       c.low_light = true;
+    else if (item == "obstacle")
+      c.obstacle = true;
+    else if (item == "obstacle-side")
+      c.obstacle_side = true;
+    else if (item == "obstacle-clears")
+      c.obstacle_clears = true;
     else
-      throw std::invalid_argument(
-          "unknown appearance change '" + item +
-          "' (known: lighting, gravel, gravel-all, objects, blur, lowlight)");
+      throw std::invalid_argument("unknown appearance change '" + item +
+                                  "' (known: lighting, gravel, gravel-all, objects, blur, "
+                                  "lowlight, obstacle, obstacle-side, obstacle-clears)");
   }
   return c;
 }
@@ -72,6 +78,15 @@ WorldSpec applyAppearance(WorldSpec spec, const AppearanceConfig& changes) {
     o.yaw += m.dyaw;
   }
   return spec;
+}
+
+std::vector<Obstacle> passObstacles(const World& world, const AppearanceConfig& changes) {
+  std::vector<Obstacle> out;
+  if (changes.obstacle || changes.obstacle_side || changes.obstacle_clears)
+    out.push_back(seededObstacle(world, changes.seed, changes.obstacle_side && !changes.obstacle,
+                                 changes.obstacle_clears));
+  out.insert(out.end(), changes.obstacles.begin(), changes.obstacles.end());
+  return out;
 }
 
 geometry::Vec3 sunDirection(const SunSetting& sun) {

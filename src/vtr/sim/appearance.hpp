@@ -8,7 +8,8 @@
 // patch's texture shifted by its own random offset; "gravel-all" re-lays the
 // whole of every gravel region (harsher than the paper), "objects" moves the
 // movable objects, "blur" turns on motion blur, "lowlight" darkens the image
-// and adds noise.
+// and adds noise; "obstacle", "obstacle-side" and "obstacle-clears" put a new object on the
+// route (obstacles.hpp).
 //
 // A pass can also be given in explicit numbers (a step of a drift series,
 // appearance_series.hpp): the sun's place and strength, the gravel patches
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "vtr/sim/obstacles.hpp"
 #include "vtr/sim/renderer.hpp"
 #include "vtr/sim/stereo_camera.hpp"
 #include "vtr/sim/world.hpp"
@@ -49,12 +51,19 @@ struct AppearanceConfig {
   bool objects = false;
   bool blur = false;
   bool low_light = false;
+  bool obstacle = false;         ///< "obstacle": a new object on the route (obstacles.hpp)
+  bool obstacle_side = false;    ///< "obstacle-side": one that leaves room beside it
+  bool obstacle_clears = false;  ///< "obstacle-clears": one that is removed after a while
   std::uint64_t seed = 1;
   // Explicit numbers (empty: none).
   std::optional<SunSetting> sun;          ///< this pass's sun, instead of the world's
   std::vector<TextureShift> gravel_laid;  ///< re-laid gravel; replaces gravel / gravel_all
   std::vector<ObjectMove> object_moves;   ///< applied after `objects`
+  std::vector<Obstacle> obstacles;        ///< put on the route besides the seeded one
 };
+
+/// The obstacles of a pass: the seeded one of the obstacle changes, then the explicit ones.
+std::vector<Obstacle> passObstacles(const World& world, const AppearanceConfig& changes);
 
 /// Where "gravel" disturbs the ground: patches of patch_length along the route,
 /// +-track_half_width across it (the rover's wheels are 0.7 m apart).
@@ -64,7 +73,8 @@ struct GravelDisturbance {
   double min_shift = 0.5, max_shift = 3.0;  ///< metres, per patch
 };
 
-/// Parses "lighting,gravel,gravel-all,objects,blur,lowlight" (or "none"); throws
+/// Parses "lighting,gravel,gravel-all,objects,blur,lowlight,obstacle,obstacle-side,
+/// obstacle-clears" (or "none"); throws
 /// std::invalid_argument naming an unknown change.
 AppearanceConfig parseChanges(const std::string& list, std::uint64_t seed);
 

@@ -23,7 +23,62 @@ Simulator::Simulator(WorldSpec spec, SimulatorConfig config) : config_(std::move
   const World* w = world_.get();
   rover_ = std::make_unique<Rover>(config_.rover,
                                    [w](double x, double y) { return w->groundHeight(x, y); });
+  if (config_.solid_objects) solids_ = solidObjects(*world_);
+  placeObstacles();
   placeAtStart();
+}
+
+void Simulator::placeObstacles() {
+  for (Obstacle& o : passObstacles(*world_, config_.appearance)) {
+    PlacedObstacle p;
+    p.obstacle = std::move(o);
+    p.solid = {nullptr, objectHeightRange(*world_, p.obstacle.object)};
+    p.mesh = renderer_->upload(buildObjectMesh(*world_, {&p.obstacle.object}));
+    obstacles_.push_back(std::move(p));
+  }
+  for (PlacedObstacle& p : obstacles_) p.solid.object = &p.obstacle.object;  // stable now
+}
+
+std::vector<Obstacle> Simulator::obstacles() const {
+  std::vector<Obstacle> out;
+  for (const PlacedObstacle& p : obstacles_) out.push_back(p.obstacle);
+  return out;
+}
+
+std::size_t Simulator::standingObstacles() const {
+  std::size_t n = 0;
+  for (const PlacedObstacle& p : obstacles_) n += p.mesh.has_value();
+  return n;
+}
+
+void Simulator::checkContact(const RoverState& before) {
+  if (!config_.solid_objects) return;
+  const RoverState& now = rover_->state();
+  std::vector<SolidObject> standing;
+  for (const PlacedObstacle& p : obstacles_)
+    if (p.mesh) standing.push_back(p.solid);
+  if (!bodyTouches(*world_, solids_, now.x, now.y, now.yaw, config_.contact) &&
+      !bodyTouches(*world_, standing, now.x, now.y, now.yaw, config_.contact))
+    return;
+  // A contact a second or more after the last one is a new collision; pushing on counts once.
+  if (t_ - last_contact_t_ > 1.0) ++collisions_;
+  last_contact_t_ = t_;
+  rover_->place(before.x, before.y, before.yaw);  // the step is not taken: it stops there
+}
+
+void Simulator::updateObstacles(double dt) {
+  const RoverState& now = rover_->state();
+  for (PlacedObstacle& p : obstacles_) {
+    if (!p.mesh) continue;
+    const double d = bodyDistance(now.x, now.y, now.yaw, p.obstacle.object, config_.contact);
+    clearance_ = clearance_ ? std::min(*clearance_, d) : d;
+    if (!p.obstacle.clears || d > config_.obstacle.clear_radius || std::abs(now.v) > 0.02)
+      continue;
+    p.stood_s += dt;
+    if (p.stood_s < config_.obstacle.clear_after_s) continue;
+    renderer_->release(*p.mesh);  // it steps off the path
+    p.mesh.reset();
+  }
 }
 
 Simulator::~Simulator() = default;
@@ -41,8 +96,11 @@ void Simulator::place(double x, double y, double yaw) {
 }
 
 void Simulator::advance(double v, double omega, double dt) {
+  const RoverState before = rover_->state();
   rover_->step(v, omega, dt);
   t_ += dt;
+  checkContact(before);
+  updateObstacles(dt);
 }
 
 StepResult Simulator::step(double v, double omega, double dt) {
@@ -72,6 +130,10 @@ StepResult Simulator::render() {
   r.pair.stamp = t_;
   r.T_w_v = rover_->pose();
   r.T_w_c = r.T_w_v * config_.camera.T_v_c;
+  r.collisions = collisions_;
+  if (!clearance_) updateObstacles(0.0);  // placed or rendered without driving
+  r.obstacle_clearance_m = clearance_;
+  clearance_.reset();
   streamer_->update(r.T_w_c.translation());
   const camera::StereoRig& rig = config_.camera.rig;
   const std::uint32_t seed = static_cast<std::uint32_t>(config_.seed * 1000003u + 2u * frame_++);

@@ -179,7 +179,7 @@ std::optional<runtime::StereoInput> SimRobot::next() {
   runtime::StereoInput in;
   in.pair = std::move(r.pair);
   in.pair.stamp += stamp_offset_;
-  in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c};
+  in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c, r.collisions, r.obstacle_clearance_m};
   in.source_ms = msSince(start);
   if (config_.filter) in = config_.filter(std::move(in), frames_);
   ++frames_;
@@ -196,6 +196,7 @@ std::optional<runtime::StereoInput> SimRobot::next() {
   status_.route_lateral = on.lateral;
   status_.route_length = sim_->route().length();
   status_.render_ms = in.source_ms;
+  status_.collisions = sim_->collisions();
   const auto now = Clock::now();
   if (last_next_) {
     const double wall = std::chrono::duration<double>(now - *last_next_).count();

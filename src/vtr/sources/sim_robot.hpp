@@ -66,7 +66,8 @@ struct SimRobotStatus {
   bool pilot_done = false;
   std::string driver;  ///< "still", "pilot", "runtime", "teleop"
   std::string changes = "none", pending_changes;
-  double render_ms = 0.0;  ///< of the last frame
+  std::size_t collisions = 0;  ///< the rover's contacts with objects in the current world
+  double render_ms = 0.0;      ///< of the last frame
   double sim_speed = 0.0;  ///< simulated seconds per wall second, recent
 };
 
