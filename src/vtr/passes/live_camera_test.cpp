@@ -67,7 +67,7 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
       in.pair.left = r.pair.left;
       in.pair.right = r.pair.right;
       in.pair.stamp = r.pair.stamp;
-      in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c};
+      in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c, r.collisions, r.obstacle_clearance_m};
       replaced += rt.push(std::move(in)) == runtime::PushResult::kReplacedWaiting;
       next += kFramePeriod;
       std::this_thread::sleep_until(next);
