@@ -318,6 +318,38 @@ repeat:
     vote_features: 100
     # weight of recent success along the pass against the vote share; in [0, 1000]
     success_weight: 1.0
+  # obstacles: stop before what is in the way, go on once it has gone
+  obstacles:
+    # check the corridor ahead for obstacles (forward repeats)
+    enabled: true
+    # m from the vehicle origin to its side; in (0, 1000]
+    vehicle_half_width: 0.4
+    # m from the vehicle origin to its front; in [0, 1000]
+    vehicle_front: 0.5
+    # m added to the half-width either side; in [0, 1000]
+    margin: 0.15
+    # m ahead of the front, along the route; in (0, 1000]
+    look_ahead: 6.0
+    # m above the taught ground: lower is ground; in (0, 1000]
+    min_height: 0.15
+    # m above the taught ground: higher is passed under; in (0, 1000]
+    max_height: 1.6
+    # m, evidence cells along and across; in [0.01, 1000]
+    cell: 0.25
+    # stereo points a cell needs on a frame to be hit; in [1, 20000]
+    min_points: 2
+    # frames in a row a cell must be hit in to block the way; in [1, 100000]
+    confirm_frames: 2
+    # frames a blocking cell must be seen empty to clear; in [1, 100000]
+    clear_frames: 5
+    # m, front to obstacle, where the vehicle stands; in [0, 1000]
+    stop_distance: 0.8
+    # m/s^2, braking towards an obstacle; in (0, 20]
+    decel: 0.25
+    # s standing before an obstacle before on_blocked applies; in [0, 600]
+    wait_timeout_s: 30.0
+    # then: stop (end the pass, stopped for the obstacle) or wait (for it to clear); one of wait, stop
+    on_blocked: stop
 
 # navigation runtime: frame delivery and timeouts
 runtime:

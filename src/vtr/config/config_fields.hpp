@@ -63,6 +63,8 @@ inline constexpr std::array<EnumName<vision::StereoMethod>, 2> kStereoMethods{
 inline constexpr std::array<EnumName<runtime::FrameDelivery>, 2> kFrameDeliveries{
     {{"newest_wins", runtime::FrameDelivery::kNewestWins},
      {"every_frame", runtime::FrameDelivery::kEveryFrame}}};
+inline constexpr std::array<EnumName<navigation::ObstacleReaction>, 2> kObstacleReactions{
+    {{"wait", navigation::ObstacleReaction::kWait}, {"stop", navigation::ObstacleReaction::kStop}}};
 
 template <class V>
 void fields(V& v, vision::OrbConfig& c) {
@@ -370,6 +372,37 @@ void fields(V& v, navigation::ExperienceConfig& c) {
   v.check([&] { return navigation::validationError(c); });
 }
 
+template <class V>
+void fields(V& v, navigation::ObstacleConfig& c) {
+  v.field("enabled", c.enabled, "check the corridor ahead for obstacles (forward repeats)");
+  v.field("vehicle_half_width", c.vehicle_half_width, openClosed(0.0, kMaxDistanceM),
+          "m from the vehicle origin to its side");
+  v.field("vehicle_front", c.vehicle_front, closed(0.0, kMaxDistanceM),
+          "m from the vehicle origin to its front");
+  v.field("margin", c.margin, closed(0.0, kMaxDistanceM), "m added to the half-width either side");
+  v.field("look_ahead", c.look_ahead, openClosed(0.0, kMaxDistanceM),
+          "m ahead of the front, along the route");
+  v.field("min_height", c.min_height, openClosed(0.0, kMaxDistanceM),
+          "m above the taught ground: lower is ground");
+  v.field("max_height", c.max_height, openClosed(0.0, kMaxDistanceM),
+          "m above the taught ground: higher is passed under");
+  v.field("cell", c.cell, closed(0.01, kMaxDistanceM), "m, evidence cells along and across");
+  v.field("min_points", c.min_points, closed(1, kMaxFeatures),
+          "stereo points a cell needs on a frame to be hit");
+  v.field("confirm_frames", c.confirm_frames, closed(1, kMaxFrames),
+          "frames in a row a cell must be hit in to block the way");
+  v.field("clear_frames", c.clear_frames, closed(1, kMaxFrames),
+          "frames a blocking cell must be seen empty to clear");
+  v.field("stop_distance", c.stop_distance, closed(0.0, kMaxDistanceM),
+          "m, front to obstacle, where the vehicle stands");
+  v.field("decel", c.decel, openClosed(0.0, kMaxAccel), "m/s^2, braking towards an obstacle");
+  v.field("wait_timeout_s", c.wait_timeout_s, closed(0.0, kMaxWaitS),
+          "s standing before an obstacle before on_blocked applies");
+  v.field("on_blocked", c.on_blocked, kObstacleReactions,
+          "then: stop (end the pass, stopped for the obstacle) or wait (for it to clear)");
+  v.check([&] { return navigation::validationError(c); });
+}
+
 /// Only the start of a repeat; its tracker, route and localization are sections of their own.
 template <class V>
 void fields(V& v, navigation::RepeatConfig& c) {
@@ -388,6 +421,8 @@ void fields(V& v, navigation::RepeatConfig& c) {
             [&] { fields(v, c.start); });
   v.section("experiences", "experiences: what a pass stores and what it localizes against",
             [&] { fields(v, c.experiences); });
+  v.section("obstacles", "obstacles: stop before what is in the way, go on once it has gone",
+            [&] { fields(v, c.obstacles); });
 }
 
 template <class V>

@@ -67,6 +67,13 @@ struct RepeatSummary {
   std::size_t handoffs = 0;
   std::size_t handoff_waits = 0;
   double wall_s = 0.0;
+  // Obstacles (simulator): contacts of the rover's body with any object, stops the obstacle
+  // check made, the closest the body came to an object put on the route for this pass (none:
+  // there was none), and detours driven around one.
+  std::size_t collisions = 0;
+  std::size_t obstacle_stops = 0;
+  std::optional<double> closest_approach_m;
+  std::size_t detours = 0;
 };
 
 ErrorStats errorStats(std::vector<double> absolute_values);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "vtr/map/projection_frame.hpp"
 #include "vtr/navigation/start_search.hpp"
@@ -117,6 +118,7 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       selector_(config_.experiences),
       close_guard_(config_.localization),
       gate_refusals_(config_.localization, config_.relocalize_after_refusals),
+      obstacles_(config_.obstacles, rig),
       preload_(std::move(preload)) {
   report_.recording = config_.experiences.record && store_->writable();
   if (config_.experiences.record && !store_->writable())
@@ -162,6 +164,8 @@ void RepeatPipeline::enterSubmap(Loaded loaded) {
   localizer_->setSubmap(current_);
   tracked_matches_.forgetLandmarkIndices();
   storeUses();
+  corridor_ = {};
+  corridor_has_next_ = false;
 }
 
 void RepeatPipeline::beginPass() {
@@ -433,7 +437,75 @@ void RepeatPipeline::setHold(bool hold) {
   hold_ = hold;
 }
 
-RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double distance_step) {
+std::vector<CorridorPose> RepeatPipeline::corridorPoses(const map::Submap& submap,
+                                                        const geometry::Transform& T_mcur_m) const {
+  std::vector<CorridorPose> out;
+  const std::size_t index = chainIndex(submap.id);
+  double along = 0.0;
+  for (std::size_t k = 0; k < submap.reference.size(); ++k) {
+    if (k > 0)
+      along += (submap.reference[k].T_p_v.translation() -
+                submap.reference[k - 1].T_p_v.translation())
+                   .head<2>()
+                   .norm();
+    out.push_back({T_mcur_m * submap.T_m_v(k), geometry_.distanceAlong(index, along)});
+  }
+  return out;
+}
+
+void RepeatPipeline::buildCorridor() {
+  std::vector<CorridorPose> poses = corridorPoses(*current_, geometry::Transform::Identity());
+  const bool next_ready =
+      next_.valid() && next_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  corridor_has_next_ = false;
+  if (next_ready) {
+    try {
+      const Loaded& next = next_.get();
+      if (const auto T_mcur_mnext = edgeTransform(*next.submap, *current_)) {
+        const std::vector<CorridorPose> ahead = corridorPoses(*next.submap, *T_mcur_mnext);
+        if (!ahead.empty())
+          std::erase_if(poses, [&](const CorridorPose& p) { return p.route_s >= ahead[0].route_s; });
+        poses.insert(poses.end(), ahead.begin(), ahead.end());
+        corridor_has_next_ = true;
+      }
+    } catch (const std::exception&) {  // a failed preload: the handoff reports it
+    }
+  }
+  corridor_ = Corridor(std::move(poses));
+}
+
+void RepeatPipeline::checkObstacles(const vision::StereoFrame& frame) {
+  if (!config_.obstacles.enabled || direction_ != control::Direction::kForward) {
+    obstacles_.skip();
+    return;
+  }
+  if (corridor_.empty() || (!corridor_has_next_ && next_id_)) buildCorridor();
+  const RouteStatus& s = route_.status();
+  const double vehicle_s = geometry_.distanceAlong(chainIndex(current_->id), s.s);
+  const std::vector<CorridorPlace> points = obstaclePoints(
+      frame, T_m_c_, corridor_, vehicle_s, s.lateral_error, config_.obstacles);
+  const bool was_stopped = obstacles_.status().state == ObstacleState::kStopped;
+  const ObstacleStatus& o = obstacles_.update(points, corridor_, T_m_c_, vehicle_s, frame.timestamp);
+  if (was_stopped && o.state != ObstacleState::kStopped) tracker_.reset();  // ramp up again
+  if (o.timed_out && config_.obstacles.on_blocked == ObstacleReaction::kStop && !route_.finished()) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "an obstacle %.2f m ahead stayed in the way for %.0f s (obstacles.wait_timeout_s)",
+                  o.distance_m.value_or(0.0), o.stopped_s);
+    route_.stop(why, StopReason::kObstacle);
+  }
+}
+
+control::VelocityCommand RepeatPipeline::limitForObstacles(control::VelocityCommand command) {
+  const double v = obstacles_.limit(command.v);
+  // The same curvature at the lower speed: omega scales with v.
+  command.omega = std::abs(command.v) > 1e-9 ? command.omega * v / command.v : 0.0;
+  command.v = v;
+  return command;
+}
+
+RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double distance_step,
+                                             const TrackedFrame& frame) {
   Driven out;
   const RouteStatus* status = &route_.update({poseInP(), localized, distance_step});
   // A frame may pass the middle of the submap it was just handed to (a long step, short
@@ -448,10 +520,11 @@ RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double d
     }
     status = &route_.update({poseInP(), localized, 0.0});
   }
+  if (!route_.finished()) checkObstacles(frame.frame);
   if (!hold_ && !route_.finished()) {
     const control::TrackerOutput step =
         tracker_.stepProjected(route_.projection(), dt > 0 ? dt : 0.1);
-    out.command = route_.gate(step.command);
+    out.command = limitForObstacles(route_.gate(step.command));
   }
   return out;
 }
@@ -485,7 +558,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   if (!record.starting) {
     last_localized_ = record.localized;
     const auto control_start = Clock::now();
-    const Driven driven = drive(dt, record.localized, record.distance_step);
+    const Driven driven = drive(dt, record.localized, record.distance_step, tracked);
     record.handoff = driven.handoff;
     record.handoff_waited = driven.handoff_waited;
     if (driven.handoff && recorder_ && pass_) storeFinished(recorder_->takeFinished());
@@ -509,6 +582,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.stop_reason = s.stop_reason;
   record.message = s.message;
   record.handoffs = handoffs_;
+  record.obstacle = obstacles_.status();
   record.experiences_stored = report_.stored;
   record.store_pass = report_.pass;
   if (!current_->reference.empty())

@@ -51,6 +51,7 @@
 #include "vtr/navigation/front_end.hpp"
 #include "vtr/navigation/gate_refusals.hpp"
 #include "vtr/navigation/map_localizer.hpp"
+#include "vtr/navigation/obstacle_guard.hpp"
 #include "vtr/navigation/repeat_types.hpp"
 #include "vtr/navigation/route_geometry.hpp"
 #include "vtr/navigation/route_manager.hpp"
@@ -133,7 +134,12 @@ class RepeatPipeline {
     bool handoff = false, handoff_waited = false;
     control::VelocityCommand command;  ///< zero while held or stopped
   };
-  Driven drive(double dt, bool localized, double distance_step);
+  Driven drive(double dt, bool localized, double distance_step, const TrackedFrame& frame);
+  void checkObstacles(const vision::StereoFrame& frame);
+  void buildCorridor();
+  std::vector<CorridorPose> corridorPoses(const map::Submap& submap,
+                                          const geometry::Transform& T_mcur_m) const;
+  control::VelocityCommand limitForObstacles(control::VelocityCommand command);
   void preloadNext();
   std::optional<bool> tryHandoff();  ///< nullopt: failed (stopped); else whether it waited
   geometry::Pose2D poseInP() const;
@@ -160,6 +166,9 @@ class RepeatPipeline {
   TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
   CloseFitGuard close_guard_;       ///< close-tier fits stay near VO since the last full fit
   GateRefusals gate_refusals_;      ///< a wrong prior, refused fit after fit
+  ObstacleGuard obstacles_;         ///< what is in the way ahead
+  Corridor corridor_;               ///< the taught path ahead, in the current submap's frame
+  bool corridor_has_next_ = false;  ///< the corridor runs on into the next submap
   Executor preload_;                ///< where the next submap loads
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;

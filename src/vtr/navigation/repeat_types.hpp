@@ -15,6 +15,7 @@
 #include "vtr/localization/submap_localizer.hpp"
 #include "vtr/map/submap_id.hpp"
 #include "vtr/navigation/experience_config.hpp"
+#include "vtr/navigation/obstacle_guard.hpp"
 #include "vtr/navigation/route_types.hpp"
 #include "vtr/navigation/start_search_config.hpp"
 
@@ -41,6 +42,9 @@ struct RepeatConfig {
   /// What the pass stores of what it saw, and how many stored experiences it localizes
   /// against (experience_recorder.hpp, experience_selector.hpp).
   ExperienceConfig experiences;
+  /// What is in the way ahead: slow down, stop before it, drive on once it has gone
+  /// (obstacle_guard.hpp); forward repeats only (in reverse the camera faces away).
+  ObstacleConfig obstacles;
   /// Longest a handoff waits for the next submap's preload (s); then the pass stops, the map
   /// unusable (a store that hangs: a network disk gone, a lock held elsewhere).
   double preload_timeout_s = 20.0;
@@ -114,6 +118,7 @@ struct RepeatFrame {
   std::size_t experiences_stored = 0;  ///< submap experiences this pass has stored so far
   std::int64_t store_pass = 0;         ///< the pass's id in the map store (0: not stored)
   control::VelocityCommand command;    ///< as sent (gated)
+  ObstacleStatus obstacle;          ///< the obstacle check's view ahead
   RouteState state = RouteState::kFollowing;
   StopReason stop_reason = StopReason::kNone;
   std::string message;

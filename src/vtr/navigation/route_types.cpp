@@ -55,6 +55,8 @@ std::string_view toString(StopReason reason) {
       return "requested";
     case StopReason::kMapUnusable:
       return "map unusable";
+    case StopReason::kObstacle:
+      return "obstacle";
   }
   return "unknown";
 }

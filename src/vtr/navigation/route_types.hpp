@@ -35,6 +35,7 @@ enum class StopReason {
   kInvalidPose,       // a non-finite pose or a negative distance step was fed in
   kRequested,         // RouteManager::stop() (operator or pipeline)
   kMapUnusable,       // a submap of the route could not be loaded (corrupt, unreadable)
+  kObstacle,          // something stayed in the way ahead (obstacle_guard.hpp)
 };
 
 std::string_view toString(RouteState state);

@@ -47,6 +47,11 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   stage_sums_[2] += s->times.localize_ms;
   stage_sums_[3] += s->times.control_ms;
   handoffs_ = r.handoffs;
+  obstacle_stops_ = r.obstacle.stops;
+  if (!first_collisions_) first_collisions_ = s->truth->collisions;
+  collisions_ = s->truth->collisions - *first_collisions_;
+  if (const auto& c = s->truth->obstacle_clearance_m)
+    closest_ = closest_ ? std::min(*closest_, *c) : *c;
   completed_ = r.state == navigation::RouteState::kComplete;
   outcome_ = s->mode == runtime::Mode::kStopped ? s->stop_reason : std::string();
 }
@@ -60,6 +65,9 @@ RepeatResult RepeatMetricsObserver::result() const {
               : !outcome_.empty() ? outcome_
                                   : "frame limit reached before the end of the route";
   s.handoffs = handoffs_;
+  s.collisions = collisions_;
+  s.obstacle_stops = obstacle_stops_;
+  s.closest_approach_m = closest_;
   eval::summarizeRepeat(samples_, s);
   out.gt = gt_;
   out.faults = faults_;
@@ -86,7 +94,8 @@ RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
       << "frame,t,submap,localized,matches,inliers,quality,est_x,est_y,est_theta,est_lateral,"
          "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
          "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
-         "render_ms,experience_inliers,experiences_selected,carried,reason,status\n";
+         "render_ms,experience_inliers,experiences_selected,carried,reason,status,obstacle_state,"
+         "obstacle_distance,obstacle_points,true_obstacle_clearance,true_collisions\n";
 }
 
 RepeatLogObserver::~RepeatLogObserver() {
@@ -107,10 +116,18 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const std::string why = skipped ? "frame skipped: " + s->frame_fault : r.localization_reason;
   const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
+  char obstacle[160];
+  const navigation::ObstacleStatus& o = r.obstacle;
+  const std::optional<double>& clearance = s->truth->obstacle_clearance_m;
+  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu\n",
+                skipped ? "" : std::string(navigation::toString(o.state)).c_str(),
+                !skipped && o.distance_m ? std::to_string(*o.distance_m).c_str() : "",
+                skipped ? 0 : o.points, clearance ? std::to_string(*clearance).c_str() : "",
+                s->truth->collisions);
   if (skipped) {  // what happened to it: no pose, no localization, only the truth
     std::snprintf(line, sizeof(line),
                   "%zu,%.3f,,,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,%.4f,%.4f,%s,,,,,,,,"
-                  "%.2f,,,,\"%s\",skipped_fault\n",
+                  "%.2f,,,,\"%s\",skipped_fault",
                   frames_++, s->stamp, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
                   truth.heading_error, truth.projection.s, s->command.v, s->command.omega,
                   std::string(navigation::toString(r.state)).c_str(), t.source_ms, reason.c_str());
@@ -118,7 +135,7 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
     std::snprintf(
         line, sizeof(line),
         "%zu,%.3f,%lld,%d,%d,%d,%.3f,%.4f,%.4f,%.5f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,%.4f,"
-        "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\",processed\n",
+        "%.5f,%.3f,%.4f,%.4f,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%d,%d,\"%s\",processed",
         frames_++, s->stamp, static_cast<long long>(r.submap.value), r.localized, r.matches,
         r.inliers, r.quality, r.pose_p.x, r.pose_p.y, r.pose_p.theta, r.lateral_error,
         r.heading_error, p.x(), p.y(), p.z(), truth.yaw, truth.projection.lateral,
@@ -127,7 +144,7 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
         t.extract_ms, t.odometry_ms, t.localize_ms, t.control_ms, t.pipeline_ms, t.source_ms,
         r.experience_inliers, r.experiences_selected, r.carried, reason.c_str());
   }
-  csv_->stream() << line;
+  csv_->stream() << line << obstacle;
   csv_->checkWritten();
 }
 

@@ -40,6 +40,8 @@ std::string_view toString(StopCode code) {
       return "shutdown";
     case StopCode::kSourceEnded:
       return "source_ended";
+    case StopCode::kObstacle:
+      return "obstacle";
   }
   return "unknown";
 }
@@ -61,6 +63,8 @@ StopCode stopCodeOf(navigation::StopReason reason) {
       return StopCode::kOperator;
     case StopReason::kInvalidPose:
       return StopCode::kError;
+    case StopReason::kObstacle:
+      return StopCode::kObstacle;
   }
   return StopCode::kError;
 }

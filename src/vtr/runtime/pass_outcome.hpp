@@ -39,11 +39,12 @@ enum class StopCode {
   kError,             ///< anything else that went wrong (a failed write, an observer failed)
   kShutdown,          ///< the runtime shut down during the pass
   kSourceEnded,       ///< the frame source ended (a recording's last frame) before the route
+  kObstacle,          ///< something stayed in the way ahead (navigation/obstacle_guard.hpp)
 };
 
 /// "teach", "repeat"; "completed", "stopped", "cancelled"; "none", "operator", "watchdog",
 /// "sensor_fault", "localization_lost", "off_path", "start_failed", "map_unusable", "error",
-/// "shutdown", "source_ended".
+/// "shutdown", "source_ended", "obstacle".
 std::string_view toString(PassKind kind);
 std::string_view toString(OutcomeKind kind);
 std::string_view toString(StopCode code);

@@ -46,6 +46,15 @@ Json rounded(double x, int decimals) {
   return r == 0.0 ? 0.0 : r;  // no -0
 }
 
+Json toJson(const navigation::ObstacleStatus& o) {
+  return {{"state", str(navigation::toString(o.state))},
+          {"distance_m", o.distance_m ? rounded(*o.distance_m, 3) : Json(nullptr)},
+          {"points", o.points},
+          {"speed_limit_mps", rounded(o.speed_limit, 3)},
+          {"stopped_s", rounded(o.stopped_s, 2)},
+          {"stops", o.stops}};
+}
+
 Json toJson(const navigation::RepeatFrame& r) {
   const double yaw = geometry::toYawPitchRoll(r.T_m_v.rotation()).yaw;
   return {{"route_distance_m", rounded(r.route_distance, 3)},
@@ -71,6 +80,7 @@ Json toJson(const navigation::RepeatFrame& r) {
           {"handoff", r.handoff},
           {"handoffs", r.handoffs},
           {"state", str(navigation::toString(r.state))},
+          {"obstacle", toJson(r.obstacle)},
           {"pose_p", pose2d(r.pose_p.x, r.pose_p.y, r.pose_p.theta)},
           {"T_m_v", pose2d(r.T_m_v.translation().x(), r.T_m_v.translation().y(), yaw)}};
 }

@@ -60,7 +60,12 @@ Json toJson(const eval::RepeatSummary& s) {
           {"p95_ms_per_frame", rounded(s.p95_ms, 2)},
           {"handoffs", s.handoffs},
           {"handoff_waits", s.handoff_waits},
-          {"wall_s", rounded(s.wall_s, 1)}};
+          {"wall_s", rounded(s.wall_s, 1)},
+          {"collisions", s.collisions},
+          {"obstacle_stops", s.obstacle_stops},
+          {"closest_approach_m",
+           s.closest_approach_m ? rounded(*s.closest_approach_m, 3) : Json(nullptr)},
+          {"detours", s.detours}};
 }
 
 Json toJson(const eval::LocalizationSummary& s) {

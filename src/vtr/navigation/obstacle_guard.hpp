@@ -1,0 +1,92 @@
+#pragma once
+// The obstacle check of a forward repeat, from the stereo points the front end already
+// triangulates (no dense depth, no second camera): each frame's points are placed in the
+// corridor of the taught path ahead (corridor.hpp), those above the taught ground and inside
+// the vehicle's width plus a margin (widened to where the vehicle is when it is off the
+// path) are binned in cells along and across the route, and a cell hit on confirm_frames
+// frames blocks the way. A blocking cell is forgotten only after clear_frames frames in which
+// it was in view and empty; out of view (too close under the camera) it stays. The vehicle
+// slows so that it can stop stop_distance before the nearest blocking cell (front to cell),
+// stands there, and drives on once it clears. The command of a frame is min(v, limit).
+//
+//   corridor ahead (top view)      |<- look_ahead ->|
+//   vehicle [==]>  . . . . . . [#][#]. . . . . . . .    # blocking cells
+//                  ^ front     ^ distance_m
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "vtr/camera/stereo_rig.hpp"
+#include "vtr/navigation/corridor.hpp"
+#include "vtr/navigation/obstacle_config.hpp"
+#include "vtr/vision/stereo_frame.hpp"
+
+namespace vtr::navigation {
+
+enum class ObstacleState {
+  kOff,      ///< not checked (disabled, reverse: the camera faces away, not started)
+  kClear,    ///< nothing in the corridor ahead
+  kSlowing,  ///< something ahead: the speed is limited to stop before it
+  kStopped,  ///< standing before it, waiting for it to clear
+};
+std::string_view toString(ObstacleState state);
+
+/// What the check saw and did on a frame, for the record, the snapshot and the log.
+struct ObstacleStatus {
+  ObstacleState state = ObstacleState::kOff;
+  std::optional<double> distance_m;  ///< front to the nearest blocking cell, along the route
+  int points = 0;                    ///< stereo points in the corridor this frame
+  double speed_limit = std::numeric_limits<double>::infinity();  ///< m/s
+  double stopped_s = 0.0;            ///< standing for it so far
+  std::size_t stops = 0;             ///< obstacle stops in the pass so far
+  bool timed_out = false;            ///< stopped for wait_timeout_s
+};
+
+/// A point of the frame inside the corridor ahead and above its ground.
+std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
+                                          const geometry::Transform& T_m_c,
+                                          const Corridor& corridor, double vehicle_route_s,
+                                          double lateral_error, const ObstacleConfig& config);
+
+class ObstacleGuard {
+ public:
+  ObstacleGuard(ObstacleConfig config, camera::StereoRig rig);
+
+  /// One frame: the points of obstaclePoints(), the corridor they were placed in, the camera
+  /// pose, where the vehicle is along the route, the frame's stamp (s).
+  const ObstacleStatus& update(const std::vector<CorridorPlace>& points, const Corridor& corridor,
+                               const geometry::Transform& T_m_c, double vehicle_route_s,
+                               double stamp);
+  /// A frame on which nothing is checked (state kOff; the cells are kept).
+  void skip() { status_.state = ObstacleState::kOff; }
+  const ObstacleStatus& status() const { return status_; }
+  const ObstacleConfig& config() const { return config_; }
+  /// The forward speed to send: v limited by the status (zero while stopped).
+  double limit(double v) const;
+
+ private:
+  struct Cell {
+    CorridorPlace centre;  ///< where its points were (mean of the last hit)
+    int hits = 0;          ///< frames it was hit in
+    int empty = 0;         ///< frames in a row in view and not hit, since the last hit
+  };
+  using Key = std::pair<long, long>;
+  Key keyOf(const CorridorPlace& p) const;
+  void observe(const std::vector<CorridorPlace>& points);
+  void forget(const Corridor& corridor, const geometry::Transform& T_m_c, double vehicle_route_s);
+  bool inView(const geometry::Vec3& p_m, const geometry::Transform& T_c_m) const;
+  std::optional<double> nearestBlocking(double vehicle_route_s) const;
+
+  ObstacleConfig config_;
+  camera::StereoRig rig_;
+  std::map<Key, Cell> cells_;
+  ObstacleStatus status_;
+  std::optional<double> stopped_since_;
+};
+
+}  // namespace vtr::navigation
