@@ -17,6 +17,16 @@ std::string summaryTable(const std::vector<RepeatSummary>& summaries) {
                   s.localized_percent, s.longest_dropout_m, s.median_ms, s.handoff_waits);
     out += row;
     if (!s.completed) out += "    stop: " + s.outcome + "\n";
+    if (s.collisions > 0 || s.obstacle_stops > 0 || s.detours > 0 || s.closest_approach_m) {
+      std::snprintf(row, sizeof(row), "    obstacles: %zu stops, %zu detours, %zu collisions",
+                    s.obstacle_stops, s.detours, s.collisions);
+      out += row;
+      if (s.closest_approach_m) {
+        std::snprintf(row, sizeof(row), ", closest approach %.2f m", *s.closest_approach_m);
+        out += row;
+      }
+      out += "\n";
+    }
   }
   return out;
 }

@@ -132,12 +132,19 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
+std::string fixed(double x, int decimals) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
 std::string htmlTable(const std::vector<RepeatSummary>& summaries) {
   std::string h =
       "<table><tr><th>repeat</th><th>outcome</th><th>distance m</th><th>lateral RMS m</th>"
       "<th>p95 m</th><th>max m</th><th>heading RMS deg</th><th>localized %</th>"
       "<th>longest dropout m</th><th>median ms/frame</th><th>p95 ms</th><th>handoffs</th>"
-      "<th>handoff waits</th><th>wall s</th></tr>\n";
+      "<th>handoff waits</th><th>wall s</th><th>obstacle stops</th><th>detours</th>"
+      "<th>collisions</th><th>closest approach m</th></tr>\n";
   char row[1024];
   for (const RepeatSummary& s : summaries) {
     std::snprintf(
@@ -145,10 +152,12 @@ std::string htmlTable(const std::vector<RepeatSummary>& summaries) {
         "<tr><td>%s</td><td "
         "class=\"%s\">%s</td><td>%.1f</td><td>%.3f</td><td>%.3f</td><td>%.3f</td>"
         "<td>%.2f</td><td>%.1f</td><td>%.2f</td><td>%.1f</td><td>%.1f</td><td>%zu</td><td>%zu</td>"
-        "<td>%.0f</td></tr>\n",
+        "<td>%.0f</td><td>%zu</td><td>%zu</td><td class=\"%s\">%zu</td><td>%s</td></tr>\n",
         s.name.c_str(), s.completed ? "ok" : "bad", s.outcome.c_str(), s.distance_m, s.lateral.rms,
         s.lateral.p95, s.lateral.max, s.heading_deg.rms, s.localized_percent, s.longest_dropout_m,
-        s.median_ms, s.p95_ms, s.handoffs, s.handoff_waits, s.wall_s);
+        s.median_ms, s.p95_ms, s.handoffs, s.handoff_waits, s.wall_s, s.obstacle_stops, s.detours,
+        s.collisions > 0 ? "bad" : "", s.collisions,
+        s.closest_approach_m ? fixed(*s.closest_approach_m, 2).c_str() : "-");
     h += row;
   }
   return h + "</table>\n";

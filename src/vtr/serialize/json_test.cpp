@@ -60,10 +60,15 @@ TEST(Json, SummaryJsonKeepsItsFieldsAndEscapesAnyText) {
                                            "p95_ms_per_frame",
                                            "handoffs",
                                            "handoff_waits",
-                                           "wall_s"};
+                                           "wall_s",
+                                           "collisions",
+                                           "obstacle_stops",
+                                           "closest_approach_m",
+                                           "detours"};
   ASSERT_EQ(r.size(), fields.size());
   std::size_t i = 0;
   for (const auto& [key, value] : r.items()) EXPECT_EQ(key, fields[i++]) << "in the old order";
+  EXPECT_TRUE(r["closest_approach_m"].is_null());  // no obstacle in the pass
   EXPECT_EQ(Json::parse(summaryJson({}, 0.0))["repeats"], Json::array());
 }
 

@@ -74,7 +74,7 @@ TEST(ObstacleSim, ARoverBesideAnObstacleDrivesPastIt) {
 TEST(ObstacleSim, AnObstacleThatClearsGoesOnceTheRoverHasStoodByIt) {
   SimulatorConfig c = smallConfig();
   c.appearance.obstacles = {boxAt(10.0, 0.0, true)};
-  c.obstacle.clear_after_s = 3.0;
+  c.appearance.obstacles[0].clear_after_s = 3.0;
   Simulator sim(flatStraight(), c);
   driveAhead(sim, 17.0);  // ~8.4 m and 0.12 m of braking: its front 0.7 m from the box
   for (int i = 0; i < 100; ++i) sim.advance(0.0, 0.0, 0.02);  // 2 s standing

@@ -47,6 +47,7 @@ Obstacle seededObstacle(const World& world, std::uint64_t seed, bool side, bool 
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Obstacle out;
   out.clears = clears;
+  out.clear_after_s = p.clear_after_s;
   out.route_s = lo + (hi - lo) * u(rng);
   out.object = seededShape(rng);
   const RoutePoint at = world.route().at(out.route_s);

@@ -32,7 +32,8 @@ struct ObstaclePlacement {
 struct Obstacle {
   Object object;
   double route_s = 0.0;  ///< metres along the route of its centre
-  bool clears = false;   ///< removed after the rover stood by it (ObstaclePlacement)
+  bool clears = false;   ///< removed once the rover has stood within clear_radius of it ...
+  double clear_after_s = ObstaclePlacement{}.clear_after_s;  ///< ... for this long
 };
 
 /// The seeded obstacle of a pass: `side` leaves room on one side, `clears` marks it removable.

@@ -75,7 +75,7 @@ void Simulator::updateObstacles(double dt) {
     if (!p.obstacle.clears || d > config_.obstacle.clear_radius || std::abs(now.v) > 0.02)
       continue;
     p.stood_s += dt;
-    if (p.stood_s < config_.obstacle.clear_after_s) continue;
+    if (p.stood_s < p.obstacle.clear_after_s) continue;
     renderer_->release(*p.mesh);  // it steps off the path
     p.mesh.reset();
   }

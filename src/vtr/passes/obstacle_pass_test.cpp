@@ -1,0 +1,92 @@
+// Closed loop through the rendered images: a box on the taught path stops the repeat before
+// it (never touching it) and the repeat drives on and completes once the box is removed; a
+// box that stays ends the pass, stopped for the obstacle, after obstacles.wait_timeout_s.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "vtr/passes/sim_passes.hpp"
+#include "vtr/sim/world_file.hpp"
+
+namespace vtr::passes {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kTeachLength = 24.0;
+constexpr double kBoxAt = 15.0;  // m along the route
+
+struct Taught {
+  sim::WorldSpec world = sim::loadWorld("paper-route");
+  fs::path map = fs::temp_directory_path() /
+                 ("vtr_obstacle_pass_" + std::to_string(::getpid()) + ".vtrmap");
+  SimTeachResult teach;
+  Taught() {
+    SimTeachOptions o;
+    o.max_length_m = kTeachLength;
+    o.progress = false;
+    teach = teachInSim(world, map, o);
+  }
+  ~Taught() { fs::remove(map); }
+};
+
+const Taught& taught() {
+  static const Taught t;
+  return t;
+}
+
+sim::Obstacle boxOnTheRoute(const sim::WorldSpec& spec, bool clears) {
+  const sim::World world(spec);
+  const sim::RoutePoint at = world.route().at(kBoxAt);
+  sim::Obstacle o;
+  o.object.kind = sim::Object::Kind::kBox;
+  o.object.centre = sim::Vec2(at.x, at.y);
+  o.object.yaw = at.heading + 0.3;
+  o.object.size = {0.6, 0.5, 0.5};
+  o.object.surface.material = sim::Material::kConcrete;
+  o.route_s = kBoxAt;
+  o.clears = clears;
+  o.clear_after_s = 3.0;
+  return o;
+}
+
+observers::RepeatResult repeatWithBox(bool clears) {
+  const Taught& t = taught();
+  SimRepeatOptions o;
+  o.map = t.map;
+  o.changes = clears ? "obstacle-clears (test box)" : "obstacle (test box)";
+  sim::AppearanceConfig appearance;
+  appearance.obstacles = {boxOnTheRoute(t.world, clears)};
+  o.appearance = appearance;
+  o.progress = false;
+  o.config.repeat.obstacles.wait_timeout_s = 4.0;
+  return repeatInSim(t.world, t.teach.gt, o);
+}
+
+TEST(ObstaclePass, StopsBeforeABoxAndCompletesOnceItIsRemoved) {
+  const eval::RepeatSummary s = repeatWithBox(true).summary;
+  std::cout << "box that clears: " << s.outcome << ", " << s.obstacle_stops
+            << " stops, closest approach " << s.closest_approach_m.value_or(-1) << " m\n";
+  EXPECT_TRUE(s.completed) << s.outcome;
+  EXPECT_EQ(s.obstacle_stops, 1u);
+  EXPECT_EQ(s.collisions, 0u);
+  ASSERT_TRUE(s.closest_approach_m.has_value());
+  EXPECT_GE(*s.closest_approach_m, 0.5);  // stopped at least 0.5 m before contact ...
+  EXPECT_LE(*s.closest_approach_m, 1.2);  // ... for the box, not far off
+  EXPECT_LT(s.lateral.max, 0.4);
+}
+
+TEST(ObstaclePass, ABoxThatStaysEndsThePassStoppedForTheObstacle) {
+  const eval::RepeatSummary s = repeatWithBox(false).summary;
+  EXPECT_FALSE(s.completed);
+  EXPECT_NE(s.outcome.find("obstacle"), std::string::npos) << s.outcome;
+  EXPECT_EQ(s.obstacle_stops, 1u);
+  EXPECT_EQ(s.collisions, 0u);
+  ASSERT_TRUE(s.closest_approach_m.has_value());
+  EXPECT_GE(*s.closest_approach_m, 0.5);
+  EXPECT_NEAR(s.distance_m, kBoxAt - 0.3 - 0.5 - 0.8, 0.5);  // its face, the front, the stop
+}
+
+}  // namespace
+}  // namespace vtr::passes
