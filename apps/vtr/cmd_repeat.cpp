@@ -159,6 +159,11 @@ void repeatSim(const RepeatOptions& opt) {
   }
   o.seed = opt.seed;
   o.reverse = opt.reverse;
+  if (opt.drift_pass < 0) {
+    const sim::World w(world);
+    for (const sim::Obstacle& ob : sim::passObstacles(w, sim::parseChanges(opt.changes, opt.seed)))
+      std::cout << "obstacle: " << sim::describeObstacle(w, ob) << "\n";
+  }
   o.start_lateral = opt.lateral;
   o.start_heading_deg = opt.heading_deg;
   o.config = loadRunConfig(opt.config);

@@ -59,6 +59,11 @@ function showState(s) {
       ' (' + r.inliers + ' inliers)' : t ? (t.tracked ? 'VO tracked' : 'VO predicted') + ' (' + t.vo_inliers + ')' : '-';
   $('vo-alone').textContent = r ? fmt(r.unlocalized_distance_m, 1) + ' of ' +
       fmt(s.limits.max_unlocalized_distance_m, 1) + ' m' : '-';
+  const ob = r && r.obstacle;
+  $('obstacle').textContent = !ob || ob.state === 'off' ? (r ? 'not checked' : '-') :
+      ob.state + (ob.distance_m !== null ? ', ' + fmt(ob.distance_m, 2) + ' m ahead' : '') +
+      (ob.state === 'stopped' ? ', waiting ' + fmt(ob.stopped_s, 0) + ' s' : '') +
+      (ob.stops ? ' (' + ob.stops + (ob.stops === 1 ? ' stop)' : ' stops)') : '');
   $('lateral').textContent = r ? fmt(r.lateral_error_m, 3) + ' m, ' + fmt(r.heading_error_deg, 1) + '°' : '-';
   $('true-lateral').textContent = s.truth && s.truth.lateral_error_m !== null ? fmt(s.truth.lateral_error_m, 3) + ' m' : '-';
   $('command').textContent = 'v ' + fmt(s.command.v, 2) + ' m/s, ω ' + fmt(s.command.omega, 2) + ' rad/s';

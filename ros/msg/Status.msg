@@ -25,6 +25,10 @@ float64 route_distance_m   # along the route in the driving direction
 float64 route_to_go_m
 float64 unlocalized_distance_m
 string route_state
+# Obstacle check ahead (forward repeats): off, clear, slowing, stopped
+string obstacle_state
+float64 obstacle_distance_m  # front to the nearest obstacle along the route (-1: none seen)
+uint32 obstacle_stops        # stops for an obstacle in this pass
 # Teach (while a teach runs)
 float64 taught_length_m
 uint32 submaps_written

@@ -31,6 +31,9 @@ vtr_msgs::Status statusOf(const runtime::Snapshot& s, const std::string& vehicle
     m.route_to_go_m = r->route_to_go;
     m.unlocalized_distance_m = r->unlocalized_distance;
     m.route_state = std::string(navigation::toString(r->state));
+    m.obstacle_state = std::string(navigation::toString(r->obstacle.state));
+    m.obstacle_distance_m = r->obstacle.distance_m.value_or(-1.0);
+    m.obstacle_stops = static_cast<std::uint32_t>(r->obstacle.stops);
   }
   if (const auto& t = s.teach) {
     m.taught_length_m = t->length_m;

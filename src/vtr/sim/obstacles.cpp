@@ -1,6 +1,8 @@
 #include "vtr/sim/obstacles.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -60,6 +62,26 @@ Obstacle seededObstacle(const World& world, std::uint64_t seed, bool side, bool 
   out.object.centre =
       Vec2(at.x - std::sin(at.heading) * lateral, at.y + std::cos(at.heading) * lateral);
   return out;
+}
+
+std::string describeObstacle(const World& world, const Obstacle& o) {
+  const RoutePoint at = world.route().at(o.route_s);
+  const Vec2 normal(-std::sin(at.heading), std::cos(at.heading));
+  const double lateral = normal.dot(o.object.centre - Vec2(at.x, at.y));
+  const RoutePoint a = world.route().at(std::max(0.0, o.route_s - 1.0));
+  const RoutePoint b = world.route().at(std::min(world.route().length(), o.route_s + 1.0));
+  const double grade = std::atan2(std::abs(b.z - a.z), std::max(1e-9, b.s - a.s)) * 180.0 / M_PI;
+  char buf[200];
+  if (o.object.kind == Object::Kind::kRock)
+    std::snprintf(buf, sizeof buf, "rock of radius %.2f m", o.object.size.x());
+  else
+    std::snprintf(buf, sizeof buf, "box %.2f x %.2f x %.2f m", o.object.size.x(),
+                  o.object.size.y(), o.object.size.z());
+  std::string out = buf;
+  std::snprintf(buf, sizeof buf, " at %.1f m along the route, %.2f m %s of it, ground %.0f deg%s",
+                o.route_s, std::abs(lateral), lateral >= 0 ? "left" : "right", grade,
+                o.clears ? ", removed after the rover stands by it" : "");
+  return out + buf;
 }
 
 }  // namespace vtr::sim

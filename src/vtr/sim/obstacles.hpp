@@ -10,6 +10,7 @@
 // The simulator makes them solid (rover_contact.hpp) and measures how close the rover's body
 // comes to them.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "vtr/sim/world.hpp"
@@ -40,5 +41,8 @@ struct Obstacle {
 /// Throws std::invalid_argument naming the world when its route is too short for one.
 Obstacle seededObstacle(const World& world, std::uint64_t seed, bool side, bool clears,
                         const ObstaclePlacement& placement = {});
+
+/// "box 0.62 x 0.55 x 0.71 m at 54.3 m along the route, 0.08 m left of it, ground 12 deg".
+std::string describeObstacle(const World& world, const Obstacle& obstacle);
 
 }  // namespace vtr::sim
