@@ -271,7 +271,9 @@ void addRepeatCommand(CLI::App& app, SignalStop& signals) {
   sim->excludes(dataset);
   cmd->add_flag("--reverse", opt->reverse, "Drive the route backwards (from its end, in reverse)");
   cmd->add_option("--changes", opt->changes,
-                  "Appearance changes: lighting,gravel,gravel-all,objects,blur,lowlight,obstacle,obstacle-side,obstacle-clears or none");
+                  "Appearance changes: "
+                  "lighting,gravel,gravel-all,objects,blur,lowlight,obstacle,obstacle-side,"
+                  "obstacle-clears or none");
   auto* drift =
       cmd->add_option("--drift-pass", opt->drift_pass,
                       "Appearance of pass K (0 = the teach's, N = dusk) of a drifting series: "

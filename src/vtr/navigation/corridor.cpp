@@ -32,9 +32,8 @@ std::optional<CorridorPlace> Corridor::locate(const geometry::Vec3& p_m) const {
 }
 
 geometry::Vec3 Corridor::pointAt(const CorridorPlace& place) const {
-  const auto it = std::lower_bound(
-      poses_.begin(), poses_.end(), place.route_s,
-      [](const CorridorPose& p, double s) { return p.route_s < s; });
+  const auto it = std::lower_bound(poses_.begin(), poses_.end(), place.route_s,
+                                   [](const CorridorPose& p, double s) { return p.route_s < s; });
   std::size_t k = static_cast<std::size_t>(it - poses_.begin());
   if (k == poses_.size() ||
       (k > 0 && place.route_s - poses_[k - 1].route_s < poses_[k].route_s - place.route_s))

@@ -95,7 +95,8 @@ void ObstacleGuard::forget(const Corridor& corridor, const geometry::Transform& 
       continue;
     }
     const bool confirmed = cell.hits >= config_.confirm_frames;
-    const bool behind = cell.centre.route_s < vehicle_route_s + config_.vehicle_front - config_.cell;
+    const bool behind =
+        cell.centre.route_s < vehicle_route_s + config_.vehicle_front - config_.cell;
     if (!confirmed || behind) {  // hits must come on frames in a row; passed ones are gone
       it = cells_.erase(it);
       continue;

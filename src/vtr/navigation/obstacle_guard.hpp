@@ -42,9 +42,9 @@ struct ObstacleStatus {
   std::optional<double> distance_m;  ///< front to the nearest blocking cell, along the route
   int points = 0;                    ///< stereo points in the corridor this frame
   double speed_limit = std::numeric_limits<double>::infinity();  ///< m/s
-  double stopped_s = 0.0;            ///< standing for it so far
-  std::size_t stops = 0;             ///< obstacle stops in the pass so far
-  bool timed_out = false;            ///< stopped for wait_timeout_s
+  double stopped_s = 0.0;                                        ///< standing for it so far
+  std::size_t stops = 0;   ///< obstacle stops in the pass so far
+  bool timed_out = false;  ///< stopped for wait_timeout_s
 };
 
 /// A point of the frame inside the corridor ahead and above its ground.

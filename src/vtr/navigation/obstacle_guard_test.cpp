@@ -91,7 +91,8 @@ struct Check {
   }
 };
 
-std::vector<geometry::Vec3> plus(std::vector<geometry::Vec3> a, const std::vector<geometry::Vec3>& b) {
+std::vector<geometry::Vec3> plus(std::vector<geometry::Vec3> a,
+                                 const std::vector<geometry::Vec3>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }

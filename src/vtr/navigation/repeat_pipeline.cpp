@@ -444,10 +444,10 @@ std::vector<CorridorPose> RepeatPipeline::corridorPoses(const map::Submap& subma
   double along = 0.0;
   for (std::size_t k = 0; k < submap.reference.size(); ++k) {
     if (k > 0)
-      along += (submap.reference[k].T_p_v.translation() -
-                submap.reference[k - 1].T_p_v.translation())
-                   .head<2>()
-                   .norm();
+      along +=
+          (submap.reference[k].T_p_v.translation() - submap.reference[k - 1].T_p_v.translation())
+              .head<2>()
+              .norm();
     out.push_back({T_mcur_m * submap.T_m_v(k), geometry_.distanceAlong(index, along)});
   }
   return out;
@@ -464,7 +464,8 @@ void RepeatPipeline::buildCorridor() {
       if (const auto T_mcur_mnext = edgeTransform(*next.submap, *current_)) {
         const std::vector<CorridorPose> ahead = corridorPoses(*next.submap, *T_mcur_mnext);
         if (!ahead.empty())
-          std::erase_if(poses, [&](const CorridorPose& p) { return p.route_s >= ahead[0].route_s; });
+          std::erase_if(poses,
+                        [&](const CorridorPose& p) { return p.route_s >= ahead[0].route_s; });
         poses.insert(poses.end(), ahead.begin(), ahead.end());
         corridor_has_next_ = true;
       }
@@ -482,16 +483,19 @@ void RepeatPipeline::checkObstacles(const vision::StereoFrame& frame) {
   if (corridor_.empty() || (!corridor_has_next_ && next_id_)) buildCorridor();
   const RouteStatus& s = route_.status();
   const double vehicle_s = geometry_.distanceAlong(chainIndex(current_->id), s.s);
-  const std::vector<CorridorPlace> points = obstaclePoints(
-      frame, T_m_c_, corridor_, vehicle_s, s.lateral_error, config_.obstacles);
+  const std::vector<CorridorPlace> points =
+      obstaclePoints(frame, T_m_c_, corridor_, vehicle_s, s.lateral_error, config_.obstacles);
   const bool was_stopped = obstacles_.status().state == ObstacleState::kStopped;
-  const ObstacleStatus& o = obstacles_.update(points, corridor_, T_m_c_, vehicle_s, frame.timestamp);
+  const ObstacleStatus& o =
+      obstacles_.update(points, corridor_, T_m_c_, vehicle_s, frame.timestamp);
   if (was_stopped && o.state != ObstacleState::kStopped) tracker_.reset();  // ramp up again
-  if (o.timed_out && config_.obstacles.on_blocked == ObstacleReaction::kStop && !route_.finished()) {
+  if (o.timed_out && config_.obstacles.on_blocked == ObstacleReaction::kStop &&
+      !route_.finished()) {
     char why[160];
-    std::snprintf(why, sizeof why,
-                  "an obstacle %.2f m ahead stayed in the way for %.0f s (obstacles.wait_timeout_s)",
-                  o.distance_m.value_or(0.0), o.stopped_s);
+    std::snprintf(
+        why, sizeof why,
+        "an obstacle %.2f m ahead stayed in the way for %.0f s (obstacles.wait_timeout_s)",
+        o.distance_m.value_or(0.0), o.stopped_s);
     route_.stop(why, StopReason::kObstacle);
   }
 }

@@ -118,7 +118,7 @@ struct RepeatFrame {
   std::size_t experiences_stored = 0;  ///< submap experiences this pass has stored so far
   std::int64_t store_pass = 0;         ///< the pass's id in the map store (0: not stored)
   control::VelocityCommand command;    ///< as sent (gated)
-  ObstacleStatus obstacle;          ///< the obstacle check's view ahead
+  ObstacleStatus obstacle;             ///< the obstacle check's view ahead
   RouteState state = RouteState::kFollowing;
   StopReason stop_reason = StopReason::kNone;
   std::string message;

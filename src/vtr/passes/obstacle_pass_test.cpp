@@ -19,8 +19,8 @@ constexpr double kBoxAt = 15.0;  // m along the route
 
 struct Taught {
   sim::WorldSpec world = sim::loadWorld("paper-route");
-  fs::path map = fs::temp_directory_path() /
-                 ("vtr_obstacle_pass_" + std::to_string(::getpid()) + ".vtrmap");
+  fs::path map =
+      fs::temp_directory_path() / ("vtr_obstacle_pass_" + std::to_string(::getpid()) + ".vtrmap");
   SimTeachResult teach;
   Taught() {
     SimTeachOptions o;

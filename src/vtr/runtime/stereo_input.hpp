@@ -5,8 +5,8 @@
 // a source must hand over buffers it will not write into again (a new cv::Mat per frame, or
 // a clone). Ground truth, when the source knows it (the simulator, a recording with ground
 // truth), rides along for observers that measure errors; navigation never reads it.
-#include <opencv2/core.hpp>
 #include <cstddef>
+#include <opencv2/core.hpp>
 #include <optional>
 
 #include "vtr/camera/stereo_pair.hpp"

@@ -112,7 +112,8 @@ double footprintDistance(const Footprint& f, const Object& o) {
   if (insideFootprint(f, o.centre)) return 0.0;  // wholly inside: no edge crosses it
   const std::array<Vec2, 4> c = corners(f);
   double best = 1e300;
-  for (int i = 0; i < 4; ++i) best = std::min(best, segmentToObject(o, c[i], c[(i + 1) % 4]).distance);
+  for (int i = 0; i < 4; ++i)
+    best = std::min(best, segmentToObject(o, c[i], c[(i + 1) % 4]).distance);
   return best;
 }
 

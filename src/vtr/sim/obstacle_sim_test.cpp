@@ -101,7 +101,7 @@ TEST(ObstacleSim, SeededObstaclesStandOnTheRouteOrBesideItAndAreReproducible) {
     const RoutePoint at = world.route().at(side.route_s);
     const Vec2 normal(-std::sin(at.heading), std::cos(at.heading));
     const double lateral = normal.dot(side.object.centre - Vec2(at.x, at.y));
-    EXPECT_GT(std::abs(lateral), 0.2) << "seed " << seed;  // off the centre line ...
+    EXPECT_GT(std::abs(lateral), 0.2) << "seed " << seed;   // off the centre line ...
     EXPECT_LT(std::abs(lateral), 0.85) << "seed " << seed;  // ... but in the rover's way
     EXPECT_EQ(seededObstacle(world, seed, true, false).object.centre, side.object.centre);
   }

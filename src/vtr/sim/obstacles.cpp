@@ -75,8 +75,8 @@ std::string describeObstacle(const World& world, const Obstacle& o) {
   if (o.object.kind == Object::Kind::kRock)
     std::snprintf(buf, sizeof buf, "rock of radius %.2f m", o.object.size.x());
   else
-    std::snprintf(buf, sizeof buf, "box %.2f x %.2f x %.2f m", o.object.size.x(),
-                  o.object.size.y(), o.object.size.z());
+    std::snprintf(buf, sizeof buf, "box %.2f x %.2f x %.2f m", o.object.size.x(), o.object.size.y(),
+                  o.object.size.z());
   std::string out = buf;
   std::snprintf(buf, sizeof buf, " at %.1f m along the route, %.2f m %s of it, ground %.0f deg%s",
                 o.route_s, std::abs(lateral), lateral >= 0 ? "left" : "right", grade,

@@ -1,12 +1,12 @@
 #include "vtr/sim/route_clearance.hpp"
 
-#include "vtr/sim/object_footprint.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "vtr/sim/object_footprint.hpp"
 
 namespace vtr::sim {
 namespace {

@@ -72,8 +72,7 @@ void Simulator::updateObstacles(double dt) {
     if (!p.mesh) continue;
     const double d = bodyDistance(now.x, now.y, now.yaw, p.obstacle.object, config_.contact);
     clearance_ = clearance_ ? std::min(*clearance_, d) : d;
-    if (!p.obstacle.clears || d > config_.obstacle.clear_radius || std::abs(now.v) > 0.02)
-      continue;
+    if (!p.obstacle.clears || d > config_.obstacle.clear_radius || std::abs(now.v) > 0.02) continue;
     p.stood_s += dt;
     if (p.stood_s < p.obstacle.clear_after_s) continue;
     renderer_->release(*p.mesh);  // it steps off the path

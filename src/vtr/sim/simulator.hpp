@@ -8,9 +8,9 @@
 //   sim.placeAtStart({.lateral = 0.3, .heading = 5 deg});
 //   StepResult r = sim.step(0.5, 0.0, 0.1);   // r.pair (left, right, stamp), r.T_w_c
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-#include <opencv2/core.hpp>
 
 #include "vtr/sim/appearance.hpp"
 #include "vtr/sim/obstacles.hpp"
@@ -29,9 +29,9 @@ struct SimulatorConfig {
   RendererConfig renderer;  ///< width/height are taken from camera.rig
   StreamerConfig streamer;
   AppearanceConfig appearance;
-  std::uint64_t seed = 1;    ///< sensor noise and slip
-  bool rover_shadow = true;  ///< the rover casts its shadow (renderer.shadow.rover, its mast
-                             ///< placed at the camera mount)
+  std::uint64_t seed = 1;     ///< sensor noise and slip
+  bool rover_shadow = true;   ///< the rover casts its shadow (renderer.shadow.rover, its mast
+                              ///< placed at the camera mount)
   bool solid_objects = true;  ///< the rover cannot drive through objects (rover_contact.hpp)
   ContactConfig contact;
   ObstaclePlacement obstacle;  ///< of the appearance's obstacle changes
@@ -39,9 +39,9 @@ struct SimulatorConfig {
 
 /// A rendered frame: the stereo pair (stamped with the simulated time, s) and its truth.
 struct StepResult {
-  camera::StereoPair pair;    ///< CV_8UC1, rectified
-  geometry::Transform T_w_v;  ///< vehicle pose
-  geometry::Transform T_w_c;  ///< left camera pose
+  camera::StereoPair pair;     ///< CV_8UC1, rectified
+  geometry::Transform T_w_v;   ///< vehicle pose
+  geometry::Transform T_w_c;   ///< left camera pose
   std::size_t collisions = 0;  ///< contacts with objects since the simulator was built
   /// Closest the body came to an obstacle of the pass since the last render (m; none: the
   /// pass has none standing).

@@ -68,7 +68,7 @@ struct SimRobotStatus {
   std::string changes = "none", pending_changes;
   std::size_t collisions = 0;  ///< the rover's contacts with objects in the current world
   double render_ms = 0.0;      ///< of the last frame
-  double sim_speed = 0.0;  ///< simulated seconds per wall second, recent
+  double sim_speed = 0.0;      ///< simulated seconds per wall second, recent
 };
 
 class SimRobot final : public session::FrameSource {
