@@ -81,6 +81,9 @@ runtime::Command parseRuntimeCommand(const std::string& name, const Json& reques
   if (name == "cancel_teach") return runtime::CancelTeach{field(request, "discard", true)};
   if (name == "pause") return runtime::Pause{};
   if (name == "resume") return runtime::Resume{};
+  if (name == "turn_back")
+    return runtime::TurnBack{
+        field<std::string>(request, "reason", "turn back pressed in the console")};
   runtime::Stop stop;
   stop.why = field<std::string>(request, "reason", "stop pressed in the console");
   return stop;
@@ -105,15 +108,16 @@ ApiReply ConsoleApi::command(const std::string& body) const {
   if (!request.is_object() || !request.contains("command") || !request["command"].is_string())
     return badRequest("bad_request", "give an object with \"command\": NAME");
   const std::string name = request["command"].get<std::string>();
-  static const std::vector<std::string> kRuntime = {"teach", "end_teach", "cancel_teach", "repeat",
-                                                    "pause", "resume",    "stop"};
+  static const std::vector<std::string> kRuntime = {
+      "teach", "end_teach", "cancel_teach", "repeat", "pause", "resume", "stop", "turn_back"};
   static const std::vector<std::string> kRobot = {"reset", "changes", "teleop"};
   const bool runtime_command = std::find(kRuntime.begin(), kRuntime.end(), name) != kRuntime.end();
   const bool robot_command = std::find(kRobot.begin(), kRobot.end(), name) != kRobot.end();
   if (!runtime_command && !robot_command)
     return badRequest("unknown_command", "unknown command '" + name.substr(0, 40) +
                                              "'; the commands: teach, end_teach, cancel_teach, "
-                                             "repeat, pause, resume, stop, reset, changes, teleop");
+                                             "repeat, pause, resume, stop, turn_back, reset, "
+                                             "changes, teleop");
   try {
     if (context_.read_only)
       return refusal(403, "read_only", "the console is read-only (--read-only): no commands");

@@ -52,6 +52,7 @@ TEST(ConsoleApi, EveryCommandAndEveryRefusalCode) {
   expectRefused(c.post(cmd("cancel_teach")), 409, "not_teaching");
   expectRefused(c.post(cmd("pause")), 409, "nothing_to_pause");
   expectRefused(c.post(cmd("stop")), 409, "nothing_to_stop");
+  expectRefused(c.post(cmd("turn_back")), 409, "not_repeating");
   expectRefused(c.post(cmd("repeat", {{"route", "nowhere"}})), 409, "no_such_route");
   expectRefused(c.post(cmd("teach", {{"route", "r1"}})), 409, "route_exists");
   const Reply repeat = c.post(cmd("repeat", {{"route", "r1"}, {"reverse", true}}));
@@ -167,7 +168,7 @@ TEST(ConsoleApi, ATokenGuardsTheApiAndReadOnlyRefusesEveryCommand) {
   ConsoleHarness r(watch, std::make_shared<runtime::testing::FakeFactory>(), ro);
   for (const std::string& name :
        std::vector<std::string>{"teach", "end_teach", "cancel_teach", "repeat", "pause", "resume",
-                                "stop", "reset", "changes", "teleop"})
+                                "stop", "turn_back", "reset", "changes", "teleop"})
     expectRefused(r.post(cmd(name, {{"route", "r"}})), 403, "read_only");
   EXPECT_EQ(r.get("/api/state").body["console"]["read_only"], true);
   EXPECT_EQ(r.session->runtime().mode(), runtime::Mode::kIdle);

@@ -44,6 +44,7 @@ namespace {
 struct RepeatOptions {
   std::string map, sim, dataset, changes = "none", log, teach_gt, summary, config;
   bool reverse = false;
+  double turn_back_at = -1.0;  ///< < 0: never
   double lateral = 0.3, heading_deg = 5.0;
   double max_vo_distance = navigation::RouteManagerConfig{}.max_unlocalized_distance;
   std::uint64_t seed = 2;
@@ -159,6 +160,7 @@ void repeatSim(const RepeatOptions& opt) {
   }
   o.seed = opt.seed;
   o.reverse = opt.reverse;
+  if (opt.turn_back_at >= 0.0) o.turn_back_at = opt.turn_back_at;
   if (opt.drift_pass < 0) {
     const sim::World w(world);
     for (const sim::Obstacle& ob : sim::passObstacles(w, sim::parseChanges(opt.changes, opt.seed)))
@@ -270,6 +272,11 @@ void addRepeatCommand(CLI::App& app, SignalStop& signals) {
       cmd->add_option("--dataset", opt->dataset, "Recorded stereo dataset: localize open loop");
   sim->excludes(dataset);
   cmd->add_flag("--reverse", opt->reverse, "Drive the route backwards (from its end, in reverse)");
+  cmd->add_option("--turn-back-at", opt->turn_back_at,
+                  "Simulator: turn back once this fraction of the route is driven (0-1) and "
+                  "repeat it back to where the pass started")
+      ->check(numberIn(0.0, 1.0))
+      ->needs(sim);
   cmd->add_option("--changes", opt->changes,
                   "Appearance changes: "
                   "lighting,gravel,gravel-all,objects,blur,lowlight,obstacle,obstacle-side,"

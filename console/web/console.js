@@ -317,6 +317,7 @@ $('btn-cancel-teach').onclick = () => command({command: 'cancel_teach'});
 $('btn-repeat').onclick = () => command({command: 'repeat', route: $('route-select').value, reverse: false});
 $('btn-repeat-reverse').onclick = () => command({command: 'repeat', route: $('route-select').value, reverse: true});
 $('btn-pause').onclick = () => command({command: 'pause'});
+$('btn-turn-back').onclick = () => command({command: 'turn_back'});
 $('btn-resume').onclick = () => command({command: 'resume'});
 $('btn-reset').onclick = () => command({command: 'reset', at: $('reset-at').value,
   lateral_m: Number($('reset-lateral').value), heading_deg: Number($('reset-heading').value)});

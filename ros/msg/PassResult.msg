@@ -1,7 +1,7 @@
 # How a pass ended, or why it did not start (the runtime's PassOutcome and CommandResult).
 # outcome: "completed" (a repeat reached the end of its route; a teach was ended and saved),
 #          "stopped" (code: operator, watchdog, sensor_fault, localization_lost, off_path,
-#                     start_failed, map_unusable, error, shutdown, obstacle,
+#                     start_failed, map_unusable, error, shutdown, obstacle, turned_back,
 #                     source_ended),
 #          "cancelled" (a teach cancelled), or
 #          "refused" (the command was not accepted; code: busy, no_such_route, invalid_name,

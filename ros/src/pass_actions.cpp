@@ -158,6 +158,11 @@ void PassActions::services(ros::NodeHandle& nh) {
   add("cancel_teach", [](const Req& q) { return runtime::Command(runtime::CancelTeach{!q.keep}); });
   add("pause", [](const Req&) { return runtime::Command(runtime::Pause{}); });
   add("resume", [](const Req&) { return runtime::Command(runtime::Resume{}); });
+  add("turn_back", [](const Req& q) {
+    runtime::TurnBack turn;
+    if (!q.why.empty()) turn.why = q.why;
+    return runtime::Command(turn);
+  });
   add("stop", [](const Req& q) {
     runtime::Stop stop;
     if (!q.why.empty()) stop.why = q.why;

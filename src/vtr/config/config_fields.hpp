@@ -63,8 +63,10 @@ inline constexpr std::array<EnumName<vision::StereoMethod>, 2> kStereoMethods{
 inline constexpr std::array<EnumName<runtime::FrameDelivery>, 2> kFrameDeliveries{
     {{"newest_wins", runtime::FrameDelivery::kNewestWins},
      {"every_frame", runtime::FrameDelivery::kEveryFrame}}};
-inline constexpr std::array<EnumName<navigation::ObstacleReaction>, 2> kObstacleReactions{
-    {{"wait", navigation::ObstacleReaction::kWait}, {"stop", navigation::ObstacleReaction::kStop}}};
+inline constexpr std::array<EnumName<navigation::ObstacleReaction>, 3> kObstacleReactions{
+    {{"wait", navigation::ObstacleReaction::kWait},
+     {"stop", navigation::ObstacleReaction::kStop},
+     {"return_home", navigation::ObstacleReaction::kReturnHome}}};
 
 template <class V>
 void fields(V& v, vision::OrbConfig& c) {
@@ -399,7 +401,8 @@ void fields(V& v, navigation::ObstacleConfig& c) {
   v.field("wait_timeout_s", c.wait_timeout_s, closed(0.0, kMaxWaitS),
           "s standing before an obstacle before on_blocked applies");
   v.field("on_blocked", c.on_blocked, kObstacleReactions,
-          "then: stop (end the pass, stopped for the obstacle) or wait (for it to clear)");
+          "then: stop (end the pass, stopped for the obstacle), wait (for it to clear) or "
+          "return_home (turn back: repeat the route back to its start)");
   v.check([&] { return navigation::validationError(c); });
 }
 

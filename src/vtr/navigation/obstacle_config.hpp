@@ -9,8 +9,9 @@ namespace vtr::navigation {
 
 /// What a repeat does once an obstacle has kept it stopped for wait_timeout_s.
 enum class ObstacleReaction {
-  kWait,  ///< goes on waiting for it to clear (an operator decides)
-  kStop,  ///< ends the pass, stopped for the obstacle
+  kWait,        ///< goes on waiting for it to clear (an operator decides)
+  kStop,        ///< ends the pass, stopped for the obstacle
+  kReturnHome,  ///< turns back: the route is repeated back to its start from there
 };
 
 struct ObstacleConfig {

@@ -587,6 +587,8 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.message = s.message;
   record.handoffs = handoffs_;
   record.obstacle = obstacles_.status();
+  record.turn_back = record.obstacle.timed_out && !route_.finished() &&
+                     config_.obstacles.on_blocked == ObstacleReaction::kReturnHome;
   record.experiences_stored = report_.stored;
   record.store_pass = report_.pass;
   if (!current_->reference.empty())

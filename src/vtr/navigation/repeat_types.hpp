@@ -119,6 +119,9 @@ struct RepeatFrame {
   std::int64_t store_pass = 0;         ///< the pass's id in the map store (0: not stored)
   control::VelocityCommand command;    ///< as sent (gated)
   ObstacleStatus obstacle;             ///< the obstacle check's view ahead
+  /// The pass asks to turn back (an obstacle that did not clear, obstacles.on_blocked
+  /// return_home): the runtime ends it and repeats the route back from here.
+  bool turn_back = false;
   RouteState state = RouteState::kFollowing;
   StopReason stop_reason = StopReason::kNone;
   std::string message;

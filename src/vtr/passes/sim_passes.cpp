@@ -93,6 +93,36 @@ SimTeachResult teachInSim(const sim::WorldSpec& world, const std::filesystem::pa
   return result;
 }
 
+namespace {
+
+/// Turns back once the repeat is `fraction` of `length` along its route; true while the turn
+/// is under way (asked, the repeat back not yet driving).
+class TurnBackScript {
+ public:
+  TurnBackScript(runtime::Runtime& rt, std::optional<double> fraction, double length)
+      : rt_(rt), at_m_(fraction ? std::optional<double>(*fraction * length) : std::nullopt) {}
+  bool step(const runtime::Snapshot& s) {
+    if (!at_m_) return false;
+    if (!asked_ && s.mode == runtime::Mode::kRepeating && s.repeat && !s.repeat->starting &&
+        s.repeat->route_distance >= *at_m_) {
+      asked_ = true;
+      first_ = s.pass;
+      rt_.submit(runtime::TurnBack{"turn back (scripted)"}, [](const runtime::CommandResult&) {});
+    }
+    if (!asked_ || done_) return false;
+    done_ = s.pass.value != 0 && s.pass != first_;  // the repeat back has begun
+    return !done_;
+  }
+
+ private:
+  runtime::Runtime& rt_;
+  std::optional<double> at_m_;
+  bool asked_ = false, done_ = false;
+  runtime::PassId first_;
+};
+
+}  // namespace
+
 observers::RepeatResult repeatInSim(const sim::WorldSpec& world,
                                     const std::vector<io::StampedPose>& teach_gt,
                                     const SimRepeatOptions& o, const Observers& observers) {
@@ -130,8 +160,9 @@ observers::RepeatResult repeatInSim(const sim::WorldSpec& world,
     throw navigation::RepeatRefused(r.reason);
   const auto max_frames = static_cast<std::size_t>(3.0 * length / 0.05 + 200);
   std::size_t frames = 0;
-  runPass(*session, o.stop, [&frames, max_frames](const runtime::Snapshot& s) {
-    return ++frames < max_frames && s.mode == runtime::Mode::kRepeating;
+  TurnBackScript turn(rt, o.turn_back_at, length);
+  runPass(*session, o.stop, [&](const runtime::Snapshot& s) {
+    return ++frames < max_frames && (turn.step(s) || s.mode == runtime::Mode::kRepeating);
   });
   if (o.progress) progress->done("end");
   observers::RepeatResult result = metrics->result();

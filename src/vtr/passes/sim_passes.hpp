@@ -62,6 +62,9 @@ struct SimRepeatOptions {
                                                     ///< (e.g. a pass of sim::driftSeries)
   std::uint64_t seed = 2;
   bool reverse = false;
+  /// Turn back (runtime::TurnBack) once this far along the route, as a fraction of its
+  /// length: the pass goes on as the repeat back, and completes back at its start.
+  std::optional<double> turn_back_at;
   double start_lateral = 0.3;      ///< m to the left of the route's start
   double start_heading_deg = 5.0;  ///< degrees
   std::filesystem::path log_csv;   ///< per-frame log, empty: none

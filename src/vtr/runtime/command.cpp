@@ -17,7 +17,7 @@ std::string_view commandName(const Command& command) {
                  [](const CancelTeach&) { return "cancel teach"; },
                  [](const RepeatRequest&) { return "start repeat"; },
                  [](const Pause&) { return "pause"; }, [](const Resume&) { return "resume"; },
-                 [](const Stop&) { return "stop"; }},
+                 [](const Stop&) { return "stop"; }, [](const TurnBack&) { return "turn back"; }},
       command);
 }
 
@@ -51,6 +51,8 @@ std::string_view toString(Refusal code) {
       return "timed_out";
     case Refusal::kShuttingDown:
       return "shutting_down";
+    case Refusal::kNotRepeating:
+      return "not_repeating";
   }
   return "unknown";
 }

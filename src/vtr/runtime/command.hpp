@@ -43,10 +43,19 @@ struct Stop {
   StopCode code = StopCode::kOperator;
 };
 
-using Command =
-    std::variant<TeachRequest, EndTeach, CancelTeach, RepeatRequest, Pause, Resume, Stop>;
+/// Turn back mid-route: the repeat stops where it stands (its pass ends stopped, code
+/// turned_back) and a new repeat drives the route back from there, the other way round (a
+/// forward repeat back to the route's start, the camera still facing the taught direction as
+/// in a reverse repeat; a reverse one on to the route's end).
+struct TurnBack {
+  std::string why = "turn back requested by the operator";
+};
 
-/// "start teach", "end teach", "cancel teach", "start repeat", "pause", "resume", "stop".
+using Command =
+    std::variant<TeachRequest, EndTeach, CancelTeach, RepeatRequest, Pause, Resume, Stop, TurnBack>;
+
+/// "start teach", "end teach", "cancel teach", "start repeat", "pause", "resume", "stop",
+/// "turn back".
 std::string_view commandName(const Command& command);
 
 /// Why a command was refused.
@@ -65,11 +74,12 @@ enum class Refusal {
   kSaveFailed,    ///< end teach: the route could not be saved (the pass is stopped)
   kTimedOut,      ///< the processing thread did not take the command in time: it never runs
   kShuttingDown,  ///< the runtime is shutting down
+  kNotRepeating,  ///< turn back without a repeat driving (none, paused, still starting)
 };
 
 /// "busy", "not_teaching", "nothing_to_pause", "already_paused", "not_paused",
 /// "nothing_to_stop", "invalid_name", "no_such_route", "route_exists", "map_unusable",
-/// "save_failed", "timed_out", "shutting_down" ("none" for kNone).
+/// "save_failed", "timed_out", "shutting_down", "not_repeating" ("none" for kNone).
 std::string_view toString(Refusal code);
 
 struct CommandResult {

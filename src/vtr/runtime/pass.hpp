@@ -31,6 +31,8 @@ struct PassFrame {
   End end = End::kRunning;
   StopCode stop_code = StopCode::kNone;  ///< when kStopped
   std::string stop_reason;               ///< when kStopped
+  bool turn_back = false;                ///< the pass asks to turn back (TurnBack) ...
+  std::string turn_back_reason;          ///< ... for this
 };
 
 class Pass {

@@ -42,6 +42,8 @@ std::string_view toString(StopCode code) {
       return "source_ended";
     case StopCode::kObstacle:
       return "obstacle";
+    case StopCode::kTurnedBack:
+      return "turned_back";
   }
   return "unknown";
 }

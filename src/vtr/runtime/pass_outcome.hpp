@@ -40,11 +40,12 @@ enum class StopCode {
   kShutdown,          ///< the runtime shut down during the pass
   kSourceEnded,       ///< the frame source ended (a recording's last frame) before the route
   kObstacle,          ///< something stayed in the way ahead (navigation/obstacle_guard.hpp)
+  kTurnedBack,        ///< turned back (TurnBack): a repeat the other way takes over from there
 };
 
 /// "teach", "repeat"; "completed", "stopped", "cancelled"; "none", "operator", "watchdog",
 /// "sensor_fault", "localization_lost", "off_path", "start_failed", "map_unusable", "error",
-/// "shutdown", "source_ended", "obstacle".
+/// "shutdown", "source_ended", "obstacle", "turned_back".
 std::string_view toString(PassKind kind);
 std::string_view toString(OutcomeKind kind);
 std::string_view toString(StopCode code);

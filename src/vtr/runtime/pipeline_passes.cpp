@@ -1,6 +1,7 @@
 // The teach and repeat passes of pass.hpp on the navigation pipelines.
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <unordered_set>
 
 #include "vtr/navigation/front_end.hpp"
@@ -136,6 +137,14 @@ class RepeatPass final : public Pass {
       out.end = PassFrame::End::kStopped;
       out.stop_code = stopCodeOf(f->stop_reason);
       out.stop_reason = std::string(navigation::toString(f->stop_reason)) + ": " + f->message;
+    }
+    if (f->turn_back) {
+      out.turn_back = true;
+      char why[160];
+      std::snprintf(why, sizeof why,
+                    "returning home: an obstacle %.2f m ahead stayed in the way for %.0f s",
+                    f->obstacle.distance_m.value_or(0.0), f->obstacle.stopped_s);
+      out.turn_back_reason = why;
     }
     out.repeat = std::move(f);
     return out;

@@ -97,6 +97,9 @@ class Runtime {
                      StopCode code = StopCode::kOperator) {
     return execute(Stop{why, code});
   }
+  CommandResult turnBack(const std::string& why = "turn back requested by the operator") {
+    return execute(TurnBack{why});
+  }
 
   /// Any thread.
   PushResult push(StereoInput input);

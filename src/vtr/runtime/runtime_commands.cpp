@@ -1,6 +1,7 @@
 // The runtime's commands (runtime.hpp), executed on its processing thread between frames:
 // each checks that it fits the mode and refuses with a code and a reason when it does not.
 #include <algorithm>
+#include <cstdio>
 
 #include "vtr/navigation/repeat_pipeline.hpp"
 #include "vtr/runtime/route_name.hpp"
@@ -26,7 +27,8 @@ CommandResult Runtime::Impl::dispatch(const Command& command) {
                             [this](const RepeatRequest& c) { return doStartRepeat(c); },
                             [this](const Pause&) { return doPause(); },
                             [this](const Resume&) { return doResume(); },
-                            [this](const Stop& c) { return doStop(c); }},
+                            [this](const Stop& c) { return doStop(c); },
+                            [this](const TurnBack& c) { return doTurnBack(c); }},
                  command);
   if (!r.accepted)
     last_refusal_ = RefusalRecord{std::string(commandName(command)), r.code, r.reason};
@@ -150,6 +152,7 @@ CommandResult Runtime::Impl::doStartRepeat(const RepeatRequest& request) {
   }
   pass_ = std::move(pass);
   mode_ = Mode::kRepeating;
+  repeat_request_ = request;
   const PassId id = beginPass(PassKind::kRepeat, request.route);
   resetArrival();
   sendZero();
@@ -186,6 +189,35 @@ CommandResult Runtime::Impl::doStop(const Stop& stop) {
   const PassId id = pass_id_;
   stopWith(stop.code, stop.why);
   return acceptedResult(last_event_, id);
+}
+
+CommandResult Runtime::Impl::doTurnBack(const TurnBack& turn) {
+  if (mode_ != Mode::kRepeating)
+    return refusedResult(Refusal::kNotRepeating, "no repeat is driving" + modeText(mode_));
+  if (!repeat_frame_ || repeat_frame_->starting)
+    return refusedResult(Refusal::kNotRepeating,
+                         "the repeat is still localizing its start: stop it instead");
+  const navigation::RepeatFrame here = *repeat_frame_;
+  RepeatRequest back = repeat_request_;
+  back.reverse = !back.reverse;
+  back.start = {};
+  back.start.distance_m = here.route_to_go;  // the distance left is the way back, reversed
+  back.label = repeat_request_.label.empty() ? "turned back" : repeat_request_.label + " (back)";
+  char at[160];
+  std::snprintf(at, sizeof at, " at %.1f m of %.1f m", here.route_distance,
+                here.route_distance + here.route_to_go);
+  const std::string why = turn.why + at;
+  stopWith(StopCode::kTurnedBack, why);
+  CommandResult r = doStartRepeat(back);
+  if (!r) {  // stays stopped, saying why the way back could not begin
+    stop_reason_ = why + "; the repeat back could not start: " + r.reason;
+    last_event_ = "stopped: " + stop_reason_;
+    return r;
+  }
+  last_event_ =
+      why + ": repeating route " + route_ + (back.reverse ? " in reverse" : "") + " from there";
+  r.reason = last_event_;
+  return r;
 }
 
 }  // namespace vtr::runtime

@@ -14,6 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using testing::FakeBehaviour;
 using testing::RuntimeTest;
 
 /// Holds the processing thread busy for `work` on every frame snapshot (an inline observer).
@@ -157,6 +158,59 @@ TEST_F(RuntimeTest, RouteNamesCannotLeaveTheMapFolder) {
        std::vector<std::string>{"paper-route", "r1", "a.b_c-9", std::string(100, 'z')})
     EXPECT_FALSE(routeNameError(good)) << good;
   EXPECT_EQ(rt.routeFile("r1"), dir_ / "r1.vtrmap");
+}
+
+TEST_F(RuntimeTest, TurnBackEndsTheRepeatAndRepeatsTheRouteBackFromWhereItStands) {
+  Runtime rt(setup());
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  EXPECT_EQ(rt.turnBack().code, Refusal::kNotRepeating);  // idle
+  RepeatRequest forward = repeat("r");
+  forward.label = "plain";
+  const CommandResult started = rt.startRepeat(forward);
+  ASSERT_TRUE(started);
+  for (int i = 1; i <= 400; ++i) rt.push(frame(0.1 * i));  // 20 m of 100
+  ASSERT_TRUE(rt.flush());
+  const CommandResult back = rt.turnBack();
+  ASSERT_TRUE(back) << back.reason;
+  EXPECT_NE(back.pass, started.pass);
+  const SnapshotPtr s = rt.latest();
+  EXPECT_EQ(s->mode, Mode::kRepeating);
+  EXPECT_EQ(s->pass, back.pass);
+  ASSERT_TRUE(s->last_outcome);
+  EXPECT_EQ(s->last_outcome->pass, started.pass);
+  EXPECT_EQ(s->last_outcome->outcome, OutcomeKind::kStopped);
+  EXPECT_EQ(s->last_outcome->code, StopCode::kTurnedBack);
+  EXPECT_TRUE(has(s->last_outcome->reason, "at 20.0 m of 100.0 m")) << s->last_outcome->reason;
+  const std::vector<RepeatRequest> made = factory_->repeatRequests();
+  ASSERT_EQ(made.size(), 2u);
+  EXPECT_TRUE(made[1].reverse);
+  ASSERT_TRUE(made[1].start.distance_m.has_value());
+  EXPECT_NEAR(*made[1].start.distance_m, 80.0, 1e-9);  // what was left ahead is the way back
+  EXPECT_EQ(made[1].label, "plain (back)");
+  EXPECT_EQ(sink_->commands().back().v, 0.0) << "the turn stops the rover first";
+}
+
+TEST_F(RuntimeTest, APassThatAsksToTurnBackIsRepeatedBack) {
+  FakeBehaviour b;
+  b.turn_back_at_frame = 300;  // 15 m
+  Runtime rt(setup(b));
+  ASSERT_TRUE(rt.startTeach(teach("r")));
+  ASSERT_TRUE(rt.endTeach());
+  RepeatRequest reverse = repeat("r");
+  reverse.reverse = true;
+  ASSERT_TRUE(rt.startRepeat(reverse));
+  for (int i = 1; i <= 310; ++i) rt.push(frame(0.1 * i));
+  ASSERT_TRUE(rt.flush());
+  const SnapshotPtr s = rt.latest();
+  EXPECT_EQ(s->mode, Mode::kRepeating);
+  ASSERT_TRUE(s->last_outcome);
+  EXPECT_EQ(s->last_outcome->code, StopCode::kTurnedBack);
+  EXPECT_TRUE(has(s->last_outcome->reason, "returning home")) << s->last_outcome->reason;
+  const std::vector<RepeatRequest> made = factory_->repeatRequests();
+  ASSERT_EQ(made.size(), 2u);
+  EXPECT_FALSE(made[1].reverse);  // a reverse repeat turns back forward
+  EXPECT_NEAR(*made[1].start.distance_m, 85.0, 1e-9);
 }
 
 }  // namespace

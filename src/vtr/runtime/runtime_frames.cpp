@@ -147,6 +147,8 @@ void Runtime::Impl::finishFrame(const PassFrame& frame, double stamp) {
     endPass(OutcomeKind::kCompleted, StopCode::kNone, last_event_);
   } else if (frame.end == PassFrame::End::kStopped) {
     stopWith(frame.stop_code, frame.stop_reason);
+  } else if (frame.turn_back && mode_ == Mode::kRepeating) {
+    doTurnBack(TurnBack{frame.turn_back_reason});
   }
 }
 

@@ -93,6 +93,7 @@ struct Runtime::Impl : std::enable_shared_from_this<Runtime::Impl> {
   CommandResult doPause();
   CommandResult doResume();
   CommandResult doStop(const Stop& stop);
+  CommandResult doTurnBack(const TurnBack& turn);
   std::vector<std::string> routes() const;
 
   RuntimeSetup setup;
@@ -138,7 +139,8 @@ struct Runtime::Impl : std::enable_shared_from_this<Runtime::Impl> {
   Mode paused_from_ = Mode::kIdle;
   std::unique_ptr<Pass> pass_;
   std::string route_;
-  PassId pass_id_;  ///< the pass running (0: none)
+  RepeatRequest repeat_request_;  ///< of the repeat running (what a turn back reverses)
+  PassId pass_id_;                ///< the pass running (0: none)
   PassKind pass_kind_ = PassKind::kRepeat;
   std::uint64_t passes_started_ = 0;
   PassTally tally_;

@@ -21,6 +21,8 @@ struct FakeBehaviour {
   control::VelocityCommand command{0.4, 0.1};
   std::size_t repeat_frames = 1000000;  ///< the repeat completes after this many frames
   std::size_t nan_at_frame = 0;         ///< > 0: this frame commands NaN
+  double route_length = 100.0;          ///< m; a repeat drives 0.05 m per frame along it
+  std::size_t turn_back_at_frame = 0;   ///< > 0: the repeat asks to turn back on this frame
 };
 
 class FakePass final : public Pass {
@@ -44,6 +46,13 @@ class FakePass final : public Pass {
     auto repeat = std::make_shared<navigation::RepeatFrame>();
     repeat->localized = true;
     repeat->distance_step = 0.05;
+    repeat->route_distance = 0.05 * double(frames_);
+    repeat->route_to_go = b_.route_length - repeat->route_distance;
+    if (frames_ == b_.turn_back_at_frame) {
+      repeat->turn_back = true;
+      f.turn_back = true;
+      f.turn_back_reason = "returning home (fake)";
+    }
     f.repeat = std::move(repeat);
     if (frames_ >= b_.repeat_frames) f.end = PassFrame::End::kComplete;
     return f;
@@ -74,14 +83,26 @@ class FakeFactory final : public PassFactory {
     std::ofstream(f) << "fake";
     return std::make_unique<FakePass>(false, b_);
   }
-  std::unique_ptr<Pass> makeRepeat(const RepeatRequest&, const std::filesystem::path&) override {
+  std::unique_ptr<Pass> makeRepeat(const RepeatRequest& r, const std::filesystem::path&) override {
     ++repeats;
-    return std::make_unique<FakePass>(true, b_);
+    {
+      const std::lock_guard lock(mutex_);
+      repeat_requests_.push_back(r);
+    }
+    FakeBehaviour b = b_;
+    if (repeats > 1) b.turn_back_at_frame = 0;  // the way back goes on
+    return std::make_unique<FakePass>(true, b);
+  }
+  std::vector<RepeatRequest> repeatRequests() const {
+    const std::lock_guard lock(mutex_);
+    return repeat_requests_;
   }
   std::atomic<int> teaches{0}, repeats{0};  ///< passes made
 
  private:
   FakeBehaviour b_;
+  mutable std::mutex mutex_;
+  std::vector<RepeatRequest> repeat_requests_;
 };
 
 /// Records every command it is sent.
