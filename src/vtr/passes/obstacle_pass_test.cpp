@@ -1,6 +1,8 @@
 // Closed loop through the rendered images: a box on the taught path stops the repeat before
 // it (never touching it) and the repeat drives on and completes once the box is removed; a
-// box that stays ends the pass, stopped for the obstacle, after obstacles.wait_timeout_s.
+// box that stays ends the pass, stopped for the obstacle, after obstacles.wait_timeout_s, or,
+// with on_blocked return_home, turns the rover back to the start; a turn back half way
+// brings it back to the start on the taught path.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -51,7 +53,7 @@ sim::Obstacle boxOnTheRoute(const sim::WorldSpec& spec, bool clears) {
   return o;
 }
 
-observers::RepeatResult repeatWithBox(bool clears) {
+observers::RepeatResult repeatWithBox(bool clears, bool return_home = false) {
   const Taught& t = taught();
   SimRepeatOptions o;
   o.map = t.map;
@@ -61,7 +63,13 @@ observers::RepeatResult repeatWithBox(bool clears) {
   o.appearance = appearance;
   o.progress = false;
   o.config.repeat.obstacles.wait_timeout_s = 4.0;
+  if (return_home) o.config.repeat.obstacles.on_blocked = navigation::ObstacleReaction::kReturnHome;
   return repeatInSim(t.world, t.teach.gt, o);
+}
+
+/// The true distance from the route's start where the repeat ended.
+double endFromStart(const observers::RepeatResult& r, const Taught& t) {
+  return (r.gt.back().T.translation() - t.teach.gt.front().T.translation()).head<2>().norm();
 }
 
 TEST(ObstaclePass, StopsBeforeABoxAndCompletesOnceItIsRemoved) {
@@ -86,6 +94,34 @@ TEST(ObstaclePass, ABoxThatStaysEndsThePassStoppedForTheObstacle) {
   ASSERT_TRUE(s.closest_approach_m.has_value());
   EXPECT_GE(*s.closest_approach_m, 0.5);
   EXPECT_NEAR(s.distance_m, kBoxAt - 0.3 - 0.5 - 0.8, 0.5);  // its face, the front, the stop
+}
+
+TEST(ObstaclePass, ABoxThatStaysTurnsTheRoverBackHomeWithReturnHome) {
+  const observers::RepeatResult r = repeatWithBox(false, true);
+  const eval::RepeatSummary& s = r.summary;
+  std::cout << "return home: " << s.outcome << ", " << s.distance_m << " m, lateral RMS "
+            << s.lateral.rms << " m, ended " << endFromStart(r, taught()) << " m from the start\n";
+  EXPECT_TRUE(s.completed) << s.outcome;  // the repeat back reached the route's start
+  EXPECT_EQ(s.collisions, 0u);
+  EXPECT_GE(s.closest_approach_m.value_or(0.0), 0.5);
+  EXPECT_NEAR(s.distance_m, 2.0 * (kBoxAt - 0.3 - 0.5 - 0.8), 1.0);
+  EXPECT_LT(endFromStart(r, taught()), 0.3);
+  EXPECT_LT(s.lateral.max, 0.4);
+}
+
+TEST(ObstaclePass, ATurnBackHalfWayBringsTheRoverBackToTheStart) {
+  const Taught& t = taught();
+  SimRepeatOptions o;
+  o.map = t.map;
+  o.progress = false;
+  o.turn_back_at = 0.5;
+  const observers::RepeatResult r = repeatInSim(t.world, t.teach.gt, o);
+  const eval::RepeatSummary& s = r.summary;
+  EXPECT_TRUE(s.completed) << s.outcome;
+  EXPECT_NEAR(s.distance_m, kTeachLength, 1.5);  // half way and back
+  EXPECT_LT(endFromStart(r, t), 0.3);
+  EXPECT_LT(s.lateral.rms, 0.12);
+  EXPECT_LT(s.lateral.max, 0.4);
 }
 
 }  // namespace
