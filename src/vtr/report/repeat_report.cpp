@@ -7,6 +7,7 @@
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/plot/axes.hpp"
 #include "vtr/plot/page.hpp"
+#include "vtr/report/long_run_figures.hpp"
 #include "vtr/serialize/json.hpp"
 
 namespace vtr::report {
@@ -154,6 +155,31 @@ std::string htmlTable(const std::vector<RepeatSummary>& summaries) {
   return h + "</table>\n";
 }
 
+/// The long run's figures and their section of index.html ("" when it has none).
+std::string longRunSection(const std::filesystem::path& dir, const RepeatReport& r) {
+  std::string html;
+  if (r.reconstruction) {
+    reconstructionFigure(dir / "reconstruction.png", *r.reconstruction);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "<p>Final error of the chained teach reconstruction: %.2f m (%.2f %% of "
+                  "%.0f m), height %+.2f m; the repeat uses one submap at a time and never "
+                  "this chain.</p>\n",
+                  r.reconstruction->final_error_m, r.reconstruction->final_error_percent,
+                  r.reconstruction->length_m, r.reconstruction->final_height_error_m);
+    html += "<h2>Global reconstruction against ground truth (paper Fig. 6)</h2>" +
+            std::string(line) + "<img src=\"reconstruction.png\">\n";
+  }
+  if (!r.profiles.empty()) {
+    memoryFigure(dir / "memory.png", r.profiles);
+    profileFigure(dir / "profile.png", r.profiles);
+    html +=
+        "<h2>Resident memory against distance</h2><img src=\"memory.png\">\n"
+        "<h2>Cost, submaps and handoff waits against distance</h2><img src=\"profile.png\">\n";
+  }
+  return html;
+}
+
 }  // namespace
 
 void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& r) {
@@ -162,7 +188,9 @@ void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& r) 
   pitchRollFigure(dir / "pitch_roll.png", r.teach);
   errorFigure(dir / "errors.png", r);
   costFigure(dir / "cost.png", r);
-  writeText(dir / "summary.json", serialize::summaryJson(r.summaries, r.wall_s));
+  const std::string long_run = longRunSection(dir, r);
+  writeText(dir / "summary.json",
+            serialize::summaryJson(r.summaries, r.wall_s, r.profiles, r.reconstruction));
   std::string html =
       "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" + r.title +
       "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
@@ -175,7 +203,8 @@ void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& r) 
       "</pre>\n<h2>Teach corridor (paper Fig. 9)</h2><img src=\"corridor.png\">\n"
       "<h2>Pitch and roll (paper Fig. 8)</h2><img src=\"pitch_roll.png\">\n"
       "<h2>Tracking errors</h2><img src=\"errors.png\">\n"
-      "<h2>Cost per frame</h2><img src=\"cost.png\">\n"
+      "<h2>Cost per frame</h2><img src=\"cost.png\">\n" +
+      long_run +
       "<p>Files: summary.json, teach_gt.tum and repeat_*_gt.tum (TUM: t x y z qx qy qz qw, "
       "vehicle frame in the world), repeat_*.csv (per-frame logs).</p></body></html>\n";
   writeText(dir / "index.html", html);

@@ -7,11 +7,15 @@
 //   pitch_roll.png pitch and roll of the teach pass along the route (Fig. 8)
 //   errors.png     ground-truth lateral and heading error against distance
 //   cost.png       processing cost per frame by stage (mean ms), per repeat
+// and, for the long run (vtr demo --long), the figures of long_run_figures.hpp.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vtr/eval/pass_profile.hpp"
 #include "vtr/eval/pass_track.hpp"
+#include "vtr/eval/reconstruction.hpp"
 #include "vtr/eval/repeat_metrics.hpp"
 
 namespace vtr::report {
@@ -26,6 +30,10 @@ struct RepeatReport {
   std::vector<eval::PassTrack> repeats;
   std::vector<eval::RepeatSummary> summaries;  ///< one per repeat, same order
   double wall_s = 0.0;
+  /// The long run: memory, cost and submaps against distance, teach first (memory.png,
+  /// profile.png), and the teach's chained reconstruction (reconstruction.png). Drawn when set.
+  std::vector<eval::PassProfile> profiles;
+  std::optional<eval::Reconstruction> reconstruction;
 };
 
 /// Writes the figures, index.html and summary.json into `dir` (created). Throws

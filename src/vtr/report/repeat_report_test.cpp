@@ -100,6 +100,36 @@ TEST(RepeatReport, WritesTheSummaryJsonAndOneTableRowPerRepeat) {
   EXPECT_NE(html.find("World: flat."), std::string::npos);
 }
 
+TEST(RepeatReport, TheLongRunAddsItsThreeFiguresAndSummaryFields) {
+  const io::testing::TestFolder dir("report");
+  RepeatReport r = report();
+  for (const char* name : {"teach", "plain-1"}) {
+    eval::PassProfile p{name, {}};
+    for (int k = 0; k <= 20; ++k)
+      p.samples.push_back({10.0 * k, 300.0 + 0.1 * k, 15.0, std::size_t(50 * k),
+                           std::size_t(4 * k + 1), 0});
+    r.profiles.push_back(p);
+  }
+  std::vector<eval::ChainPair> pairs;
+  for (int k = 0; k <= 80; ++k) {
+    geometry::Transform est = geometry::Transform::Identity(), truth = est;
+    est.translation() = geometry::Vec3(2.5 * k, 0.01 * k, 0.02 * k);
+    truth.translation() = geometry::Vec3(2.5 * k, 0, 0);
+    pairs.push_back({est, truth});
+  }
+  r.reconstruction = eval::compareReconstruction(pairs);
+  writeRepeatReport(dir.path(), r);
+  EXPECT_EQ(pngSize(dir.path() / "reconstruction.png"), std::make_pair(1600, 1240));
+  EXPECT_EQ(pngSize(dir.path() / "memory.png"), std::make_pair(1400, 460));
+  EXPECT_EQ(pngSize(dir.path() / "profile.png"), std::make_pair(1400, 1100));
+  EXPECT_EQ(readText(dir.path() / "summary.json"),
+            serialize::summaryJson(r.summaries, 3.5, r.profiles, r.reconstruction));
+  const std::string html = readText(dir.path() / "index.html");
+  EXPECT_EQ(count(html, "<img src="), 7u);
+  EXPECT_NE(html.find("paper Fig. 6"), std::string::npos);
+  EXPECT_NE(html.find("1.79 m"), std::string::npos) << "the final error, |(0.8, 1.6)| m";
+}
+
 TEST(RepeatReport, UnwritableFolderThrowsNamingTheFile) {
   const io::testing::TestFolder dir("report");
   const fs::path blocker = dir.path() / "file";

@@ -4,10 +4,13 @@
 // types. docs/console.md lists the fields. Numbers that are measurements are rounded to what
 // they are good for (mm, 0.01 deg, 0.01 ms), so files compare and read well.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vtr/eval/localization_metrics.hpp"
+#include "vtr/eval/pass_profile.hpp"
+#include "vtr/eval/reconstruction.hpp"
 #include "vtr/eval/repeat_metrics.hpp"
 #include "vtr/map/route_catalog.hpp"
 #include "vtr/runtime/command.hpp"
@@ -39,7 +42,16 @@ Json toJson(const map::RoutePass& pass);
 // Summaries of measured passes.
 Json toJson(const eval::RepeatSummary& summary);
 Json toJson(const eval::LocalizationSummary& summary);
-/// summary.json of a report: {"wall_s": ..., "repeats": [...]}, pretty-printed.
-std::string summaryJson(const std::vector<eval::RepeatSummary>& summaries, double wall_s);
+/// {"pass": ..., "samples": [{"distance_m", "rss_mb", "ms_per_frame", "frames", "submaps",
+/// "handoff_waits"}, ...]}
+Json toJson(const eval::PassProfile& profile);
+/// {"length_m", "final_error_m", "final_error_percent", "final_height_error_m", "poses"}
+Json toJson(const eval::Reconstruction& reconstruction);
+/// summary.json of a report: {"wall_s": ..., "repeats": [...]}, pretty-printed; the long run
+/// (vtr demo --long) adds "memory" (one profile per pass, teach first) and "reconstruction"
+/// (the teach's chained submaps against ground truth) after them.
+std::string summaryJson(const std::vector<eval::RepeatSummary>& summaries, double wall_s,
+                        const std::vector<eval::PassProfile>& profiles = {},
+                        const std::optional<eval::Reconstruction>& reconstruction = {});
 
 }  // namespace vtr::serialize

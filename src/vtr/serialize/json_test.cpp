@@ -67,6 +67,29 @@ TEST(Json, SummaryJsonKeepsItsFieldsAndEscapesAnyText) {
   EXPECT_EQ(Json::parse(summaryJson({}, 0.0))["repeats"], Json::array());
 }
 
+TEST(Json, SummaryJsonOfTheLongRunAddsMemoryAndReconstructionAfterTheRepeats) {
+  eval::PassProfile teach{"teach", {{0.0, 300.126, 12.5, 1, 0, 0}, {10.0, 301.5, 14.0, 51, 3, 0}}};
+  eval::Reconstruction r;
+  r.p_w_est.resize(4);
+  r.length_m = 100.004;
+  r.final_error_m = 1.23456;
+  r.final_error_percent = 1.23456;
+  r.final_height_error_m = -0.5;
+  const Json back = Json::parse(summaryJson({stopped()}, 1.0, {teach}, r));
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : back.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"wall_s", "repeats", "memory", "reconstruction"}));
+  const Json& m = back["memory"].at(0);
+  EXPECT_EQ(m["pass"], "teach");
+  ASSERT_EQ(m["samples"].size(), 2u);
+  EXPECT_DOUBLE_EQ(m["samples"][0]["rss_mb"].get<double>(), 300.13);
+  EXPECT_DOUBLE_EQ(m["samples"][1]["distance_m"].get<double>(), 10.0);
+  EXPECT_EQ(m["samples"][1]["submaps"], 3);
+  EXPECT_DOUBLE_EQ(back["reconstruction"]["final_error_m"].get<double>(), 1.235);
+  EXPECT_EQ(back["reconstruction"]["poses"], 4);
+  EXPECT_FALSE(Json::parse(summaryJson({}, 0.0)).contains("memory"));
+}
+
 TEST(Json, RoundingDropsNoiseAndNonFiniteBecomesNull) {
   EXPECT_EQ(rounded(0.123456, 3).dump(), "0.123");
   EXPECT_EQ(rounded(-0.00004, 3).dump(), "0.0");

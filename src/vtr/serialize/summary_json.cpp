@@ -76,10 +76,38 @@ Json toJson(const eval::LocalizationSummary& s) {
   return j;
 }
 
-std::string summaryJson(const std::vector<eval::RepeatSummary>& summaries, double wall_s) {
+Json toJson(const eval::PassProfile& p) {
+  Json samples = Json::array();
+  for (const eval::ProfileSample& s : p.samples)
+    samples.push_back({{"distance_m", rounded(s.distance_m, 2)},
+                       {"rss_mb", rounded(s.rss_mb, 2)},
+                       {"ms_per_frame", rounded(s.ms_per_frame, 2)},
+                       {"frames", s.frames},
+                       {"submaps", s.submaps},
+                       {"handoff_waits", s.handoff_waits}});
+  return {{"pass", p.name}, {"samples", std::move(samples)}};
+}
+
+Json toJson(const eval::Reconstruction& r) {
+  return {{"length_m", rounded(r.length_m, 2)},
+          {"final_error_m", rounded(r.final_error_m, 3)},
+          {"final_error_percent", rounded(r.final_error_percent, 3)},
+          {"final_height_error_m", rounded(r.final_height_error_m, 3)},
+          {"poses", r.p_w_est.size()}};
+}
+
+std::string summaryJson(const std::vector<eval::RepeatSummary>& summaries, double wall_s,
+                        const std::vector<eval::PassProfile>& profiles,
+                        const std::optional<eval::Reconstruction>& reconstruction) {
   Json repeats = Json::array();
   for (const eval::RepeatSummary& s : summaries) repeats.push_back(toJson(s));
-  const Json j = {{"wall_s", rounded(wall_s, 1)}, {"repeats", std::move(repeats)}};
+  Json j = {{"wall_s", rounded(wall_s, 1)}, {"repeats", std::move(repeats)}};
+  if (!profiles.empty()) {
+    Json memory = Json::array();
+    for (const eval::PassProfile& p : profiles) memory.push_back(toJson(p));
+    j["memory"] = std::move(memory);
+  }
+  if (reconstruction) j["reconstruction"] = toJson(*reconstruction);
   return j.dump(2) + "\n";
 }
 
