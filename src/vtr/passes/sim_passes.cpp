@@ -101,6 +101,7 @@ observers::RepeatResult repeatInSim(const sim::WorldSpec& world,
   sources::SimRobotConfig robot_config;
   robot_config.sim.appearance = o.appearance ? *o.appearance : sim::parseChanges(o.changes, o.seed);
   robot_config.sim.seed = o.seed;
+  robot_config.rate = o.rate;
   robot_config.filter = o.filter;
   auto robot = std::make_shared<sources::SimRobot>(world, robot_config);
   {

@@ -61,6 +61,7 @@ struct SimRepeatOptions {
   std::optional<sim::AppearanceConfig> appearance;  ///< when set, used instead of `changes`
                                                     ///< (e.g. a pass of sim::driftSeries)
   std::uint64_t seed = 2;
+  double rate = 10.0;  ///< frames per second (the repeat's speed is config.repeat.tracker)
   bool reverse = false;
   double start_lateral = 0.3;      ///< m to the left of the route's start
   double start_heading_deg = 5.0;  ///< degrees
