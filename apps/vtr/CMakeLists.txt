@@ -47,4 +47,10 @@ if(VTR_BUILD_TESTS)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_hardening_test.sh $<TARGET_FILE:vtr>
                    ${PROJECT_SOURCE_DIR}/../shared/data)
   set_tests_properties(Cli.Hardening PROPERTIES TIMEOUT 600)
+  # vtr demo --long on a 40 m generated route: 5 Hz at 1 m/s, memory samples per pass, the
+  # chained teach reconstruction (the 2 km run is a benchmark: docs/benchmarks.md).
+  add_test(NAME Cli.DemoLong
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_demo_long_test.sh $<TARGET_FILE:vtr>)
+  set_tests_properties(Cli.DemoLong PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()

@@ -1,11 +1,13 @@
 // vtr demo: the README's main job. With --experiences N: the drifting series of
-// demo_experiences.hpp instead of the six repeats.
+// demo_experiences.hpp instead of the six repeats; with --long: a 2 km route taught and
+// repeated once at 5 Hz and 1 m/s, with the long run's figures (demo_long.hpp).
 // Teaches `paper-route` in the simulator, repeats it six
 // times (plain x3, a lighting change, gravel shifted, in reverse) closed loop, and writes
 // a report folder: index.html with the figures and the table, summary.json, the
 // ground-truth vehicle tracks in TUM format and the per-frame logs.
 //   vtr demo --out DIR [--quick] [--world paper-route] [--passes plain,lighting,...]
 //            [--start-lateral M] [--start-heading DEG] [--reuse-teach | --overwrite]
+//            [--rate HZ] [--speed M/S] [--long]
 // A non-empty --out is refused unless --overwrite (output_folder.hpp), or --reuse-teach,
 // which keeps the teach in it and replaces the rest of the demo's files.
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -22,11 +25,13 @@
 #include "commands.hpp"
 #include "config_option.hpp"
 #include "demo_experiences.hpp"
+#include "demo_long.hpp"
 #include "option_checks.hpp"
 #include "output_folder.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
 #include "vtr/map/map_store.hpp"
 #include "vtr/navigation/repeat_pipeline.hpp"
+#include "vtr/observers/profile_observer.hpp"
 #include "vtr/passes/sim_passes.hpp"
 #include "vtr/report/repeat_report.hpp"
 #include "vtr/sim/appearance.hpp"
@@ -35,10 +40,17 @@
 namespace vtr::cli {
 namespace {
 
+constexpr const char* kDemoWorld = "paper-route";
+constexpr const char* kLongWorld = "generated:2000";
+
 struct DemoOptions {
   std::string out;
-  std::string world = "paper-route";
+  std::string world;  ///< empty: kDemoWorld, or kLongWorld with --long
   bool quick = false;
+  bool long_run = false;  ///< --long: teach and one plain repeat of kLongWorld, long-run figures
+  double rate = 0.0;      ///< frames per second of teach and repeats; 0: 10, or 5 with --long
+  double speed = 0.0;     ///< m/s of the teach pilot and the repeat's tracker; 0: the config's
+                          ///< (0.5), or 1 with --long
   double max_length = 0.0;
   bool reuse_teach = false;
   bool overwrite = false;
@@ -54,7 +66,9 @@ struct DemoOptions {
 /// What the demo writes in --out (the report of repeat_report.hpp at the top, and in with/
 /// and without/ for --experiences); without the teach when `keep_teach`.
 OwnedFiles demoFiles(bool keep_teach) {
-  OwnedFiles owned{{"experiences.md", "experiences.csv"}, {"with", "without"}};
+  OwnedFiles owned{{"experiences.md", "experiences.csv", "reconstruction.png", "memory.png",
+                    "profile.png"},
+                   {"with", "without"}};
   if (!keep_teach) owned.files.insert(owned.files.end(), {"teach.vtrmap*", "teach_gt.tum"});
   for (const std::string folder : {"", "with/", "without/"}) {
     for (const char* file : {"index.html", "summary.json", "corridor.png", "pitch_roll.png",
@@ -114,6 +128,29 @@ std::vector<DemoRepeat> parsePasses(const std::string& list) {
   return out;
 }
 
+/// Frame rate and speed of the demo's passes: the paper processed an image every ~0.2 m, so
+/// the long run goes at 5 Hz and 1 m/s (a fifth of the frames of 10 Hz at 0.5 m/s).
+struct DemoPace {
+  double rate = 10.0;
+  std::optional<double> speed;  ///< none: the teach pilot's default and the config's tracker
+};
+
+DemoPace demoPace(const DemoOptions& opt) {
+  DemoPace pace;
+  pace.rate = opt.rate > 0 ? opt.rate : (opt.long_run ? 5.0 : 10.0);
+  if (opt.speed > 0)
+    pace.speed = opt.speed;
+  else if (opt.long_run)
+    pace.speed = 1.0;
+  return pace;
+}
+
+/// The run config with the repeat's tracker at the demo's speed.
+runtime::Config pacedConfig(runtime::Config config, const DemoPace& pace) {
+  if (pace.speed) config.repeat.tracker.nominal_speed = *pace.speed;
+  return config;
+}
+
 eval::RepeatSummary refusedSummary(const std::string& name, const std::string& why) {
   eval::RepeatSummary s;
   s.name = name;
@@ -138,7 +175,8 @@ void describeStore(navigation::TeachSummary& s) {
 }
 
 passes::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::filesystem::path& out,
-                                    const DemoOptions& opt, const runtime::Config& config) {
+                                    const DemoOptions& opt, const runtime::Config& config,
+                                    const passes::Observers& observers = {}) {
   if (reusesTeach(opt)) {
     std::cout << "demo: reusing the teach pass in " << out.string() << std::endl;
     passes::SimTeachResult teach;
@@ -150,25 +188,53 @@ passes::SimTeachResult teachOrReuse(const sim::WorldSpec& world, const std::file
     describeStore(teach.summary);
     return teach;
   }
-  std::cout << "demo: teaching " << opt.world << " in the simulator" << std::endl;
+  const DemoPace pace = demoPace(opt);
   passes::SimTeachOptions o;
   o.max_length_m = opt.max_length;
+  o.rate = pace.rate;
+  if (pace.speed) o.speed = *pace.speed;
   o.config = config;
-  passes::SimTeachResult teach = passes::teachInSim(world, out / "teach.vtrmap", o);
+  std::cout << "demo: teaching " << opt.world << " in the simulator at " << o.rate << " Hz, "
+            << o.speed << " m/s" << std::endl;
+  passes::SimTeachResult teach = passes::teachInSim(world, out / "teach.vtrmap", o, observers);
   io::writeTrajectory(out / "teach_gt.tum", teach.gt, io::TrajectoryFormat::kTum);
   return teach;
 }
 
-void runDemo(const DemoOptions& opt) {
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// --long: the teach sampled by a profile observer, then demo_long.hpp.
+void runLong(const DemoOptions& opt, const sim::WorldSpec& world, const runtime::Config& config) {
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path out(opt.out);
+  auto profile = std::make_shared<observers::ProfileObserver>("teach");
+  const passes::SimTeachResult teach = teachOrReuse(world, out, opt, config, {profile});
+  std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
+  LongDemoOptions l;
+  l.world_name = opt.world;
+  l.rate = demoPace(opt).rate;
+  l.start_lateral = opt.start_lateral;
+  l.start_heading_deg = opt.start_heading;
+  l.wall_start_s = secondsSince(start);
+  runLongDemo(world, teach, profile->profile(), out, config, l);
+}
+
+void runDemo(DemoOptions opt) {
+  const auto start = std::chrono::steady_clock::now();
+  if (opt.world.empty()) opt.world = opt.long_run ? kLongWorld : kDemoWorld;
+  const std::filesystem::path out(opt.out);
   const sim::WorldSpec world = sim::loadWorld(opt.world);
-  const runtime::Config config = loadRunConfig(opt.config);
+  const DemoPace pace = demoPace(opt);
+  runtime::Config config = pacedConfig(loadRunConfig(opt.config), pace);
+  config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
   const std::vector<DemoRepeat> passes =
       opt.passes.empty() ? demoRepeats(opt.quick) : parsePasses(opt.passes);
   const bool reuse = reusesTeach(opt);
   prepareOutputFolder(out, demoFiles(reuse), opt.overwrite || reuse);
   std::filesystem::create_directories(out);
+  if (opt.long_run) return runLong(opt, world, config);
   const passes::SimTeachResult teach = teachOrReuse(world, out, opt, config);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
   if (opt.experiences > 0) {
@@ -178,6 +244,7 @@ void runDemo(const DemoOptions& opt) {
     e.start_lateral = opt.start_lateral;
     e.start_heading_deg = opt.start_heading;
     e.max_vo_distance = opt.max_vo_distance;
+    e.rate = pace.rate;
     runExperienceDemo(world, opt.world, teach, out, config, e);
     return;
   }
@@ -192,10 +259,10 @@ void runDemo(const DemoOptions& opt) {
     o.changes = r.changes;
     o.seed = r.seed;
     o.reverse = r.reverse;
+    o.rate = pace.rate;
     o.start_lateral = opt.start_lateral;
     o.start_heading_deg = opt.start_heading;
     o.config = config;
-    o.config.repeat.route.max_unlocalized_distance = opt.max_vo_distance;
     o.log_csv = out / ("repeat_" + r.name + ".csv");
     std::cout << "demo: repeat " << r.name << " (changes: " << r.changes
               << (r.reverse ? ", reverse" : "") << ")" << std::endl;
@@ -240,7 +307,8 @@ void addDemoCommand(CLI::App& app) {
                 "Write into a non-empty --out, deleting first the files a demo writes there "
                 "(its teach map included; other files are kept)");
   cmd->add_flag("--quick", opt->quick, "Teach and one repeat only");
-  cmd->add_option("--world", opt->world, "Simulator world (default paper-route)");
+  cmd->add_option("--world", opt->world,
+                  "Simulator world (default paper-route; generated:2000 with --long)");
   cmd->add_option("--max-length", opt->max_length,
                   "Teach only the first metres of the route (0: all)")
       ->check(numberIn(0.0, 1e6));
@@ -266,6 +334,21 @@ void addDemoCommand(CLI::App& app) {
       ->excludes("--passes");
   cmd->add_option("--drift-seed", opt->drift_seed, "Seed of the drifting series")
       ->check(wholeNumber(0));
+  cmd->add_option("--rate", opt->rate,
+                  "Frames per second of the teach and the repeats (default 10; 5 with --long)")
+      ->check(numberIn(1.0, 30.0));
+  cmd->add_option("--speed", opt->speed,
+                  "Speed of the teach pilot and the repeat's path tracker, m/s (default 0.5, "
+                  "the config's tracker.nominal_speed; 1 with --long)")
+      ->check(numberIn(0.1, 2.0));
+  cmd->add_flag("--long", opt->long_run,
+                "Instead: teach generated:2000 (or --world) and repeat it once, at 5 Hz and "
+                "1 m/s unless --rate / --speed say otherwise; the report adds the chained "
+                "teach reconstruction against ground truth (Fig. 6), resident memory, cost, "
+                "submaps and handoff waits against distance")
+      ->excludes("--experiences")
+      ->excludes("--passes")
+      ->excludes("--quick");
   addConfigOption(*cmd, opt->config);
   cmd->callback([opt] { runDemo(*opt); });
 }

@@ -24,6 +24,7 @@ eval::RepeatSummary runPass(const sim::WorldSpec& world, const passes::SimTeachR
   o.name = name;
   o.map = map;
   o.appearance = appearance;
+  o.rate = opt.rate;
   o.changes = "drift " + name;
   o.start_lateral = opt.start_lateral;
   o.start_heading_deg = opt.start_heading_deg;

@@ -18,6 +18,7 @@ struct ExperienceDemoOptions {
   std::uint64_t seed = 1;
   double start_lateral = 0.3, start_heading_deg = 5.0;
   double max_vo_distance = 15.0;
+  double rate = 10.0;  ///< frames per second of the repeats
 };
 
 /// One pass of both series.
