@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -26,6 +25,7 @@
 #include "config_option.hpp"
 #include "demo_experiences.hpp"
 #include "demo_long.hpp"
+#include "demo_pace.hpp"
 #include "option_checks.hpp"
 #include "output_folder.hpp"
 #include "vtr/eval/repeat_summary_text.hpp"
@@ -128,27 +128,8 @@ std::vector<DemoRepeat> parsePasses(const std::string& list) {
   return out;
 }
 
-/// Frame rate and speed of the demo's passes: the paper processed an image every ~0.2 m, so
-/// the long run goes at 5 Hz and 1 m/s (a fifth of the frames of 10 Hz at 0.5 m/s).
-struct DemoPace {
-  double rate = 10.0;
-  std::optional<double> speed;  ///< none: the teach pilot's default and the config's tracker
-};
-
 DemoPace demoPace(const DemoOptions& opt) {
-  DemoPace pace;
-  pace.rate = opt.rate > 0 ? opt.rate : (opt.long_run ? 5.0 : 10.0);
-  if (opt.speed > 0)
-    pace.speed = opt.speed;
-  else if (opt.long_run)
-    pace.speed = 1.0;
-  return pace;
-}
-
-/// The run config with the repeat's tracker at the demo's speed.
-runtime::Config pacedConfig(runtime::Config config, const DemoPace& pace) {
-  if (pace.speed) config.repeat.tracker.nominal_speed = *pace.speed;
-  return config;
+  return cli::demoPace(opt.rate, opt.speed, opt.long_run);
 }
 
 eval::RepeatSummary refusedSummary(const std::string& name, const std::string& why) {
@@ -205,9 +186,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// --long: the teach sampled by a profile observer, then demo_long.hpp.
-void runLong(const DemoOptions& opt, const sim::WorldSpec& world, const runtime::Config& config) {
-  const auto start = std::chrono::steady_clock::now();
+/// --long: the teach sampled by a profile observer, then demo_long.hpp; `start`: of the demo
+/// (the world's generation counts in its wall time).
+void runLong(const DemoOptions& opt, const sim::WorldSpec& world, const runtime::Config& config,
+             std::chrono::steady_clock::time_point start) {
   const std::filesystem::path out(opt.out);
   auto profile = std::make_shared<observers::ProfileObserver>("teach");
   const passes::SimTeachResult teach = teachOrReuse(world, out, opt, config, {profile});
@@ -234,7 +216,7 @@ void runDemo(DemoOptions opt) {
   const bool reuse = reusesTeach(opt);
   prepareOutputFolder(out, demoFiles(reuse), opt.overwrite || reuse);
   std::filesystem::create_directories(out);
-  if (opt.long_run) return runLong(opt, world, config);
+  if (opt.long_run) return runLong(opt, world, config, start);
   const passes::SimTeachResult teach = teachOrReuse(world, out, opt, config);
   std::cout << navigation::formatTeachSummary(teach.summary) << std::flush;
   if (opt.experiences > 0) {

@@ -59,11 +59,23 @@ eval::ProfileSample ProfileObserver::sampleNow() const {
   return sample;
 }
 
+bool ProfileObserver::pastLastSample() const {
+  return cost_frames_ > 0 &&
+         (profile_.samples.empty() || distance_m_ > profile_.samples.back().distance_m);
+}
+
+void ProfileObserver::onOutcome(const runtime::PassOutcome& /*outcome*/) {
+  const std::lock_guard lock(mutex_);
+  if (!pastLastSample()) return;
+  profile_.samples.push_back(sampleNow());
+  cost_ms_ = 0.0;
+  cost_frames_ = 0;
+}
+
 eval::PassProfile ProfileObserver::profile() const {
   const std::lock_guard lock(mutex_);
   eval::PassProfile out = profile_;
-  if (cost_frames_ > 0 && (out.samples.empty() || distance_m_ > out.samples.back().distance_m))
-    out.samples.push_back(sampleNow());
+  if (pastLastSample()) out.samples.push_back(sampleNow());
   return out;
 }
 

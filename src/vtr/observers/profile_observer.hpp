@@ -28,13 +28,17 @@ class ProfileObserver final : public runtime::Observer {
   explicit ProfileObserver(std::string name, ProfileConfig config = {},
                            MemoryProbe memory = nullptr);
   void onSnapshot(const runtime::SnapshotPtr& snapshot) override;
-  /// The samples so far: one at the first processed frame, one every every_m, and the last
-  /// processed frame (the end of the pass) when it is past the last sample.
+  /// The pass ended: samples its last frame (memory read now, while the pass's state lives).
+  void onOutcome(const runtime::PassOutcome& outcome) override;
+  /// The samples so far: one at the first processed frame, one every every_m, and one at the
+  /// end of the pass when its last frame is past the last sample (before the pass has ended:
+  /// the last frame so far, memory read now).
   eval::PassProfile profile() const;
 
  private:
   void advance(const runtime::Snapshot& s);
   eval::ProfileSample sampleNow() const;
+  bool pastLastSample() const;
 
   ProfileConfig config_;
   MemoryProbe memory_;

@@ -60,6 +60,19 @@ TEST(ProfileObserver, CountsTheDistanceOfSkippedFramesButNotTheirCost) {
   EXPECT_EQ(p.samples[1].frames, 2u);
 }
 
+TEST(ProfileObserver, TakesTheEndSampleWhenThePassEndsNotWhenAsked) {
+  double rss = 300.0;
+  ProfileObserver observer("plain-1", {.every_m = 10.0}, [&rss] { return rss; });
+  for (int k = 0; k <= 20; ++k) observer.onSnapshot(repeatFrame(0.25 * k, 0, false, 10.0));
+  observer.onOutcome(runtime::PassOutcome{});
+  rss = 100.0;  // the pass's state freed afterwards
+  const eval::PassProfile p = observer.profile();
+  ASSERT_EQ(p.samples.size(), 2u);
+  EXPECT_NEAR(p.samples[1].distance_m, 5.0, 1e-9);
+  EXPECT_DOUBLE_EQ(p.samples[1].rss_mb, 300.0);
+  EXPECT_EQ(observer.profile().samples.size(), 2u);
+}
+
 TEST(ProfileObserver, RefusesANonPositiveSpacing) {
   EXPECT_THROW(ProfileObserver("x", {.every_m = 0.0}), std::invalid_argument);
 }
