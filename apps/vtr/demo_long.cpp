@@ -95,7 +95,8 @@ std::string megabytes(const eval::PassProfile& p, double distance_m) {
 }
 
 /// The figures the issue bounds, one line each.
-std::string figuresText(const report::RepeatReport& report, double teach_wall_s) {
+std::string figuresText(const report::RepeatReport& report, double teach_wall_s,
+                        double repeat_wall_s) {
   std::string text;
   char line[320];
   for (const eval::PassProfile& p : report.profiles) {
@@ -121,7 +122,7 @@ std::string figuresText(const report::RepeatReport& report, double teach_wall_s)
     text += line;
   }
   std::snprintf(line, sizeof line, "long run wall time %.0f s (teach %.0f s, repeat %.0f s)\n",
-                report.wall_s, teach_wall_s, report.wall_s - teach_wall_s);
+                report.wall_s, teach_wall_s, repeat_wall_s);
   return text + line;
 }
 
@@ -158,7 +159,7 @@ void runLongDemo(const sim::WorldSpec& world, const passes::SimTeachResult& teac
   report.profiles.push_back(repeat.profile);
   report.wall_s =
       opt.wall_start_s + std::chrono::duration<double>(Clock::now() - start).count();
-  const std::string figures = figuresText(report, teach.wall_s);
+  const std::string figures = figuresText(report, teach.wall_s, report.summaries.back().wall_s);
   report.notes = navigation::formatTeachSummary(teach.summary) + figures;
   report::writeRepeatReport(out, report);
   std::cout << eval::summaryTable(report.summaries) << figures

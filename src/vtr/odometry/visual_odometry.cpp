@@ -58,11 +58,32 @@ struct VisualOdometry::State {
     return inliers < config.keyframe_min_match_fraction * double(keyframe_strong);
   }
 
+  /// The keyframe's strong features matched in `frame` within radius_px of where the prior
+  /// puts them, refined to subpixel (out.matches and match_ms, added up over calls).
+  std::vector<Correspondence> match(const vision::StereoFrame& frame,
+                                    const geometry::Transform& prior_T_c_kf, double radius_px,
+                                    FrameEstimate& out);
   std::optional<RansacResult> estimate(const std::vector<Correspondence>& cs,
                                        const geometry::Transform& prior, FrameEstimate& out);
   void continueFillTracks(const vision::StereoFrame& frame, const geometry::Transform& T_c_kf,
                           FrameEstimate& out) const;
 };
+
+std::vector<Correspondence> VisualOdometry::State::match(const vision::StereoFrame& frame,
+                                                         const geometry::Transform& prior_T_c_kf,
+                                                         double radius_px, FrameEstimate& out) {
+  // The motion comes from the detector's strongest features alone; the fill features
+  // of sparse cells (weaker corners) only continue their tracks under that motion.
+  const FrameMatchConfig mc{radius_px, config.max_descriptor_distance, config.match_ratio,
+                            config.max_depth_m, FeatureSubset::kStrong};
+  const auto t0 = Clock::now();
+  std::vector<Correspondence> cs = matchFrames(rig, keyframe, frame, prior_T_c_kf, mc);
+  if (config.subpixel_refinement)
+    refineCorrespondences(rig, keyframe.left_image, frame.left_image, tracker, cs);
+  out.times.match_ms += ms(t0, Clock::now());
+  out.matches = static_cast<int>(cs.size());
+  return cs;
+}
 
 std::optional<RansacResult> VisualOdometry::State::estimate(const std::vector<Correspondence>& cs,
                                                             const geometry::Transform& prior,
@@ -72,14 +93,14 @@ std::optional<RansacResult> VisualOdometry::State::estimate(const std::vector<Co
                         0};
   auto ransac = estimateMotionRansac(rig, cs, prior, rc, rng);
   const auto t1 = Clock::now();
-  out.times.ransac_ms = ms(t0, t1);
+  out.times.ransac_ms += ms(t0, t1);
   if (!ransac) return std::nullopt;
   const RefineConfig fc{config.refine_iterations, config.cauchy_scale_px, true, 1e-10};
   for (int round = 0; round < 2; ++round) {
     ransac->T_c_r = refinePose(rig, ransac->T_c_r, cs, ransac->inliers, fc).T_c_r;
     ransac->inliers = inlierIndices(rig, ransac->T_c_r, cs, config.ransac_threshold_px);
   }
-  out.times.refine_ms = ms(t1, Clock::now());
+  out.times.refine_ms += ms(t1, Clock::now());
   if (static_cast<int>(ransac->inliers.size()) < config.min_inliers) return std::nullopt;
   return ransac;
 }
@@ -123,20 +144,18 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
   }
   const geometry::Transform T_prev_kf = s.T_o_prev.inverse() * s.T_o_kf;
   const geometry::Transform prior_T_c_kf = s.T_c_prev_velocity * T_prev_kf;
-  // The motion comes from the detector's strongest features alone; the fill features
-  // of sparse cells (weaker corners) only continue their tracks under that motion.
-  FrameMatchConfig mc{
-      s.consecutive_failures > 0 ? s.config.search_radius_lost_px : s.config.search_radius_px,
-      s.config.max_descriptor_distance, s.config.match_ratio, s.config.max_depth_m,
-      FeatureSubset::kStrong};
-  const auto t0 = Clock::now();
-  std::vector<Correspondence> cs = matchFrames(s.rig, s.keyframe, frame, prior_T_c_kf, mc);
-  if (s.config.subpixel_refinement)
-    refineCorrespondences(s.rig, s.keyframe.left_image, frame.left_image, s.tracker, cs);
-  out.times.match_ms = ms(t0, Clock::now());
-  out.matches = static_cast<int>(cs.size());
-
-  const std::optional<RansacResult> est = s.estimate(cs, prior_T_c_kf, out);
+  const bool lost = s.consecutive_failures > 0;
+  std::vector<Correspondence> cs = s.match(
+      frame, prior_T_c_kf, lost ? s.config.search_radius_lost_px : s.config.search_radius_px,
+      out);
+  std::optional<RansacResult> est = s.estimate(cs, prior_T_c_kf, out);
+  if (!est && !lost) {
+    // A sudden change of motion the constant-velocity prior cannot know (a ramp's edge
+    // pitches the camera ~7 degrees, 50 px, in one frame at 0.2 m a frame): the wide window
+    // on this frame at once, rather than predicting through and keying a wrong pose.
+    cs = s.match(frame, prior_T_c_kf, s.config.search_radius_lost_px, out);
+    est = s.estimate(cs, prior_T_c_kf, out);
+  }
   geometry::Transform T_c_kf = prior_T_c_kf;
   out.track_ids.assign(frame.size(), TrackId{});
   if (est) {
