@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <unordered_map>
 
 #include "vtr/odometry/testing/synthetic_scene.hpp"
@@ -64,6 +65,31 @@ TEST(VisualOdometry, PredictsThroughABadFrameAndRecovers) {
   const Transform truth = poseAt(0).inverse() * poseAt(11);
   EXPECT_LT((est.T_o_c.translation() - truth.translation()).norm(), 0.08);
   EXPECT_TRUE(est.T_o_c.matrix().allFinite());
+}
+
+// A ramp's edge at 0.2 m a frame: the camera pitches 8 degrees (70 px at f = 500) in one
+// frame, beyond the narrow window around the constant-velocity prior. The frame is matched
+// again in the wide window and tracked, not predicted through with the pitch missed.
+TEST(VisualOdometry, TracksASuddenPitchInTheWideWindowOnTheSameFrame) {
+  const auto rig = testing::testRig();
+  const auto scene = testing::makeScene(3000, 13);
+  std::mt19937 rng(4);
+  const auto pose = [](int k) {
+    const double pitch = k >= 6 ? 8.0 * std::numbers::pi / 180.0 : 0.0;
+    return geometry::makeTransform(geometry::expSO3(geometry::Vec3(pitch, 0, 0)),
+                                   geometry::Vec3(0, 0, 0.2 * k));
+  };
+  VisualOdometry vo(rig);
+  FrameEstimate est;
+  for (int k = 0; k < 10; ++k) {
+    est = vo.process(testing::observe(scene, rig, pose(k), 0.2, rng));
+    if (k > 0) {
+      EXPECT_EQ(est.status, TrackingStatus::kTracked) << "frame " << k;
+    }
+  }
+  const Transform error = (pose(0).inverse() * pose(9)).inverse() * est.T_o_c;
+  EXPECT_LT(geometry::rotationAngle(error) * 180.0 / std::numbers::pi, 0.2);
+  EXPECT_LT(error.translation().norm(), 0.03);
 }
 
 // Features of sparse grid cells (vision::StereoFeature::fill) continue their tracks but
