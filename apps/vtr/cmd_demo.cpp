@@ -66,9 +66,9 @@ struct DemoOptions {
 /// What the demo writes in --out (the report of repeat_report.hpp at the top, and in with/
 /// and without/ for --experiences); without the teach when `keep_teach`.
 OwnedFiles demoFiles(bool keep_teach) {
-  OwnedFiles owned{{"experiences.md", "experiences.csv", "reconstruction.png", "memory.png",
-                    "profile.png"},
-                   {"with", "without"}};
+  OwnedFiles owned{
+      {"experiences.md", "experiences.csv", "reconstruction.png", "memory.png", "profile.png"},
+      {"with", "without"}};
   if (!keep_teach) owned.files.insert(owned.files.end(), {"teach.vtrmap*", "teach_gt.tum"});
   for (const std::string folder : {"", "with/", "without/"}) {
     for (const char* file : {"index.html", "summary.json", "corridor.png", "pitch_roll.png",

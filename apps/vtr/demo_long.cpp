@@ -28,9 +28,8 @@ std::vector<eval::ChainPair> pairWithTruth(const std::vector<map::ChainedSubmapP
   constexpr double kStampTolerance = 1e-3;  // s; the stamps are the same frames' stamps
   std::vector<eval::ChainPair> pairs;
   for (const map::ChainedSubmapPose& pose : chain) {
-    const auto after = std::lower_bound(
-        gt.begin(), gt.end(), pose.timestamp,
-        [](const io::StampedPose& p, double t) { return p.t < t; });
+    const auto after = std::lower_bound(gt.begin(), gt.end(), pose.timestamp,
+                                        [](const io::StampedPose& p, double t) { return p.t < t; });
     auto nearest = after;
     if (after == gt.end() ||
         (after != gt.begin() && pose.timestamp - std::prev(after)->t < after->t - pose.timestamp))
@@ -106,8 +105,7 @@ std::string figuresText(const report::RepeatReport& report, double teach_wall_s,
     std::snprintf(line, sizeof line,
                   "%s: resident memory %s, %s (end %+.1f %% of 200 m); %zu submaps, %zu "
                   "handoff waits\n",
-                  p.name.c_str(), megabytes(p, 200.0).c_str(),
-                  megabytes(p, end.distance_m).c_str(),
+                  p.name.c_str(), megabytes(p, 200.0).c_str(), megabytes(p, end.distance_m).c_str(),
                   at200 > 0 ? 100.0 * (end.rss_mb / at200 - 1.0) : 0.0, end.submaps,
                   end.handoff_waits);
     text += line;
@@ -116,9 +114,8 @@ std::string figuresText(const report::RepeatReport& report, double teach_wall_s,
     std::snprintf(line, sizeof line,
                   "teach reconstruction (submaps chained through their edges): final error "
                   "%.2f m (%.2f %% of %.0f m), height %+.2f m\n",
-                  report.reconstruction->final_error_m,
-                  report.reconstruction->final_error_percent, report.reconstruction->length_m,
-                  report.reconstruction->final_height_error_m);
+                  report.reconstruction->final_error_m, report.reconstruction->final_error_percent,
+                  report.reconstruction->length_m, report.reconstruction->final_height_error_m);
     text += line;
   }
   std::snprintf(line, sizeof line, "long run wall time %.0f s (teach %.0f s, repeat %.0f s)\n",
@@ -157,8 +154,7 @@ void runLongDemo(const sim::WorldSpec& world, const passes::SimTeachResult& teac
     report.summaries.back().outcome = "refused: " + repeat.refused;
   }
   report.profiles.push_back(repeat.profile);
-  report.wall_s =
-      opt.wall_start_s + std::chrono::duration<double>(Clock::now() - start).count();
+  report.wall_s = opt.wall_start_s + std::chrono::duration<double>(Clock::now() - start).count();
   const std::string figures = figuresText(report, teach.wall_s, report.summaries.back().wall_s);
   report.notes = navigation::formatTeachSummary(teach.summary) + figures;
   report::writeRepeatReport(out, report);

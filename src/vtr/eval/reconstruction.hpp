@@ -21,11 +21,11 @@ struct ChainPair {
 /// Both tracks in the world frame, with distance along the true one.
 struct Reconstruction {
   std::vector<geometry::Vec3> p_w_est, p_w_true;
-  std::vector<double> distance_m;  ///< along the true track
-  std::vector<double> error_m;     ///< |p_w_est - p_w_true| per pose
-  double length_m = 0.0;           ///< true track length
-  double final_error_m = 0.0;      ///< at the last pose
-  double final_error_percent = 0.0;  ///< of length_m (0 for a track without length)
+  std::vector<double> distance_m;     ///< along the true track
+  std::vector<double> error_m;        ///< |p_w_est - p_w_true| per pose
+  double length_m = 0.0;              ///< true track length
+  double final_error_m = 0.0;         ///< at the last pose
+  double final_error_percent = 0.0;   ///< of length_m (0 for a track without length)
   double final_height_error_m = 0.0;  ///< z of the chain minus true z at the last pose
 };
 

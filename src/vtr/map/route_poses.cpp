@@ -27,8 +27,8 @@ std::vector<ChainedSubmapPose> chainedSubmapPoses(const MapStore& store) {
       T_m0_m = T_m0_m * edge->second;
     }
     const ReferencePose& first = submap.reference.front();
-    poses.push_back({chain[k], first.timestamp, first.frame_index,
-                     T_v0_m0 * T_m0_m * submap.T_m_v(0)});
+    poses.push_back(
+        {chain[k], first.timestamp, first.frame_index, T_v0_m0 * T_m0_m * submap.T_m_v(0)});
   }
   return poses;
 }

@@ -18,7 +18,7 @@ namespace vtr::map {
 /// The vehicle at one submap's first reference pose, in the chain's frame v0.
 struct ChainedSubmapPose {
   SubmapId id;
-  double timestamp = 0.0;       ///< teach timestamp of that reference pose
+  double timestamp = 0.0;        ///< teach timestamp of that reference pose
   std::int64_t frame_index = 0;  ///< teach frame of that reference pose
   geometry::Transform T_v0_v = geometry::Transform::Identity();
 };

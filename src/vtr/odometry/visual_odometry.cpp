@@ -146,8 +146,7 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
   const geometry::Transform prior_T_c_kf = s.T_c_prev_velocity * T_prev_kf;
   const bool lost = s.consecutive_failures > 0;
   std::vector<Correspondence> cs = s.match(
-      frame, prior_T_c_kf, lost ? s.config.search_radius_lost_px : s.config.search_radius_px,
-      out);
+      frame, prior_T_c_kf, lost ? s.config.search_radius_lost_px : s.config.search_radius_px, out);
   std::optional<RansacResult> est = s.estimate(cs, prior_T_c_kf, out);
   if (!est && !lost) {
     // A sudden change of motion the constant-velocity prior cannot know (a ramp's edge

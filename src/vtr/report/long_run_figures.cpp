@@ -90,8 +90,7 @@ void reconstructionFigure(const std::filesystem::path& file, const eval::Reconst
   page.writePng(file.string());
 }
 
-void memoryFigure(const std::filesystem::path& file,
-                  const std::vector<eval::PassProfile>& passes) {
+void memoryFigure(const std::filesystem::path& file, const std::vector<eval::PassProfile>& passes) {
   plot::Page page(1400, 460);
   profilePanel(
       page, 40, 360, passes, [](const eval::ProfileSample& s) { return s.rss_mb; },
@@ -109,8 +108,7 @@ void profileFigure(const std::filesystem::path& file,
       page, 400, 260, passes, [](const eval::ProfileSample& s) { return double(s.submaps); },
       "Submaps written (teach) and loaded (repeat) against distance", "submaps");
   profilePanel(
-      page, 760, 260, passes,
-      [](const eval::ProfileSample& s) { return double(s.handoff_waits); },
+      page, 760, 260, passes, [](const eval::ProfileSample& s) { return double(s.handoff_waits); },
       "Handoffs that waited for the next submap's preload (cumulative)", "waits");
   page.writePng(file.string());
 }

@@ -17,7 +17,6 @@ namespace vtr::report {
 /// Each throws std::runtime_error naming the file when it cannot be written.
 void reconstructionFigure(const std::filesystem::path& file, const eval::Reconstruction& r);
 void memoryFigure(const std::filesystem::path& file, const std::vector<eval::PassProfile>& passes);
-void profileFigure(const std::filesystem::path& file,
-                   const std::vector<eval::PassProfile>& passes);
+void profileFigure(const std::filesystem::path& file, const std::vector<eval::PassProfile>& passes);
 
 }  // namespace vtr::report

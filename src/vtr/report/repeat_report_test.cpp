@@ -106,8 +106,8 @@ TEST(RepeatReport, TheLongRunAddsItsThreeFiguresAndSummaryFields) {
   for (const char* name : {"teach", "plain-1"}) {
     eval::PassProfile p{name, {}};
     for (int k = 0; k <= 20; ++k)
-      p.samples.push_back({10.0 * k, 300.0 + 0.1 * k, 15.0, std::size_t(50 * k),
-                           std::size_t(4 * k + 1), 0});
+      p.samples.push_back(
+          {10.0 * k, 300.0 + 0.1 * k, 15.0, std::size_t(50 * k), std::size_t(4 * k + 1), 0});
     r.profiles.push_back(p);
   }
   std::vector<eval::ChainPair> pairs;
