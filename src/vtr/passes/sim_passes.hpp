@@ -61,6 +61,7 @@ struct SimRepeatOptions {
   std::optional<sim::AppearanceConfig> appearance;  ///< when set, used instead of `changes`
                                                     ///< (e.g. a pass of sim::driftSeries)
   std::uint64_t seed = 2;
+  double rate = 10.0;  ///< frames per second (the repeat's speed is config.repeat.tracker)
   bool reverse = false;
   /// Turn back (runtime::TurnBack) once this far along the route, as a fraction of its
   /// length: the pass goes on as the repeat back, and completes back at its start.
