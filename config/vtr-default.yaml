@@ -348,7 +348,7 @@ repeat:
     decel: 0.25
     # s standing before an obstacle before on_blocked applies; in [0, 600]
     wait_timeout_s: 30.0
-    # then: stop (end the pass, stopped for the obstacle) or wait (for it to clear); one of wait, stop
+    # then: stop (end the pass, stopped for the obstacle), wait (for it to clear) or return_home (turn back: repeat the route back to its start); one of wait, stop, return_home
     on_blocked: stop
 
 # navigation runtime: frame delivery and timeouts
