@@ -64,7 +64,7 @@ vtr_fuzz_library(vtr_fuzz_map
   LIBS vtr_fuzz_camera SQLite::SQLite3)
 vtr_fuzz_library(vtr_fuzz_sim
   SOURCES sim/world_file.cpp sim/route.cpp sim/route_generator.cpp sim/world.cpp sim/terrain.cpp
-          sim/top_down_map.cpp sim/rover.cpp sim/route_clearance.cpp
+          sim/top_down_map.cpp sim/rover.cpp sim/route_clearance.cpp sim/object_footprint.cpp
   LIBS vtr_fuzz_core vtr_fuzz_camera yaml-cpp)
 set_source_files_properties(${vtr_src}/sim/world_file.cpp PROPERTIES
   COMPILE_DEFINITIONS VTR_WORLDS_DIR="${PROJECT_SOURCE_DIR}/config/worlds")
@@ -73,7 +73,8 @@ vtr_fuzz_library(vtr_fuzz_config
           config/scalar_text.cpp config/field_range.cpp config/suggest.cpp config/extra_checks.cpp
           map/submap_builder_config.cpp localization/localization_config.cpp
           control/path_tracker_config.cpp navigation/route_types.cpp navigation/start_search.cpp
-          navigation/experience_config.cpp runtime/sensor_health.cpp
+          navigation/experience_config.cpp navigation/obstacle_config.cpp
+          runtime/sensor_health.cpp
   LIBS vtr_fuzz_core vtr_fuzz_geometry opencv_core yaml-cpp)
 
 add_library(vtr_fuzz_support STATIC fuzz_support.cpp recording.cpp map_fixtures.cpp)

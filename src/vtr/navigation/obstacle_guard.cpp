@@ -19,12 +19,6 @@ std::string_view toString(ObstacleState state) {
   return "off";
 }
 
-std::optional<std::string> validationError(const ObstacleConfig& c) {
-  if (c.max_height <= c.min_height) return "max_height must be above min_height";
-  if (c.stop_distance >= c.look_ahead) return "stop_distance must be below look_ahead";
-  return std::nullopt;
-}
-
 std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
                                           const geometry::Transform& T_m_c,
                                           const Corridor& corridor, double vehicle_route_s,
