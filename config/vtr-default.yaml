@@ -326,6 +326,8 @@ repeat:
     vehicle_half_width: 0.4
     # m from the vehicle origin to its front; in [0, 1000]
     vehicle_front: 0.5
+    # m from the vehicle origin to its back; in [0, 1000]
+    vehicle_rear: 0.5
     # m added to the half-width either side; in [0, 1000]
     margin: 0.15
     # m ahead of the front, along the route; in (0, 1000]
@@ -350,6 +352,28 @@ repeat:
     wait_timeout_s: 30.0
     # then: stop (end the pass, stopped for the obstacle), wait (for it to clear) or return_home (turn back: repeat the route back to its start); one of wait, stop, return_home
     on_blocked: stop
+    # detour: go around what leaves room beside the taught path
+    detour:
+      # go around an obstacle that leaves room (else stop before it)
+      enabled: true
+      # m either side of the taught path the vehicle may leave it; in (0, 1000]
+      max_offset: 1.0
+      # m planned between the vehicle's side and the obstacle; in [0, 1000]
+      clearance: 0.25
+      # m along the route to move out to the offset, at most; in (0, 1000]
+      ramp_in: 4.0
+      # m along the route to move back onto the taught path; in (0, 1000]
+      ramp_out: 3.0
+      # m at full offset before the obstacle and after it; in [0, 1000]
+      along_margin: 0.3
+      # m the obstacle may reach beyond the farthest point seen of it; in [0, 1000]
+      assumed_depth: 0.8
+      # deg, steepest angle of the offset path to the taught one; in (0, 60]
+      max_slope_deg: 25.0
+      # m/s while on the detour; in (0, 10]
+      max_speed: 0.3
+      # m between the offsets tried; in [0.01, 1000]
+      step: 0.05
 
 # navigation runtime: frame delivery and timeouts
 runtime:

@@ -375,12 +375,35 @@ void fields(V& v, navigation::ExperienceConfig& c) {
 }
 
 template <class V>
+void fields(V& v, navigation::DetourConfig& c) {
+  v.field("enabled", c.enabled, "go around an obstacle that leaves room (else stop before it)");
+  v.field("max_offset", c.max_offset, openClosed(0.0, kMaxDistanceM),
+          "m either side of the taught path the vehicle may leave it");
+  v.field("clearance", c.clearance, closed(0.0, kMaxDistanceM),
+          "m planned between the vehicle's side and the obstacle");
+  v.field("ramp_in", c.ramp_in, openClosed(0.0, kMaxDistanceM),
+          "m along the route to move out to the offset, at most");
+  v.field("ramp_out", c.ramp_out, openClosed(0.0, kMaxDistanceM),
+          "m along the route to move back onto the taught path");
+  v.field("along_margin", c.along_margin, closed(0.0, kMaxDistanceM),
+          "m at full offset before the obstacle and after it");
+  v.field("assumed_depth", c.assumed_depth, closed(0.0, kMaxDistanceM),
+          "m the obstacle may reach beyond the farthest point seen of it");
+  v.field("max_slope_deg", c.max_slope_deg, openClosed(0.0, 60.0),
+          "deg, steepest angle of the offset path to the taught one");
+  v.field("max_speed", c.max_speed, openClosed(0.0, kMaxSpeed), "m/s while on the detour");
+  v.field("step", c.step, closed(0.01, kMaxDistanceM), "m between the offsets tried");
+}
+
+template <class V>
 void fields(V& v, navigation::ObstacleConfig& c) {
   v.field("enabled", c.enabled, "check the corridor ahead for obstacles (forward repeats)");
   v.field("vehicle_half_width", c.vehicle_half_width, openClosed(0.0, kMaxDistanceM),
           "m from the vehicle origin to its side");
   v.field("vehicle_front", c.vehicle_front, closed(0.0, kMaxDistanceM),
           "m from the vehicle origin to its front");
+  v.field("vehicle_rear", c.vehicle_rear, closed(0.0, kMaxDistanceM),
+          "m from the vehicle origin to its back");
   v.field("margin", c.margin, closed(0.0, kMaxDistanceM), "m added to the half-width either side");
   v.field("look_ahead", c.look_ahead, openClosed(0.0, kMaxDistanceM),
           "m ahead of the front, along the route");
@@ -403,6 +426,8 @@ void fields(V& v, navigation::ObstacleConfig& c) {
   v.field("on_blocked", c.on_blocked, kObstacleReactions,
           "then: stop (end the pass, stopped for the obstacle), wait (for it to clear) or "
           "return_home (turn back: repeat the route back to its start)");
+  v.section("detour", "detour: go around what leaves room beside the taught path",
+            [&] { fields(v, c.detour); });
   v.check([&] { return navigation::validationError(c); });
 }
 

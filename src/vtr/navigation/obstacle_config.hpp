@@ -1,7 +1,7 @@
 #pragma once
 // Tuning of the obstacle check of a forward repeat (obstacle_guard.hpp): the vehicle's size,
-// the corridor ahead it looks into, what counts as in the way, how it slows and stops, and
-// what it does when the way stays blocked.
+// the corridor ahead it looks into, what counts as in the way, how it slows and stops, what
+// it does when the way stays blocked, and how it goes around what leaves room (detour_planner.hpp).
 #include <optional>
 #include <string>
 
@@ -14,10 +14,25 @@ enum class ObstacleReaction {
   kReturnHome,  ///< turns back: the route is repeated back to its start from there
 };
 
+/// Going around an obstacle that leaves room beside the taught path (detour_planner.hpp).
+struct DetourConfig {
+  bool enabled = true;
+  double max_offset = 1.0;      ///< m either side of the taught path the vehicle may leave it
+  double clearance = 0.25;      ///< m planned between the vehicle's side and the obstacle
+  double ramp_in = 4.0;         ///< m along the route to move out to the offset, at most
+  double ramp_out = 3.0;        ///< m along the route to move back onto the taught path
+  double along_margin = 0.3;    ///< m at full offset before the obstacle and after it
+  double assumed_depth = 0.8;   ///< m the obstacle may reach beyond the farthest point seen
+  double max_slope_deg = 25.0;  ///< steepest angle of the offset path to the taught one
+  double max_speed = 0.3;       ///< m/s while on the detour
+  double step = 0.05;           ///< m between the offsets tried
+};
+
 struct ObstacleConfig {
   bool enabled = true;
   double vehicle_half_width = 0.4;  ///< m, from the vehicle origin to its side
   double vehicle_front = 0.5;       ///< m, from the vehicle origin to its front
+  double vehicle_rear = 0.5;        ///< m, from the vehicle origin to its back
   double margin = 0.15;             ///< m added to the half-width either side
   double look_ahead = 6.0;          ///< m ahead of the front, along the route
   double min_height = 0.15;         ///< m above the taught path's ground: lower is ground
@@ -30,6 +45,7 @@ struct ObstacleConfig {
   double decel = 0.25;              ///< m/s^2, the speed limit's braking towards it
   double wait_timeout_s = 30.0;     ///< s stopped before on_blocked applies
   ObstacleReaction on_blocked = ObstacleReaction::kStop;
+  DetourConfig detour;
 
   double halfCorridor() const { return vehicle_half_width + margin; }
 };

@@ -1,6 +1,7 @@
 #include "vtr/navigation/obstacle_guard.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace vtr::navigation {
@@ -15,6 +16,8 @@ std::string_view toString(ObstacleState state) {
       return "slowing";
     case ObstacleState::kStopped:
       return "stopped";
+    case ObstacleState::kDetouring:
+      return "detouring";
   }
   return "off";
 }
@@ -27,8 +30,13 @@ std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
   if (corridor.empty()) return out;
   const double near = vehicle_route_s + c.vehicle_front;
   const double far = near + c.look_ahead;
-  const double left = std::max(0.0, lateral_error) + c.halfCorridor();
-  const double right = std::min(0.0, lateral_error) - c.halfCorridor();
+  double left = std::max(0.0, lateral_error) + c.halfCorridor();
+  double right = std::min(0.0, lateral_error) - c.halfCorridor();
+  if (c.detour.enabled) {  // what the detour planner needs to see: its whole corridor
+    const double wide = c.detour.max_offset + c.vehicle_half_width + c.detour.clearance + c.cell;
+    left = std::max(left, wide);
+    right = std::min(right, -wide);
+  }
   const double max_depth = c.vehicle_front + c.look_ahead + 2.0;  // camera to the far end
   for (const vision::StereoFeature& f : frame.features) {
     // Cheap test first: in front of the camera, within reach.
@@ -43,7 +51,7 @@ std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
 }
 
 ObstacleGuard::ObstacleGuard(ObstacleConfig config, camera::StereoRig rig)
-    : config_(config), rig_(rig) {}
+    : config_(config), rig_(rig), planner_(config) {}
 
 ObstacleGuard::Key ObstacleGuard::keyOf(const CorridorPlace& p) const {
   return {static_cast<long>(std::floor(p.route_s / config_.cell)),
@@ -51,21 +59,30 @@ ObstacleGuard::Key ObstacleGuard::keyOf(const CorridorPlace& p) const {
 }
 
 void ObstacleGuard::observe(const std::vector<CorridorPlace>& points) {
-  std::map<Key, std::pair<int, CorridorPlace>> frame;  // points per cell and their sum
+  struct Hit {
+    int n = 0;
+    CorridorPlace sum;
+    ObstacleCell extent{1e300, -1e300, 1e300, -1e300};
+  };
+  std::map<Key, Hit> frame;  // points per cell, their sum and extent
   for (const CorridorPlace& p : points) {
-    auto& [n, sum] = frame[keyOf(p)];
-    ++n;
-    sum.route_s += p.route_s;
-    sum.lateral += p.lateral;
-    sum.height += p.height;
+    Hit& h = frame[keyOf(p)];
+    ++h.n;
+    h.sum.route_s += p.route_s;
+    h.sum.lateral += p.lateral;
+    h.sum.height += p.height;
+    h.extent.s_min = std::min(h.extent.s_min, p.route_s);
+    h.extent.s_max = std::max(h.extent.s_max, p.route_s);
+    h.extent.lat_min = std::min(h.extent.lat_min, p.lateral);
+    h.extent.lat_max = std::max(h.extent.lat_max, p.lateral);
   }
-  for (const auto& [key, entry] : frame) {
-    const auto& [n, sum] = entry;
-    if (n < config_.min_points) continue;
+  for (const auto& [key, h] : frame) {
+    if (h.n < config_.min_points) continue;
     Cell& cell = cells_[key];
     ++cell.hits;
     cell.empty = -1;  // hit this frame (forget() skips it)
-    cell.centre = {sum.route_s / n, sum.lateral / n, sum.height / n};
+    cell.centre = {h.sum.route_s / h.n, h.sum.lateral / h.n, h.sum.height / h.n};
+    cell.extent = h.extent;
   }
 }
 
@@ -89,8 +106,8 @@ void ObstacleGuard::forget(const Corridor& corridor, const geometry::Transform& 
       continue;
     }
     const bool confirmed = cell.hits >= config_.confirm_frames;
-    const bool behind =
-        cell.centre.route_s < vehicle_route_s + config_.vehicle_front - config_.cell;
+    // Kept until the back has passed it: a detour plans around what is beside the vehicle.
+    const bool behind = cell.extent.s_max < vehicle_route_s - config_.vehicle_rear;
     if (!confirmed || behind) {  // hits must come on frames in a row; passed ones are gone
       it = cells_.erase(it);
       continue;
@@ -103,41 +120,100 @@ void ObstacleGuard::forget(const Corridor& corridor, const geometry::Transform& 
   }
 }
 
-std::optional<double> ObstacleGuard::nearestBlocking(double vehicle_route_s) const {
-  std::optional<double> nearest;
+void ObstacleGuard::confirmed(double vehicle_route_s, double lateral_error,
+                              std::vector<ObstacleCell>& all,
+                              std::vector<ObstacleCell>& blocking) const {
+  all.clear();
+  blocking.clear();
+  const DetourProfile& path = planner_.profile();
+  const double e = lateral_error - path.offsetAt(vehicle_route_s);  // off the path it is on
+  const BodyBand band{config_.halfCorridor(), std::max(0.0, e), std::max(0.0, -e)};
+  const double front = vehicle_route_s + config_.vehicle_front;
   for (const auto& [key, cell] : cells_) {
     if (cell.hits < config_.confirm_frames) continue;
-    const double d = key.first * config_.cell - (vehicle_route_s + config_.vehicle_front);
+    all.push_back(cell.extent);
+    // Only what is ahead blocks: a cell the front has passed was driven by (or over, a false
+    // hit under the camera's view), and is never seen again to clear it.
+    if (key.first * config_.cell < front - config_.cell) continue;
+    if (bodyMeets(cell.extent, path, config_.vehicle_front, config_.vehicle_rear, band,
+                  vehicle_route_s))
+      blocking.push_back(cell.extent);
+  }
+}
+
+std::optional<double> ObstacleGuard::nearestBlocking(
+    double vehicle_route_s, const std::vector<ObstacleCell>& blocking) const {
+  std::optional<double> nearest;
+  for (const ObstacleCell& c : blocking) {
+    // The cell's edge (as without detours: its key), front to it.
+    const double edge = std::floor(0.5 * (c.s_min + c.s_max) / config_.cell) * config_.cell;
+    const double d = edge - (vehicle_route_s + config_.vehicle_front);
     nearest = nearest ? std::min(*nearest, d) : d;
   }
   if (nearest) *nearest = std::max(0.0, *nearest);
   return nearest;
 }
 
+const ObstacleStatus& ObstacleGuard::check(const vision::StereoFrame& frame,
+                                           const Corridor& corridor,
+                                           const geometry::Transform& T_m_c, double vehicle_route_s,
+                                           double lateral_error, double stamp) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<CorridorPlace> points =
+      obstaclePoints(frame, T_m_c, corridor, vehicle_route_s, lateral_error, config_);
+  update(points, corridor, T_m_c, vehicle_route_s, lateral_error, stamp);
+  status_.check_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return status_;
+}
+
 const ObstacleStatus& ObstacleGuard::update(const std::vector<CorridorPlace>& points,
                                             const Corridor& corridor,
                                             const geometry::Transform& T_m_c,
-                                            double vehicle_route_s, double stamp) {
+                                            double vehicle_route_s, double lateral_error,
+                                            double stamp) {
   status_.points = static_cast<int>(points.size());
   observe(points);
   forget(corridor, T_m_c, vehicle_route_s);
-  status_.distance_m = nearestBlocking(vehicle_route_s);
+  std::vector<ObstacleCell> all, blocking;
+  confirmed(vehicle_route_s, lateral_error, all, blocking);
+  status_.plan_ms = 0.0;
+  status_.no_room = false;
+  if (config_.detour.enabled) {
+    planner_.update(all, blocking, vehicle_route_s);
+    status_.plan_ms = planner_.lastMs();
+    status_.no_room = planner_.noRoom();
+    if (!blocking.empty() && !planner_.noRoom())  // replanned: what blocks the new path
+      confirmed(vehicle_route_s, lateral_error, all, blocking);
+  }
+  status_.detour_offset = planner_.profile().offsetAt(vehicle_route_s);
+  status_.detour_peak = planner_.profile().peak();
+  status_.detours = planner_.detours();
+  status_.distance_m = nearestBlocking(vehicle_route_s, blocking);
+  setState(stamp);
+  return status_;
+}
+
+void ObstacleGuard::setState(double stamp) {
   status_.timed_out = false;
   if (!status_.distance_m) {
-    status_.state = ObstacleState::kClear;
-    status_.speed_limit = std::numeric_limits<double>::infinity();
+    status_.state = planner_.active() ? ObstacleState::kDetouring : ObstacleState::kClear;
+    status_.speed_limit =
+        planner_.active() ? config_.detour.max_speed : std::numeric_limits<double>::infinity();
     status_.stopped_s = 0.0;
     stopped_since_.reset();
-    return status_;
+    return;
   }
   const double room = *status_.distance_m - config_.stop_distance;
   status_.speed_limit = std::sqrt(2.0 * config_.decel * std::max(0.0, room));
+  if (planner_.active())
+    status_.speed_limit = std::min(status_.speed_limit, config_.detour.max_speed);
   constexpr double kStandStill = 0.03;  // m/s: a limit this low is standing before it
   if (status_.speed_limit > kStandStill) {
     status_.state = ObstacleState::kSlowing;
     status_.stopped_s = 0.0;
     stopped_since_.reset();
-    return status_;
+    return;
   }
   status_.speed_limit = 0.0;
   if (!stopped_since_) {
@@ -147,7 +223,6 @@ const ObstacleStatus& ObstacleGuard::update(const std::vector<CorridorPlace>& po
   status_.state = ObstacleState::kStopped;
   status_.stopped_s = stamp - *stopped_since_;
   status_.timed_out = status_.stopped_s >= config_.wait_timeout_s;
-  return status_;
 }
 
 double ObstacleGuard::limit(double v) const {

@@ -78,8 +78,15 @@ std::vector<geometry::Vec3> ground(const Corridor& c, double from, double to) {
   return p;
 }
 
+/// The stop alone (detours have tests of their own).
+ObstacleConfig noDetours() {
+  ObstacleConfig c;
+  c.detour.enabled = false;
+  return c;
+}
+
 struct Check {
-  ObstacleConfig config;
+  ObstacleConfig config = noDetours();
   ObstacleGuard guard{config, kRig};
   Corridor corridor = path();
   double stamp = 0.0;
@@ -87,7 +94,7 @@ struct Check {
                               double lateral_error = 0.0) {
     const Scene s = seen(points, vehicle_s, stamp += 0.1);
     const auto in = obstaclePoints(s.frame, s.T_m_c, corridor, vehicle_s, lateral_error, config);
-    return guard.update(in, corridor, s.T_m_c, vehicle_s, s.frame.timestamp);
+    return guard.update(in, corridor, s.T_m_c, vehicle_s, lateral_error, s.frame.timestamp);
   }
 };
 
@@ -196,6 +203,34 @@ TEST(ObstacleGuard, ABlockingCellOutOfViewIsKept) {
   // sees the ground from 1.07 m on) is under its view; its points are gone, it has not cleared.
   for (int i = 0; i < 10; ++i)
     EXPECT_EQ(r.frame(ground(r.corridor, 2.0, 9.0), 0.9).state, ObstacleState::kStopped);
+}
+
+TEST(ObstacleGuard, ABoxThatLeavesRoomIsGoneAroundAndOneAcrossThePathIsStoppedFor) {
+  Check r;
+  r.config = ObstacleConfig{};  // detours on
+  r.guard = ObstacleGuard(r.config, kRig);
+  const auto ground_only = ground(r.corridor, 0.5, 9.0);
+  const auto beside = plus(ground_only, box(5.0, 0.3));  // 0.05 to 0.55 m left
+  r.frame(beside);
+  const ObstacleStatus& s = r.frame(beside);
+  EXPECT_EQ(s.state, ObstacleState::kDetouring);
+  EXPECT_FALSE(s.distance_m);             // nothing in the way of the detour
+  EXPECT_LE(s.detour_peak, 0.05 - 0.65);  // right, its side 0.25 m clear of the box
+  EXPECT_GE(s.detour_peak, -1.0);
+  EXPECT_EQ(s.detours, 1u);
+  EXPECT_DOUBLE_EQ(s.speed_limit, r.config.detour.max_speed);
+  EXPECT_FALSE(r.guard.detour().empty());
+  EXPECT_NEAR(r.guard.detour().offsetAt(4.25), s.detour_peak, 1e-9);  // full, 0.8 m before its face
+  Check across;
+  across.config = ObstacleConfig{};
+  across.guard = ObstacleGuard(across.config, kRig);
+  const auto blocked = plus(ground_only, box(5.0, 0.0, 0.0, 2.2));  // 1.1 m either side
+  across.frame(blocked);
+  const ObstacleStatus& a = across.frame(blocked);
+  EXPECT_EQ(a.state, ObstacleState::kSlowing);
+  EXPECT_TRUE(a.no_room);
+  EXPECT_EQ(a.detours, 0u);
+  EXPECT_TRUE(across.guard.detour().empty());
 }
 
 }  // namespace

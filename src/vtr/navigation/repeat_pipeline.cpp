@@ -482,22 +482,42 @@ void RepeatPipeline::checkObstacles(const vision::StereoFrame& frame) {
   }
   if (corridor_.empty() || (!corridor_has_next_ && next_id_)) buildCorridor();
   const RouteStatus& s = route_.status();
-  const double vehicle_s = geometry_.distanceAlong(chainIndex(current_->id), s.s);
-  const std::vector<CorridorPlace> points =
-      obstaclePoints(frame, T_m_c_, corridor_, vehicle_s, s.lateral_error, config_.obstacles);
-  const bool was_stopped = obstacles_.status().state == ObstacleState::kStopped;
   const ObstacleStatus& o =
-      obstacles_.update(points, corridor_, T_m_c_, vehicle_s, frame.timestamp);
-  if (was_stopped && o.state != ObstacleState::kStopped) tracker_.reset();  // ramp up again
+      obstacles_.check(frame, corridor_, T_m_c_, vehicleRouteS(), s.lateral_error, frame.timestamp);
+  const bool was_stopped = stopped_for_obstacle_;
+  stopped_for_obstacle_ = o.state == ObstacleState::kStopped;
+  if (was_stopped && !stopped_for_obstacle_) tracker_.reset();  // ramp up again
   if (o.timed_out && config_.obstacles.on_blocked == ObstacleReaction::kStop &&
       !route_.finished()) {
-    char why[160];
+    char why[200];
     std::snprintf(
         why, sizeof why,
-        "an obstacle %.2f m ahead stayed in the way for %.0f s (obstacles.wait_timeout_s)",
-        o.distance_m.value_or(0.0), o.stopped_s);
+        "an obstacle %.2f m ahead stayed in the way for %.0f s (obstacles.wait_timeout_s)%s",
+        o.distance_m.value_or(0.0), o.stopped_s,
+        o.no_room ? "; no detour fits within obstacles.detour.max_offset" : "");
     route_.stop(why, StopReason::kObstacle);
   }
+}
+
+double RepeatPipeline::vehicleRouteS() const {
+  return geometry_.distanceAlong(chainIndex(current_->id), route_.status().s);
+}
+
+RouteObservation RepeatPipeline::observation(bool localized, double distance_step) const {
+  const DetourProfile& detour = obstacles_.detour();
+  const double s = vehicleRouteS();
+  return {poseInP(), localized, distance_step, detour.offsetAt(s), std::atan(detour.slopeAt(s))};
+}
+
+control::PathProjection RepeatPipeline::detourProjection() const {
+  control::PathProjection p = route_.projection();
+  const DetourProfile& detour = obstacles_.detour();
+  if (detour.empty()) return p;
+  const double s = vehicleRouteS();
+  p.lateral_error -= detour.offsetAt(s);
+  p.heading_error = std::remainder(p.heading_error - std::atan(detour.slopeAt(s)), 2.0 * M_PI);
+  p.curvature += detour.curvatureAt(s);
+  return p;
 }
 
 control::VelocityCommand RepeatPipeline::limitForObstacles(control::VelocityCommand command) {
@@ -511,7 +531,7 @@ control::VelocityCommand RepeatPipeline::limitForObstacles(control::VelocityComm
 RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double distance_step,
                                              const TrackedFrame& frame) {
   Driven out;
-  const RouteStatus* status = &route_.update({poseInP(), localized, distance_step});
+  const RouteStatus* status = &route_.update(observation(localized, distance_step));
   // A frame may pass the middle of the submap it was just handed to (a long step, short
   // submaps): hand over again, each time to the next submap of the chain, until none is due.
   while (status->state == RouteState::kHandoffDue) {
@@ -522,12 +542,12 @@ RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double d
       out.handoff_waited = true;
       ++handoff_waits_;
     }
-    status = &route_.update({poseInP(), localized, 0.0});
+    status = &route_.update(observation(localized, 0.0));
   }
   if (!route_.finished()) checkObstacles(frame.frame);
   if (!hold_ && !route_.finished()) {
     const control::TrackerOutput step =
-        tracker_.stepProjected(route_.projection(), dt > 0 ? dt : 0.1);
+        tracker_.stepProjected(detourProjection(), dt > 0 ? dt : 0.1);
     out.command = limitForObstacles(route_.gate(step.command));
   }
   return out;

@@ -136,6 +136,12 @@ class RepeatPipeline {
   };
   Driven drive(double dt, bool localized, double distance_step, const TrackedFrame& frame);
   void checkObstacles(const vision::StereoFrame& frame);
+  /// Where the vehicle is along the whole route (m), from the route manager's last update.
+  double vehicleRouteS() const;
+  /// The route manager's observation of a frame, with the detour's offset at the vehicle.
+  RouteObservation observation(bool localized, double distance_step) const;
+  /// The route manager's projection moved onto the detour being driven (detour_profile.hpp).
+  control::PathProjection detourProjection() const;
   void buildCorridor();
   std::vector<CorridorPose> corridorPoses(const map::Submap& submap,
                                           const geometry::Transform& T_mcur_m) const;
@@ -163,13 +169,14 @@ class RepeatPipeline {
   std::shared_future<Loaded> next_;  ///< the preload of *next_id_
   std::vector<std::shared_ptr<const map::SubmapExperience>> current_experiences_;
   ExperienceSelector selector_;
-  TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
-  CloseFitGuard close_guard_;       ///< close-tier fits stay near VO since the last full fit
-  GateRefusals gate_refusals_;      ///< a wrong prior, refused fit after fit
-  ObstacleGuard obstacles_;         ///< what is in the way ahead
-  Corridor corridor_;               ///< the taught path ahead, in the current submap's frame
-  bool corridor_has_next_ = false;  ///< the corridor runs on into the next submap
-  Executor preload_;                ///< where the next submap loads
+  TrackedMatches tracked_matches_;     ///< inliers carried along VO tracks
+  CloseFitGuard close_guard_;          ///< close-tier fits stay near VO since the last full fit
+  GateRefusals gate_refusals_;         ///< a wrong prior, refused fit after fit
+  ObstacleGuard obstacles_;            ///< what is in the way ahead
+  Corridor corridor_;                  ///< the taught path ahead, in the current submap's frame
+  bool corridor_has_next_ = false;     ///< the corridor runs on into the next submap
+  bool stopped_for_obstacle_ = false;  ///< on the last frame checked
+  Executor preload_;                   ///< where the next submap loads
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;
   std::string pass_label_, pass_changes_;

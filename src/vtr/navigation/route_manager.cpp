@@ -113,14 +113,20 @@ bool RouteManager::checkLimits() {
                  formatMetres(config_.max_unlocalized_distance) + ")" + where);
     return false;
   }
-  if (status_.distance_to_path > config_.max_lateral_error) {
-    makeStop(StopReason::kLateralError, formatMetres(status_.distance_to_path) +
-                                            " from the reference path (limit " +
-                                            formatMetres(config_.max_lateral_error) + ")" + where);
+  const bool detour = status_.path_offset != 0.0;
+  const double off_path =
+      detour ? std::abs(status_.lateral_error - status_.path_offset) : status_.distance_to_path;
+  if (off_path > config_.max_lateral_error) {
+    makeStop(StopReason::kLateralError,
+             formatMetres(off_path) +
+                 (detour ? " from the detour path" : " from the reference path") + " (limit " +
+                 formatMetres(config_.max_lateral_error) + ")" + where);
     return false;
   }
-  if (std::abs(status_.heading_error) > config_.max_heading_error) {
-    makeStop(StopReason::kHeadingError, "heading error " + formatDegrees(status_.heading_error) +
+  const double heading_error =
+      std::remainder(status_.heading_error - path_offset_heading_, 2 * M_PI);
+  if (std::abs(heading_error) > config_.max_heading_error) {
+    makeStop(StopReason::kHeadingError, "heading error " + formatDegrees(heading_error) +
                                             " (limit " + formatDegrees(config_.max_heading_error) +
                                             ")" + where);
     return false;
@@ -131,10 +137,13 @@ bool RouteManager::checkLimits() {
 const RouteStatus& RouteManager::update(const RouteObservation& obs) {
   if (!path_) throw std::logic_error("RouteManager::update called before start");
   if (finished()) return status_;
-  if (!obs.pose_p.isFinite() || !(obs.distance_step >= 0.0) || !std::isfinite(obs.distance_step)) {
+  if (!obs.pose_p.isFinite() || !(obs.distance_step >= 0.0) || !std::isfinite(obs.distance_step) ||
+      !std::isfinite(obs.path_offset) || !std::isfinite(obs.path_offset_heading)) {
     makeStop(StopReason::kInvalidPose, "non-finite pose or negative distance step fed in");
     return status_;
   }
+  status_.path_offset = obs.path_offset;
+  path_offset_heading_ = obs.path_offset_heading;
   status_.unlocalized_distance =
       obs.localized ? 0.0 : status_.unlocalized_distance + obs.distance_step;
   project(obs.pose_p);

@@ -93,6 +93,7 @@ class RouteManager {
   std::optional<std::size_t> hint_;
   RouteStatus status_;
   control::PathProjection projection_;
+  double path_offset_heading_ = 0.0;  // of the last observation
 };
 
 }  // namespace vtr::navigation

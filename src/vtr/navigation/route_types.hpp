@@ -62,6 +62,11 @@ struct RouteObservation {
   control::Pose2D pose_p;      // vehicle in the current submap's projection frame p
   bool localized = true;       // localized against the current submap (false: VO only)
   double distance_step = 0.0;  // m driven since the previous observation (from VO), >= 0
+  // The path followed is the reference path moved sideways by a detour (detour_profile.hpp):
+  // its offset at the vehicle (m, + left) and its angle to the reference (rad). The lateral
+  // and heading limits hold against it.
+  double path_offset = 0.0;
+  double path_offset_heading = 0.0;
 };
 
 struct RouteStatus {
@@ -74,6 +79,7 @@ struct RouteStatus {
   double lateral_error = 0.0;         // m, + left of the path
   double heading_error = 0.0;         // rad
   double distance_to_path = 0.0;      // m, to the path polyline
+  double path_offset = 0.0;           // m, + left: a detour's offset from it (0 on the path)
   double distance_to_path_end = 0.0;  // m left on the current path in the driving direction
   double unlocalized_distance = 0.0;  // m driven since the last localized frame
   StopReason stop_reason = StopReason::kNone;
