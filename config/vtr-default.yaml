@@ -358,8 +358,8 @@ repeat:
       enabled: true
       # m either side of the taught path the vehicle may leave it; in (0, 1000]
       max_offset: 1.0
-      # m planned between the vehicle's side and the obstacle; in [0, 1000]
-      clearance: 0.25
+      # m planned from the vehicle's side to the nearest point seen of the obstacle (its edge may lie a little beyond: points are sparse on it); in [0, 1000]
+      clearance: 0.35
       # m along the route to move out to the offset, at most; in (0, 1000]
       ramp_in: 4.0
       # m along the route to move back onto the taught path; in (0, 1000]

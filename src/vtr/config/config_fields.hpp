@@ -380,7 +380,8 @@ void fields(V& v, navigation::DetourConfig& c) {
   v.field("max_offset", c.max_offset, openClosed(0.0, kMaxDistanceM),
           "m either side of the taught path the vehicle may leave it");
   v.field("clearance", c.clearance, closed(0.0, kMaxDistanceM),
-          "m planned between the vehicle's side and the obstacle");
+          "m planned from the vehicle's side to the nearest point seen of the obstacle (its "
+          "edge may lie a little beyond: points are sparse on it)");
   v.field("ramp_in", c.ramp_in, openClosed(0.0, kMaxDistanceM),
           "m along the route to move out to the offset, at most");
   v.field("ramp_out", c.ramp_out, openClosed(0.0, kMaxDistanceM),

@@ -69,12 +69,18 @@ struct RepeatSummary {
   double wall_s = 0.0;
   // Obstacles (simulator): contacts of the rover's body with any object, stops the obstacle
   // check made, the closest the body came to an object put on the route for this pass (none:
-  // there was none), and detours driven around one.
+  // there was none), and detours driven around one. rejoin_m: the longest the rover drove
+  // past an obstacle's far edge before it was back within kRejoinLateral of the taught path
+  // (none: it passed none; infinity: it never came back).
   std::size_t collisions = 0;
   std::size_t obstacle_stops = 0;
   std::optional<double> closest_approach_m;
   std::size_t detours = 0;
+  std::optional<double> rejoin_m;
 };
+
+/// m from the taught path (true) that counts as back on it after an obstacle.
+inline constexpr double kRejoinLateral = 0.10;
 
 ErrorStats errorStats(std::vector<double> absolute_values);
 /// Fills the error, localization and cost fields of `summary` from the samples.

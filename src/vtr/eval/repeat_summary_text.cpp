@@ -1,6 +1,7 @@
 // summaryTable() of repeat_summary_text.hpp.
 #include "vtr/eval/repeat_summary_text.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace vtr::eval {
@@ -23,6 +24,13 @@ std::string summaryTable(const std::vector<RepeatSummary>& summaries) {
       out += row;
       if (s.closest_approach_m) {
         std::snprintf(row, sizeof(row), ", closest approach %.2f m", *s.closest_approach_m);
+        out += row;
+      }
+      if (s.rejoin_m) {
+        if (std::isfinite(*s.rejoin_m))
+          std::snprintf(row, sizeof(row), ", back on the path %.1f m past it", *s.rejoin_m);
+        else
+          std::snprintf(row, sizeof(row), ", not back on the path after it");
         out += row;
       }
       out += "\n";

@@ -41,8 +41,8 @@ const DetourProfile& DetourPlanner::update(const std::vector<ObstacleCell>& cell
     if (!active()) ++detours_;
     profile_ = std::move(*p);
   }
-  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                 .count();
+  last_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return profile_;
 }
 
@@ -62,8 +62,9 @@ std::optional<DetourProfile> DetourPlanner::candidate(double offset, double full
   knots.push_back({full_begin, offset, 0.0});
   knots.push_back({full_end, offset, 0.0});
   knots.push_back({full_end + d.ramp_out, 0.0, 0.0});
-  if (offset == 0.0) knots = {{vehicle_s, o_now, profile_.slopeAt(vehicle_s)},
-                              {std::max(vehicle_s + needed, vehicle_s + 0.1), 0.0, 0.0}};
+  if (offset == 0.0)
+    knots = {{vehicle_s, o_now, profile_.slopeAt(vehicle_s)},
+             {std::max(vehicle_s + needed, vehicle_s + 0.1), 0.0, 0.0}};
   DetourProfile p(std::move(knots));
   constexpr double kStep = 0.1;
   for (double s = p.begin(); s < p.end(); s += kStep)
@@ -80,8 +81,7 @@ bool DetourPlanner::fits(const DetourProfile& p, const std::vector<ObstacleCell>
     if (c.s_max + rear < vehicle_s) continue;  // passed
     // A cell the body already overlaps (a false hit driven over, or one it touches): no
     // plan can change that, so it does not rule out every plan.
-    if (bodyMeets(c, profile_, front, rear, now_band, vehicle_s) &&
-        c.s_min - front <= vehicle_s)
+    if (bodyMeets(c, profile_, front, rear, now_band, vehicle_s) && c.s_min - front <= vehicle_s)
       continue;
     if (bodyMeets(c, p, front, rear, plan_band, vehicle_s)) return false;
   }

@@ -69,8 +69,7 @@ class DetourPlanner {
                                     double vehicle_s) const;
   std::optional<DetourProfile> candidate(double offset, double full_begin, double full_end,
                                          double vehicle_s) const;
-  bool fits(const DetourProfile& p, const std::vector<ObstacleCell>& cells,
-            double vehicle_s) const;
+  bool fits(const DetourProfile& p, const std::vector<ObstacleCell>& cells, double vehicle_s) const;
 
   ObstacleConfig config_;
   DetourProfile profile_;

@@ -18,10 +18,10 @@ TEST(DetourProfile, PassesThroughItsKnotsWithSlopeAndCurvatureOfItsCubics) {
   EXPECT_DOUBLE_EQ(p.offsetAt(0.0), 0.0);  // before the first knot: its offset
   EXPECT_NEAR(p.offsetAt(5.0), -0.8, 1e-12);
   EXPECT_NEAR(p.offsetAt(6.0), -0.8, 1e-12);
-  EXPECT_NEAR(p.offsetAt(3.0), -0.4, 1e-12);  // a smoothstep is half way at its middle
-  EXPECT_DOUBLE_EQ(p.offsetAt(10.5), 0.0);    // back on the path after the last
+  EXPECT_NEAR(p.offsetAt(3.0), -0.4, 1e-12);             // a smoothstep is half way at its middle
+  EXPECT_DOUBLE_EQ(p.offsetAt(10.5), 0.0);               // back on the path after the last
   EXPECT_NEAR(p.slopeAt(3.0), -1.5 * 0.8 / 4.0, 1e-12);  // steepest: 1.5 x the mean
-  for (double s = 1.05; s < 10.0; s += 0.37) {  // derivatives against finite differences
+  for (double s = 1.05; s < 10.0; s += 0.37) {           // derivatives against finite differences
     const double h = 1e-5;
     EXPECT_NEAR(p.slopeAt(s), (p.offsetAt(s + h) - p.offsetAt(s - h)) / (2 * h), 1e-6) << s;
     EXPECT_NEAR(p.curvatureAt(s), (p.slopeAt(s + h) - p.slopeAt(s - h)) / (2 * h), 1e-5) << s;
@@ -35,8 +35,15 @@ TEST(DetourProfile, PassesThroughItsKnotsWithSlopeAndCurvatureOfItsCubics) {
   EXPECT_THROW(DetourProfile({{1.0, 0.0, 0.0}, {2.0, 0.5, 0.0}}), std::invalid_argument);
 }
 
+/// The default geometry with a clearance of 0.25 m (the figures below use it).
+ObstacleConfig geometry() {
+  ObstacleConfig c;
+  c.detour.clearance = 0.25;
+  return c;
+}
+
 struct Plan {
-  ObstacleConfig config;
+  ObstacleConfig config = geometry();
   DetourPlanner planner{config};
   /// One frame with the vehicle at s: the cells it holds; those meeting the current path block.
   const DetourProfile& frame(const std::vector<ObstacleCell>& cells, double s) {
@@ -74,7 +81,8 @@ TEST(DetourPlanner, GoesAroundOnTheSideWithRoomByTheSmallestOffsetThatClears) {
   EXPECT_NEAR(p.offsetAt(5.2 + 0.8 + 0.5 + 0.3), -0.8, 1e-9);
   EXPECT_NEAR(p.end(), 5.2 + 0.8 + 0.5 + 0.3 + 3.0, 1e-9);  // back on the path 3 m on
   double steepest = 0.0;
-  for (double s = 0.0; s < p.end(); s += 0.05) steepest = std::max(steepest, std::abs(p.slopeAt(s)));
+  for (double s = 0.0; s < p.end(); s += 0.05)
+    steepest = std::max(steepest, std::abs(p.slopeAt(s)));
   EXPECT_LE(steepest, std::tan(25.0 * M_PI / 180.0) * 1.05);
   // Nothing new in the way: the same detour on the next frames, counted once.
   const double at_3 = p.offsetAt(3.0);
@@ -119,7 +127,7 @@ TEST(DetourPlanner, ADetourUnderWayKeepsItsSideAndGrowsWithWhatComesIntoView) {
   // More of it, further right and further on (its side seen as the vehicle comes by).
   cells.push_back(cell(6.5, 7.4, -0.22, 0.0));
   const DetourProfile& p = r.frame(cells, 2.5);
-  EXPECT_NEAR(p.peak(), -0.9, 1e-9);  // the same side, wider
+  EXPECT_NEAR(p.peak(), -0.9, 1e-9);      // the same side, wider
   EXPECT_NEAR(p.offsetAt(2.5), o, 1e-9);  // from where the vehicle is, no jump
   EXPECT_NEAR(p.offsetAt(7.4 + 0.8 + 0.5 + 0.3 - 1e-6), -0.9, 1e-6);
   EXPECT_TRUE(clearOfAll(p, cells, r.config));

@@ -18,7 +18,7 @@ enum class ObstacleReaction {
 struct DetourConfig {
   bool enabled = true;
   double max_offset = 1.0;      ///< m either side of the taught path the vehicle may leave it
-  double clearance = 0.25;      ///< m planned between the vehicle's side and the obstacle
+  double clearance = 0.35;      ///< m planned from the vehicle's side to the nearest point seen
   double ramp_in = 4.0;         ///< m along the route to move out to the offset, at most
   double ramp_out = 3.0;        ///< m along the route to move back onto the taught path
   double along_margin = 0.3;    ///< m at full offset before the obstacle and after it

@@ -214,8 +214,8 @@ TEST(ObstacleGuard, ABoxThatLeavesRoomIsGoneAroundAndOneAcrossThePathIsStoppedFo
   r.frame(beside);
   const ObstacleStatus& s = r.frame(beside);
   EXPECT_EQ(s.state, ObstacleState::kDetouring);
-  EXPECT_FALSE(s.distance_m);             // nothing in the way of the detour
-  EXPECT_LE(s.detour_peak, 0.05 - 0.65);  // right, its side 0.25 m clear of the box
+  EXPECT_FALSE(s.distance_m);                   // nothing in the way of the detour
+  EXPECT_LE(s.detour_peak, 0.05 - 0.4 - 0.35);  // right, its side 0.35 m clear of the box
   EXPECT_GE(s.detour_peak, -1.0);
   EXPECT_EQ(s.detours, 1u);
   EXPECT_DOUBLE_EQ(s.speed_limit, r.config.detour.max_speed);

@@ -1,8 +1,11 @@
 #include "vtr/observers/repeat_observers.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <numbers>
 
 #include "vtr/geometry/rotations.hpp"
@@ -52,8 +55,22 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   collisions_ = s->truth->collisions - *first_collisions_;
   if (const auto& c = s->truth->obstacle_clearance_m)
     closest_ = closest_ ? std::min(*closest_, *c) : *c;
+  trackRejoin(s->truth->past_obstacle_m, truth.projection.lateral);
   completed_ = r.state == navigation::RouteState::kComplete;
   outcome_ = s->mode == runtime::Mode::kStopped ? s->stop_reason : std::string();
+}
+
+void RepeatMetricsObserver::trackRejoin(const std::optional<double>& past, double lateral) {
+  if (past && (!past_ || *past < *past_ - 1.0)) {  // passing an obstacle (a new one)
+    rejoined_ = false;
+    rejoin_ = std::max(rejoin_.value_or(0.0), 0.0);
+  }
+  past_ = past;
+  if (rejoined_ || !past) return;
+  if (std::abs(lateral) < eval::kRejoinLateral) {
+    rejoined_ = true;
+    rejoin_ = std::max(*rejoin_, *past);
+  }
 }
 
 RepeatResult RepeatMetricsObserver::result() const {
@@ -68,6 +85,8 @@ RepeatResult RepeatMetricsObserver::result() const {
   s.collisions = collisions_;
   s.obstacle_stops = obstacle_stops_;
   s.closest_approach_m = closest_;
+  s.rejoin_m = rejoin_;
+  if (rejoin_ && !rejoined_) s.rejoin_m = std::numeric_limits<double>::infinity();
   eval::summarizeRepeat(samples_, s);
   out.gt = gt_;
   out.faults = faults_;

@@ -50,6 +50,8 @@ class RepeatMetricsObserver final : public runtime::Observer {
   RepeatResult result() const;
 
  private:
+  void trackRejoin(const std::optional<double>& past_obstacle, double lateral);
+
   std::string name_;
   eval::GroundTrack track_;
   TruthProjector projector_;
@@ -62,6 +64,9 @@ class RepeatMetricsObserver final : public runtime::Observer {
   std::optional<std::size_t> first_collisions_;  ///< the simulator's count at the pass start
   std::size_t collisions_ = 0;
   std::optional<double> closest_;  ///< to an obstacle of the pass
+  std::optional<double> past_;     ///< past the last obstacle's far edge, last frame
+  bool rejoined_ = true;           ///< back on the path since the last obstacle passed
+  std::optional<double> rejoin_;   ///< the longest way back (eval::RepeatSummary::rejoin_m)
   bool completed_ = false;
   std::string outcome_;
   runtime::SensorFaultCounts faults_;

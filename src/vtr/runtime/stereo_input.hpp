@@ -22,6 +22,9 @@ struct GroundTruth {
   /// ... and the closest its body came to an object put on the route for this pass since
   /// the last frame (m; none: no such object stands).
   std::optional<double> obstacle_clearance_m;
+  /// ... and how far it is past the far edge of the one it passed last (m along the route;
+  /// none before it).
+  std::optional<double> past_obstacle_m;
 };
 
 struct StereoInput {

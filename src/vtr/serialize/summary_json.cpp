@@ -1,4 +1,6 @@
 // toJson() of json.hpp for the route catalogue and the measured summaries.
+#include <cmath>
+
 #include "vtr/serialize/json.hpp"
 
 namespace vtr::serialize {
@@ -65,7 +67,9 @@ Json toJson(const eval::RepeatSummary& s) {
           {"obstacle_stops", s.obstacle_stops},
           {"closest_approach_m",
            s.closest_approach_m ? rounded(*s.closest_approach_m, 3) : Json(nullptr)},
-          {"detours", s.detours}};
+          {"detours", s.detours},
+          {"rejoin_m", s.rejoin_m && std::isfinite(*s.rejoin_m) ? Json(rounded(*s.rejoin_m, 2))
+                                                                : Json(nullptr)}};
 }
 
 Json toJson(const eval::LocalizationSummary& s) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "vtr/sim/object_footprint.hpp"
 #include "vtr/sim/projection.hpp"
 
 namespace vtr::sim {
@@ -80,6 +81,20 @@ void Simulator::updateObstacles(double dt) {
   }
 }
 
+std::optional<double> Simulator::pastObstacle() const {
+  const RoverState& now = rover_->state();
+  std::optional<double> out;
+  for (const PlacedObstacle& p : obstacles_) {
+    const RoutePoint at = world_->route().at(p.obstacle.route_s);
+    const Vec2 tangent(std::cos(at.heading), std::sin(at.heading));
+    const double past = tangent.dot(Vec2(now.x, now.y) - p.obstacle.object.centre) -
+                        footprintRadius(p.obstacle.object);
+    constexpr double kFar = 30.0;  // m: the route may have turned; long past it anyway
+    if (past >= 0.0 && past <= kFar && (!out || past < *out)) out = past;
+  }
+  return out;
+}
+
 Simulator::~Simulator() = default;
 
 void Simulator::placeAtStart(const StartOffset& offset) {
@@ -132,6 +147,7 @@ StepResult Simulator::render() {
   r.collisions = collisions_;
   if (!clearance_) updateObstacles(0.0);  // placed or rendered without driving
   r.obstacle_clearance_m = clearance_;
+  r.past_obstacle_m = pastObstacle();
   clearance_.reset();
   streamer_->update(r.T_w_c.translation());
   const camera::StereoRig& rig = config_.camera.rig;

@@ -46,6 +46,9 @@ struct StepResult {
   /// Closest the body came to an obstacle of the pass since the last render (m; none: the
   /// pass has none standing).
   std::optional<double> obstacle_clearance_m;
+  /// How far the vehicle origin is past the far edge of the obstacle it passed last (m along
+  /// the route there; none before the first, or 30 m past it).
+  std::optional<double> past_obstacle_m;
 };
 
 /// Where to put the rover relative to the route: `along` metres from its
@@ -107,6 +110,7 @@ class Simulator {
   std::size_t collisions_ = 0;
   double last_contact_t_ = -1e9;
   std::optional<double> clearance_;  ///< to the obstacles, since the last render
+  std::optional<double> pastObstacle() const;
   FrameEffects effects_;
   RoverState previous_;  ///< state at the last render (start of the blur)
   double previous_t_ = 0.0;

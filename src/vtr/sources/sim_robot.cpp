@@ -179,7 +179,8 @@ std::optional<runtime::StereoInput> SimRobot::next() {
   runtime::StereoInput in;
   in.pair = std::move(r.pair);
   in.pair.stamp += stamp_offset_;
-  in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c, r.collisions, r.obstacle_clearance_m};
+  in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c, r.collisions, r.obstacle_clearance_m,
+                                  r.past_obstacle_m};
   in.source_ms = msSince(start);
   if (config_.filter) in = config_.filter(std::move(in), frames_);
   ++frames_;
