@@ -25,7 +25,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ ${#worlds[@]} -gt 0 ] || worlds=(paper-route yard)
-vtr=build/current/apps/vtr/vtr
+vtr=${VTR:-build/current/apps/vtr/vtr}  # VTR=path: another build
 [ -x "$vtr" ] || { echo "bench_obstacles: $vtr not built (run scripts/setup.sh)" >&2; exit 2; }
 mkdir -p "$out"
 printf 'repeat:\n  obstacles:\n    wait_timeout_s: 3.0\n' >"$out/config.yaml"
