@@ -51,6 +51,7 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   stage_sums_[3] += s->times.control_ms;
   handoffs_ = r.handoffs;
   obstacle_stops_ = r.obstacle.stops;
+  detours_ = r.obstacle.detours;
   if (!first_collisions_) first_collisions_ = s->truth->collisions;
   collisions_ = s->truth->collisions - *first_collisions_;
   if (const auto& c = s->truth->obstacle_clearance_m)
@@ -84,6 +85,7 @@ RepeatResult RepeatMetricsObserver::result() const {
   s.handoffs = handoffs_;
   s.collisions = collisions_;
   s.obstacle_stops = obstacle_stops_;
+  s.detours = detours_;
   s.closest_approach_m = closest_;
   s.rejoin_m = rejoin_;
   if (rejoin_ && !rejoined_) s.rejoin_m = std::numeric_limits<double>::infinity();

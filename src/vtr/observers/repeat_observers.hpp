@@ -61,6 +61,7 @@ class RepeatMetricsObserver final : public runtime::Observer {
   double stage_sums_[4] = {0, 0, 0, 0};  // extract, odometry, localize, control
   std::size_t handoffs_ = 0;
   std::size_t obstacle_stops_ = 0;
+  std::size_t detours_ = 0;
   std::optional<std::size_t> first_collisions_;  ///< the simulator's count at the pass start
   std::size_t collisions_ = 0;
   std::optional<double> closest_;  ///< to an obstacle of the pass

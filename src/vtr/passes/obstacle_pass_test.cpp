@@ -1,8 +1,10 @@
-// Closed loop through the rendered images: a box on the taught path stops the repeat before
-// it (never touching it) and the repeat drives on and completes once the box is removed; a
-// box that stays ends the pass, stopped for the obstacle, after obstacles.wait_timeout_s, or,
-// with on_blocked return_home, turns the rover back to the start; a turn back half way
-// brings it back to the start on the taught path.
+// Closed loop through the rendered images: a box across the taught path (no room to go
+// around within obstacles.detour.max_offset) stops the repeat before it (never touching it)
+// and the repeat drives on and completes once the box is removed; a box that stays ends the
+// pass, stopped for the obstacle, after obstacles.wait_timeout_s, or, with on_blocked
+// return_home, turns the rover back to the start; a box that leaves room is driven around
+// and the rover is back on the taught path soon after it; a turn back half way brings it
+// back to the start on the taught path.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -38,14 +40,17 @@ const Taught& taught() {
   return t;
 }
 
-sim::Obstacle boxOnTheRoute(const sim::WorldSpec& spec, bool clears) {
+/// A box 0.6 m along the route, `width` across, its centre `left` of the route.
+sim::Obstacle boxOnTheRoute(const sim::WorldSpec& spec, bool clears, double width = 1.3,
+                            double left = 0.0) {
   const sim::World world(spec);
   const sim::RoutePoint at = world.route().at(kBoxAt);
   sim::Obstacle o;
   o.object.kind = sim::Object::Kind::kBox;
-  o.object.centre = sim::Vec2(at.x, at.y);
-  o.object.yaw = at.heading + 0.3;
-  o.object.size = {0.6, 0.5, 0.5};
+  o.object.centre =
+      sim::Vec2(at.x - std::sin(at.heading) * left, at.y + std::cos(at.heading) * left);
+  o.object.yaw = at.heading;
+  o.object.size = {0.6, width, 0.5};  // across: 0.65 m either side needs a 1.4 m offset
   o.object.surface.material = sim::Material::kConcrete;
   o.route_s = kBoxAt;
   o.clears = clears;
@@ -107,6 +112,32 @@ TEST(ObstaclePass, ABoxThatStaysTurnsTheRoverBackHomeWithReturnHome) {
   EXPECT_NEAR(s.distance_m, 2.0 * (kBoxAt - 0.3 - 0.5 - 0.8), 1.0);
   EXPECT_LT(endFromStart(r, taught()), 0.3);
   EXPECT_LT(s.lateral.max, 0.4);
+}
+
+TEST(ObstaclePass, ABoxThatLeavesRoomIsDrivenAroundAndTheRoverRejoinsThePath) {
+  const Taught& t = taught();
+  SimRepeatOptions o;
+  o.map = t.map;
+  o.changes = "obstacle-side (test box)";
+  sim::AppearanceConfig appearance;
+  appearance.obstacles = {boxOnTheRoute(t.world, false, 0.5, 0.45)};  // near edge 0.2 m left
+  o.appearance = appearance;
+  o.progress = false;
+  const observers::RepeatResult r = repeatInSim(t.world, t.teach.gt, o);
+  const eval::RepeatSummary& s = r.summary;
+  std::cout << "detour: " << s.outcome << ", " << s.detours << " detours, closest approach "
+            << s.closest_approach_m.value_or(-1) << " m, back on the path "
+            << s.rejoin_m.value_or(-1) << " m past it, lateral max " << s.lateral.max << " m\n";
+  EXPECT_TRUE(s.completed) << s.outcome;
+  EXPECT_EQ(s.detours, 1u);
+  EXPECT_EQ(s.obstacle_stops, 0u);
+  EXPECT_EQ(s.collisions, 0u);
+  ASSERT_TRUE(s.closest_approach_m.has_value());
+  EXPECT_GE(*s.closest_approach_m, 0.15);  // planned 0.35 m from the nearest point seen
+  EXPECT_GE(s.lateral.max, 0.4);           // it did go around (planned 0.2 + 0.4 + 0.35)
+  EXPECT_LE(s.lateral.max, 1.1);           // within obstacles.detour.max_offset and a margin
+  ASSERT_TRUE(s.rejoin_m.has_value());
+  EXPECT_LE(*s.rejoin_m, 5.0);  // back within 0.10 m of the taught path 5 m past it
 }
 
 TEST(ObstaclePass, ATurnBackHalfWayBringsTheRoverBackToTheStart) {
