@@ -34,16 +34,31 @@ const DetourProfile& DetourPlanner::update(const std::vector<ObstacleCell>& cell
     no_room_ = false;
     return profile_;
   }
+  if (!active() && !due(blocking, vehicle_s)) {  // not yet: more of it comes into view
+    no_room_ = false;
+    return profile_;
+  }
   const auto start = std::chrono::steady_clock::now();
   std::optional<DetourProfile> p = plan(cells, blocking, vehicle_s);
   no_room_ = !p;
   if (p) {
     if (!active()) ++detours_;
     profile_ = std::move(*p);
+  } else if (active() && vehicle_s < profile_.begin()) {
+    profile_ = {};  // not begun: stop before it on the taught path
   }
   last_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return profile_;
+}
+
+bool DetourPlanner::due(const std::vector<ObstacleCell>& blocking, double vehicle_s) const {
+  double c0 = std::numeric_limits<double>::infinity();
+  for (const ObstacleCell& c : blocking) c0 = std::min(c0, c.s_min);
+  const DetourConfig& d = config_.detour;
+  const double ramp_begin = c0 - config_.vehicle_front - d.along_margin - d.ramp_in;
+  constexpr double kLead = 0.25;  // m: a few frames' driving before the ramp must begin
+  return ramp_begin <= vehicle_s + kLead;
 }
 
 std::optional<DetourProfile> DetourPlanner::candidate(double offset, double full_begin,

@@ -12,8 +12,10 @@
 // its length (front and rear). The smallest |o*| wins; once the vehicle is on a detour it
 // keeps its side. The back of the obstacle is not seen (the camera sees its face): it is
 // taken to reach assumed_depth beyond the farthest point seen, and the profile is extended
-// when more of it comes into view. No offset that fits: no detour, the check stops the
-// vehicle before the obstacle as without one.
+// when more of it comes into view. The choice waits until the ramp in must begin (a face
+// seen in part far ahead would send the vehicle to the wrong side). No offset that fits: no
+// detour (one not yet begun is dropped), the check stops the vehicle before the obstacle as
+// without one.
 //
 //   top view       taught path ----------------------------------------
 //                          \__________________/        ___  cells of the obstacle
@@ -64,6 +66,10 @@ class DetourPlanner {
   void reset();
 
  private:
+  /// Whether a detour around the blocking cells must be decided now: its ramp in would begin
+  /// within a few frames. Until then the vehicle drives on (slowing if it must) and sees more
+  /// of the obstacle: a face seen in part at 6 m would send it to the wrong side.
+  bool due(const std::vector<ObstacleCell>& blocking, double vehicle_s) const;
   std::optional<DetourProfile> plan(const std::vector<ObstacleCell>& cells,
                                     const std::vector<ObstacleCell>& blocking,
                                     double vehicle_s) const;

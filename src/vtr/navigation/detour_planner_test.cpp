@@ -117,10 +117,27 @@ TEST(DetourPlanner, NoRoomWithinTheCorridorOrTooLateToSwerveMeansNoDetour) {
   EXPECT_TRUE(narrow.frame({cell(5.0, 5.2, -0.1, 0.3)}, 0.0).empty());
 }
 
+TEST(DetourPlanner, WaitsUntilTheRampMustBeginAndDropsADetourNotBegunWhenNoneFits) {
+  Plan r;
+  const ObstacleCell left_half = cell(6.0, 6.2, -0.65, 0.1), right_half = cell(6.0, 6.2, 0.1, 0.65);
+  EXPECT_TRUE(r.frame({left_half}, 0.0).empty());  // half its face, 6 m ahead: wait
+  EXPECT_FALSE(r.planner.noRoom());
+  const DetourProfile& p = r.frame({left_half}, 1.0);  // its ramp begins at 1.2 m: decide
+  ASSERT_FALSE(p.empty());
+  EXPECT_GT(p.peak(), 0.0);  // left of what it has seen
+  EXPECT_NEAR(p.begin(), 6.0 - 0.8 - 4.0, 1e-9);
+  // The rest of the face before the ramp begins: 1.3 m across, no room either side.
+  EXPECT_TRUE(r.frame({left_half, right_half}, 1.1).empty());
+  EXPECT_TRUE(r.planner.noRoom());
+  EXPECT_DOUBLE_EQ(r.planner.profile().offsetAt(3.0), 0.0);  // on the taught path, to stop
+}
+
 TEST(DetourPlanner, ADetourUnderWayKeepsItsSideAndGrowsWithWhatComesIntoView) {
   Plan r;
   std::vector<ObstacleCell> cells{cell(6.0, 6.2, -0.02, 0.3)};
-  ASSERT_NEAR(r.frame(cells, 0.0).peak(), -0.7, 1e-9);
+  EXPECT_TRUE(r.frame(cells, 0.0).empty());  // its ramp would begin 1.2 m on: not decided yet
+  EXPECT_FALSE(r.planner.noRoom());
+  ASSERT_NEAR(r.frame(cells, 1.0).peak(), -0.7, 1e-9);
   r.frame(cells, 2.5);  // on the way out
   const double o = r.planner.profile().offsetAt(2.5);
   EXPECT_LT(o, -0.05);

@@ -76,13 +76,31 @@ void ObstacleGuard::observe(const std::vector<CorridorPlace>& points) {
     h.extent.lat_min = std::min(h.extent.lat_min, p.lateral);
     h.extent.lat_max = std::max(h.extent.lat_max, p.lateral);
   }
+  const auto widen = [](ObstacleCell& e, const ObstacleCell& by) {
+    e.s_min = std::min(e.s_min, by.s_min);
+    e.s_max = std::max(e.s_max, by.s_max);
+    e.lat_min = std::min(e.lat_min, by.lat_min);
+    e.lat_max = std::max(e.lat_max, by.lat_max);
+  };
   for (const auto& [key, h] : frame) {
     if (h.n < config_.min_points) continue;
     Cell& cell = cells_[key];
+    if (cell.hits == 0) cell.extent = h.extent;
+    widen(cell.extent, h.extent);  // all it was seen to hold
     ++cell.hits;
     cell.empty = -1;  // hit this frame (forget() skips it)
     cell.centre = {h.sum.route_s / h.n, h.sum.lateral / h.n, h.sum.height / h.n};
-    cell.extent = h.extent;
+  }
+  // An obstacle's edges are where its points are sparse (a rock's silhouette): too few in a
+  // cell to hit it, beside a confirmed cell they widen that one, so a detour keeps its
+  // clearance from the whole object.
+  for (const auto& [key, h] : frame) {
+    if (h.n >= config_.min_points) continue;
+    for (const long side : {-1L, 1L}) {
+      const auto it = cells_.find({key.first, key.second + side});
+      if (it != cells_.end() && it->second.hits >= config_.confirm_frames)
+        widen(it->second.extent, h.extent);
+    }
   }
 }
 

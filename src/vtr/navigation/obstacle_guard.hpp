@@ -90,7 +90,7 @@ class ObstacleGuard {
  private:
   struct Cell {
     CorridorPlace centre;  ///< where its points were (mean of the last hit)
-    ObstacleCell extent;   ///< and their extent
+    ObstacleCell extent;   ///< and the extent of all its points (and sparse ones beside it)
     int hits = 0;          ///< frames it was hit in
     int empty = 0;         ///< frames in a row in view and not hit, since the last hit
   };

@@ -233,5 +233,19 @@ TEST(ObstacleGuard, ABoxThatLeavesRoomIsGoneAroundAndOneAcrossThePathIsStoppedFo
   EXPECT_TRUE(across.guard.detour().empty());
 }
 
+TEST(ObstacleGuard, SparsePointsBesideAnObstacleWidenItForTheDetour) {
+  Check r;
+  r.config = ObstacleConfig{};
+  r.guard = ObstacleGuard(r.config, kRig);
+  // A box 0.05 to 0.55 m left, and its edge towards the path seen by one point a frame
+  // (too few to hit a cell of its own) at 0.1 m right.
+  auto scene = plus(ground(r.corridor, 0.5, 9.0), box(5.0, 0.3));
+  scene.push_back({5.0, -0.1, 0.3});
+  r.frame(scene);
+  const ObstacleStatus& s = r.frame(scene);
+  EXPECT_EQ(s.state, ObstacleState::kDetouring);
+  EXPECT_LE(s.detour_peak, -0.1 - 0.4 - 0.35);  // clear of the sparse edge too
+}
+
 }  // namespace
 }  // namespace vtr::navigation
