@@ -116,7 +116,8 @@ RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
          "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
          "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
          "render_ms,experience_inliers,experiences_selected,carried,reason,status,obstacle_state,"
-         "obstacle_distance,obstacle_points,true_obstacle_clearance,true_collisions\n";
+         "obstacle_distance,obstacle_points,true_obstacle_clearance,true_collisions,detour_offset,"
+         "obstacle_check_ms,detour_plan_ms\n";
 }
 
 RepeatLogObserver::~RepeatLogObserver() {
@@ -137,14 +138,17 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const std::string why = skipped ? "frame skipped: " + s->frame_fault : r.localization_reason;
   const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
-  char obstacle[160];
+  char obstacle[256];
   const navigation::ObstacleStatus& o = r.obstacle;
   const std::optional<double>& clearance = s->truth->obstacle_clearance_m;
-  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu\n",
+  char detour[96] = ",,,";  // a skipped frame was not checked
+  if (!skipped)
+    std::snprintf(detour, sizeof detour, ",%.3f,%.3f,%.3f", o.detour_offset, o.check_ms, o.plan_ms);
+  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu%s\n",
                 skipped ? "" : std::string(navigation::toString(o.state)).c_str(),
                 !skipped && o.distance_m ? std::to_string(*o.distance_m).c_str() : "",
                 skipped ? 0 : o.points, clearance ? std::to_string(*clearance).c_str() : "",
-                s->truth->collisions);
+                s->truth->collisions, detour);
   if (skipped) {  // what happened to it: no pose, no localization, only the truth
     std::snprintf(line, sizeof(line),
                   "%zu,%.3f,,,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,%.4f,%.4f,%s,,,,,,,,"
