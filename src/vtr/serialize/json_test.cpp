@@ -152,6 +152,40 @@ TEST(Json, SnapshotHasTheStateTheConsoleShows) {
   EXPECT_EQ(Json::parse(j.dump())["mode"], "repeating") << "what it writes parses back";
 }
 
+TEST(Json, TheRepeatCarriesTheObstacleCheckAndItsDetour) {
+  navigation::RepeatFrame r;
+  r.obstacle.state = navigation::ObstacleState::kDetouring;
+  r.obstacle.distance_m = 3.14159;
+  r.obstacle.points = 42;
+  r.obstacle.speed_limit = 0.35;
+  r.obstacle.stops = 1;
+  r.obstacle.detour_offset = -0.81234;
+  r.obstacle.detour_peak = -0.95;
+  r.obstacle.detours = 2;
+  r.obstacle.check_ms = 1.2345;
+  r.obstacle.plan_ms = 0.9;
+  const Json o = toJson(r)["obstacle"];
+  EXPECT_EQ(o["state"], "detouring");
+  EXPECT_DOUBLE_EQ(o["distance_m"].get<double>(), 3.142);
+  EXPECT_EQ(o["points"], 42);
+  EXPECT_DOUBLE_EQ(o["speed_limit_mps"].get<double>(), 0.35);
+  EXPECT_EQ(o["stops"], 1);
+  EXPECT_DOUBLE_EQ(o["detour_offset_m"].get<double>(), -0.812);  // + left: 0.81 m right
+  EXPECT_DOUBLE_EQ(o["detour_peak_m"].get<double>(), -0.95);
+  EXPECT_EQ(o["detours"], 2);
+  EXPECT_EQ(o["no_room"], false);
+  EXPECT_DOUBLE_EQ(o["check_ms"].get<double>(), 1.23);
+  navigation::RepeatFrame blocked;
+  blocked.obstacle.state = navigation::ObstacleState::kStopped;
+  blocked.obstacle.no_room = true;
+  const Json b = toJson(blocked)["obstacle"];
+  EXPECT_EQ(b["no_room"], true);
+  EXPECT_TRUE(b["distance_m"].is_null());
+  EXPECT_TRUE(b["speed_limit_mps"].is_null()) << "unlimited";
+  EXPECT_DOUBLE_EQ(b["detour_offset_m"].get<double>(), 0.0);
+  EXPECT_EQ(b["detours"], 0);
+}
+
 TEST(Json, CommandResultsCarryTheirCode) {
   const Json refused =
       toJson(runtime::refusedResult(runtime::Refusal::kNoSuchRoute, "no route 'x'"));

@@ -52,7 +52,12 @@ Json toJson(const navigation::ObstacleStatus& o) {
           {"points", o.points},
           {"speed_limit_mps", rounded(o.speed_limit, 3)},
           {"stopped_s", rounded(o.stopped_s, 2)},
-          {"stops", o.stops}};
+          {"stops", o.stops},
+          {"detour_offset_m", rounded(o.detour_offset, 3)},
+          {"detour_peak_m", rounded(o.detour_peak, 3)},
+          {"detours", o.detours},
+          {"no_room", o.no_room},
+          {"check_ms", rounded(o.check_ms, 2)}};
 }
 
 Json toJson(const navigation::RepeatFrame& r) {
