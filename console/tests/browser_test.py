@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """The console in a real browser (Debian's chromium and chromium-driver, python3-selenium).
 
-Starts `vtr console` on the simulator on a free loopback port, teaches about 10 m with the
-page's buttons, ends the teach, resets the rover to the start with an offset, starts a repeat,
-watches the robot marker move and the lateral plot grow, presses STOP and checks through the
-API that the command is zero within 0.2 s. Screenshots go to ARTIFACTS (teaching.png,
-repeating.png, stopped.png). Everything it starts it stops, by process id.
+Starts `vtr console` on the simulator on a free loopback port, checks the page's obstacle
+status line on hand-made states, teaches about 10 m with the page's buttons, ends the teach,
+resets the rover to the start with an offset, starts a repeat, watches the robot marker move
+and the lateral plot grow, presses STOP and checks through the API that the command is zero
+within 0.2 s. Screenshots go to ARTIFACTS (teaching.png, repeating.png, stopped.png).
+Everything it starts it stops, by process id.
 
 Usage: browser_test.py VTR ARTIFACTS
 """
@@ -26,6 +27,20 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import Select
 
 TEACH_M = 10.0
+
+# The status line of the obstacle check (state.repeat.obstacle) the page shows.
+OBSTACLE = {"state": "clear", "distance_m": None, "points": 0, "speed_limit_mps": None,
+            "stopped_s": 0.0, "stops": 0, "detour_offset_m": 0.0, "detour_peak_m": 0.0,
+            "detours": 0, "no_room": False, "check_ms": 1.0}
+OBSTACLE_TEXTS = [
+    ({"state": "detouring", "detour_offset_m": -0.812, "detour_peak_m": -0.9, "stops": 1,
+      "detours": 2}, "detouring 0.8 m right (1 stop, 2 detours)"),
+    ({"state": "detouring", "detour_offset_m": 0.48, "detours": 1}, "detouring 0.5 m left (1 detour)"),
+    ({"state": "stopped", "distance_m": 1.234, "stopped_s": 3.4, "stops": 1, "no_room": True},
+     "stopped, 1.23 m ahead, waiting 3 s, no room to go around (1 stop)"),
+    ({"state": "slowing", "distance_m": 4.5}, "slowing, 4.50 m ahead"),
+    ({"state": "off"}, "not checked"),
+]
 
 
 def free_port():
@@ -80,6 +95,10 @@ def run(vtr, artifacts, work):
         el = lambda name: driver.find_element(By.ID, name)
         wait_for("the live stream", lambda: el("link").text == "live", 30)
         wait_for("the camera", lambda: int(el("camera").get_attribute("data-frames") or 0) > 2, 60)
+        for fields, want in OBSTACLE_TEXTS:
+            got = driver.execute_script("return obstacleText({obstacle: arguments[0]})",
+                                        dict(OBSTACLE, **fields))
+            assert got == want, f"obstacle status {fields}: {got!r}, not {want!r}"
 
         name = el("teach-name")
         name.clear()

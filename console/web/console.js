@@ -44,6 +44,24 @@ async function command(body) {
 
 const fmt = (x, d = 2) => (x === null || x === undefined || Number.isNaN(x)) ? '-' : Number(x).toFixed(d);
 
+const count = (n, one, many) => n + ' ' + (n === 1 ? one : many);
+
+/// The obstacle check of a repeat frame (state.repeat.obstacle, docs/console.md) as one line:
+/// "detouring 0.8 m right (1 stop, 2 detours)"; a detour's offset is + left.
+function obstacleText(r) {
+  const ob = r && r.obstacle;
+  if (!ob || ob.state === 'off') return r ? 'not checked' : '-';
+  const side = (m) => fmt(Math.abs(m), 1) + ' m ' + (m < 0 ? 'right' : 'left');
+  const counts = [];
+  if (ob.stops) counts.push(count(ob.stops, 'stop', 'stops'));
+  if (ob.detours) counts.push(count(ob.detours, 'detour', 'detours'));
+  return (ob.state === 'detouring' ? 'detouring ' + side(ob.detour_offset_m) : ob.state) +
+      (ob.distance_m !== null ? ', ' + fmt(ob.distance_m, 2) + ' m ahead' : '') +
+      (ob.state === 'stopped' ? ', waiting ' + fmt(ob.stopped_s, 0) + ' s' : '') +
+      (ob.no_room ? ', no room to go around' : '') +
+      (counts.length ? ' (' + counts.join(', ') + ')' : '');
+}
+
 function showState(s) {
   view.state = s;
   const mode = $('mode');
@@ -59,11 +77,7 @@ function showState(s) {
       ' (' + r.inliers + ' inliers)' : t ? (t.tracked ? 'VO tracked' : 'VO predicted') + ' (' + t.vo_inliers + ')' : '-';
   $('vo-alone').textContent = r ? fmt(r.unlocalized_distance_m, 1) + ' of ' +
       fmt(s.limits.max_unlocalized_distance_m, 1) + ' m' : '-';
-  const ob = r && r.obstacle;
-  $('obstacle').textContent = !ob || ob.state === 'off' ? (r ? 'not checked' : '-') :
-      ob.state + (ob.distance_m !== null ? ', ' + fmt(ob.distance_m, 2) + ' m ahead' : '') +
-      (ob.state === 'stopped' ? ', waiting ' + fmt(ob.stopped_s, 0) + ' s' : '') +
-      (ob.stops ? ' (' + ob.stops + (ob.stops === 1 ? ' stop)' : ' stops)') : '');
+  $('obstacle').textContent = obstacleText(r);
   $('lateral').textContent = r ? fmt(r.lateral_error_m, 3) + ' m, ' + fmt(r.heading_error_deg, 1) + '°' : '-';
   $('true-lateral').textContent = s.truth && s.truth.lateral_error_m !== null ? fmt(s.truth.lateral_error_m, 3) + ' m' : '-';
   $('command').textContent = 'v ' + fmt(s.command.v, 2) + ' m/s, ω ' + fmt(s.command.omega, 2) + ' rad/s';
