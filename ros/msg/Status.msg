@@ -25,10 +25,12 @@ float64 route_distance_m   # along the route in the driving direction
 float64 route_to_go_m
 float64 unlocalized_distance_m
 string route_state
-# Obstacle check ahead (forward repeats): off, clear, slowing, stopped
+# Obstacle check ahead (forward repeats): off, clear, slowing, stopped, detouring
 string obstacle_state
 float64 obstacle_distance_m  # front to the nearest obstacle along the route (-1: none seen)
 uint32 obstacle_stops        # stops for an obstacle in this pass
+float64 detour_offset_m      # + left: the detour's offset from the taught path here (0: on it)
+uint32 detours               # detours around an obstacle begun in this pass
 # Teach (while a teach runs)
 float64 taught_length_m
 uint32 submaps_written

@@ -140,6 +140,25 @@ TEST(Messages, StatusOfAnIdleSnapshot) {
   EXPECT_EQ(m.stop_code, "none");
 }
 
+TEST(Messages, StatusOfARepeatCarriesTheObstacleCheckAndItsDetour) {
+  runtime::Snapshot s;
+  s.mode = runtime::Mode::kRepeating;
+  auto r = std::make_shared<navigation::RepeatFrame>();
+  r->submap = map::SubmapId{12};
+  r->obstacle.state = navigation::ObstacleState::kDetouring;
+  r->obstacle.stops = 1;
+  r->obstacle.detour_offset = -0.8;
+  r->obstacle.detours = 2;
+  s.repeat = r;
+  const vtr_msgs::Status m = statusOf(s, "base_link");
+  EXPECT_EQ(m.submap, 12);
+  EXPECT_EQ(m.obstacle_state, "detouring");
+  EXPECT_DOUBLE_EQ(m.obstacle_distance_m, -1.0);  // none in the way of the detour
+  EXPECT_EQ(m.obstacle_stops, 1u);
+  EXPECT_DOUBLE_EQ(m.detour_offset_m, -0.8);  // 0.8 m right of the taught path
+  EXPECT_EQ(m.detours, 2u);
+}
+
 TEST(RosGeometry, PoseRoundTrip) {
   const geometry::Transform T = geometry::makeTransform(
       Eigen::AngleAxisd(0.7, geometry::Vec3(0.2, 0.3, 0.9).normalized()).toRotationMatrix(),

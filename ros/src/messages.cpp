@@ -34,6 +34,8 @@ vtr_msgs::Status statusOf(const runtime::Snapshot& s, const std::string& vehicle
     m.obstacle_state = std::string(navigation::toString(r->obstacle.state));
     m.obstacle_distance_m = r->obstacle.distance_m.value_or(-1.0);
     m.obstacle_stops = static_cast<std::uint32_t>(r->obstacle.stops);
+    m.detour_offset_m = r->obstacle.detour_offset;
+    m.detours = static_cast<std::uint32_t>(r->obstacle.detours);
   }
   if (const auto& t = s.teach) {
     m.taught_length_m = t->length_m;
