@@ -49,6 +49,7 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   stage_sums_[1] += s->times.odometry_ms;
   stage_sums_[2] += s->times.localize_ms;
   stage_sums_[3] += s->times.control_ms;
+  noteEvents(*s, r);
   handoffs_ = r.handoffs;
   obstacle_stops_ = r.obstacle.stops;
   detours_ = r.obstacle.detours;
@@ -71,6 +72,29 @@ void RepeatMetricsObserver::trackRejoin(const std::optional<double>& past, doubl
   if (std::abs(lateral) < eval::kRejoinLateral) {
     rejoined_ = true;
     rejoin_ = std::max(*rejoin_, *past);
+  }
+}
+
+void RepeatMetricsObserver::noteEvents(const runtime::Snapshot& s,
+                                       const navigation::RepeatFrame& r) {
+  const navigation::ObstacleStatus& o = r.obstacle;
+  // A skipped frame carries the last record: the vehicle drives on along the same path.
+  detouring_.push_back(o.state == navigation::ObstacleState::kDetouring || o.detour_offset != 0.0);
+  if (s.processed) {
+    const bool stopped = o.state == navigation::ObstacleState::kStopped;
+    if (stopped && !obstacle_stopped_) obstacle_stops_m_.push_back(driven_);
+    obstacle_stopped_ = stopped;
+  }
+  // The pass asks to turn back on its last frame; a turn back by command shows only in the
+  // outcome of the pass it ended, which the first frames of the repeat back carry.
+  const runtime::PassOutcome* last = s.last_outcome.get();
+  if (s.processed && r.turn_back && s.pass != turned_back_) {
+    turn_backs_m_.push_back(driven_);
+    turned_back_ = s.pass;
+  } else if (last && last->code == runtime::StopCode::kTurnedBack && last->pass != s.pass &&
+             last->route == s.route && last->pass != turned_back_) {
+    turn_backs_m_.push_back(driven_);
+    turned_back_ = last->pass;
   }
 }
 
@@ -98,6 +122,9 @@ RepeatResult RepeatMetricsObserver::result() const {
     out.track.heading_deg.push_back(sample.heading_true * kDeg);
     out.track.localized.push_back(sample.localized);
   }
+  out.track.detouring = detouring_;
+  out.track.obstacle_stops_m = obstacle_stops_m_;
+  out.track.turn_backs_m = turn_backs_m_;
   const double n = double(std::max<std::size_t>(1, samples_.size()));
   out.track.stage_mean_ms = {{"extract", stage_sums_[0] / n},
                              {"odometry", stage_sums_[1] / n},

@@ -51,6 +51,8 @@ class RepeatMetricsObserver final : public runtime::Observer {
 
  private:
   void trackRejoin(const std::optional<double>& past_obstacle, double lateral);
+  /// Detours, obstacle stops and turn backs along the distance driven.
+  void noteEvents(const runtime::Snapshot& s, const navigation::RepeatFrame& r);
 
   std::string name_;
   eval::GroundTrack track_;
@@ -62,6 +64,10 @@ class RepeatMetricsObserver final : public runtime::Observer {
   std::size_t handoffs_ = 0;
   std::size_t obstacle_stops_ = 0;
   std::size_t detours_ = 0;
+  std::vector<bool> detouring_;                          ///< per sample
+  std::vector<double> obstacle_stops_m_, turn_backs_m_;  ///< driven_ where they happened
+  bool obstacle_stopped_ = false;                        ///< on the last processed frame
+  runtime::PassId turned_back_;                          ///< the last pass marked turning back
   std::optional<std::size_t> first_collisions_;  ///< the simulator's count at the pass start
   std::size_t collisions_ = 0;
   std::optional<double> closest_;  ///< to an obstacle of the pass

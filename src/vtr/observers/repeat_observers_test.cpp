@@ -1,5 +1,6 @@
 // Unit tests of the repeat observers on hand-made snapshots of a straight 20 m teach track:
-// the summary's obstacle counts and the CSV log's obstacle columns.
+// the summary's obstacle counts, where the track says the pass detoured, stopped for an
+// obstacle and turned back, and the CSV log's obstacle columns.
 #include "vtr/observers/repeat_observers.hpp"
 
 #include <gtest/gtest.h>
@@ -78,6 +79,62 @@ TEST(RepeatMetricsObserver, TheSummaryCountsTheObstacleStopsAndDetoursOfThePass)
   const eval::RepeatSummary s = observer.result().summary;
   EXPECT_EQ(s.obstacle_stops, 1u);
   EXPECT_EQ(s.detours, 2u);
+}
+
+TEST(RepeatMetricsObserver, TheTrackHasTheDetoursObstacleStopsAndTurnBacksAlongTheDistance) {
+  RepeatMetricsObserver observer("plain", straightTeach());
+  const auto frame = [&](double x, const navigation::ObstacleStatus& o) {
+    observer.onSnapshot(repeatFrame(x, 0.0, o));
+  };
+  frame(0.0, status(ObstacleState::kClear, 0, 0));
+  frame(1.0, status(ObstacleState::kDetouring, 0, 1));  // the detour begins ahead, offset 0
+  frame(2.0, status(ObstacleState::kDetouring, 0, 1, 0.4));
+  frame(3.0, status(ObstacleState::kSlowing, 0, 1, 0.2));  // still off the path
+  frame(4.0, status(ObstacleState::kClear, 0, 1));
+  frame(5.0, status(ObstacleState::kStopped, 1, 1));
+  frame(5.0, status(ObstacleState::kStopped, 1, 1));  // standing: one stop
+  frame(6.0, status(ObstacleState::kClear, 1, 1));
+  auto asks = std::make_shared<runtime::Snapshot>(
+      *repeatFrame(7.0, 0.0, status(ObstacleState::kStopped, 2, 1)));
+  auto r = std::make_shared<navigation::RepeatFrame>(*asks->repeat);
+  r->turn_back = true;  // timed out: the pass asks to turn back
+  asks->repeat = r;
+  observer.onSnapshot(asks);
+  // The repeat back (pass 2) carries the outcome of pass 1: marked once, at the request.
+  runtime::PassOutcome turned;
+  turned.pass = runtime::PassId{1};
+  turned.code = runtime::StopCode::kTurnedBack;
+  const auto back = [&](double x) {
+    auto s = std::make_shared<runtime::Snapshot>(
+        *repeatFrame(x, 0.0, status(ObstacleState::kOff, 0, 0)));
+    s->pass = runtime::PassId{2};
+    s->last_outcome = std::make_shared<const runtime::PassOutcome>(turned);
+    observer.onSnapshot(s);
+  };
+  back(6.5);
+  back(6.0);
+  const eval::PassTrack t = observer.result().track;
+  EXPECT_EQ(t.detouring, (std::vector<bool>{false, true, true, true, false, false, false, false,
+                                            false, false, false}));
+  ASSERT_EQ(t.obstacle_stops_m.size(), 2u);
+  EXPECT_NEAR(t.obstacle_stops_m[0], 5.0, 1e-9);
+  EXPECT_NEAR(t.obstacle_stops_m[1], 7.0, 1e-9);
+  ASSERT_EQ(t.turn_backs_m.size(), 1u);
+  EXPECT_NEAR(t.turn_backs_m[0], 7.0, 1e-9);
+  EXPECT_NEAR(t.distance.back(), 8.0, 1e-9);
+
+  // A turn back by command shows only in the outcome: the repeat back's own track starts there.
+  RepeatMetricsObserver repeat_back("plain (back)", straightTeach());
+  auto first = std::make_shared<runtime::Snapshot>(
+      *repeatFrame(10.0, 0.0, status(ObstacleState::kOff, 0, 0)));
+  first->pass = runtime::PassId{2};
+  first->last_outcome = std::make_shared<const runtime::PassOutcome>(turned);
+  repeat_back.onSnapshot(first);
+  auto second = std::make_shared<runtime::Snapshot>(*first);
+  second->truth->T_w_v.translation().x() = 9.0;
+  repeat_back.onSnapshot(second);
+  EXPECT_EQ(repeat_back.result().track.turn_backs_m, std::vector<double>{0.0});
+  EXPECT_TRUE(repeat_back.result().track.obstacle_stops_m.empty());
 }
 
 TEST(RepeatLogObserver, TheLogEndsWithTheDetourColumns) {

@@ -21,6 +21,46 @@ using plot::paddedRange;
 using plot::seriesColour;
 
 const Colour kDropout{0.85, 0.1, 0.1, 0.9};
+const Colour kDetour{0.2, 0.7, 0.3, 0.25};
+const Colour kObstacleStop{0.85, 0.0, 0.6};
+const Colour kTurnBack{0.1, 0.1, 0.1};
+
+struct Span {
+  double from_m = 0.0, to_m = 0.0;
+};
+
+/// The stretches of a repeat driven on a detour, in m driven.
+std::vector<Span> detourSpans(const PassTrack& p) {
+  std::vector<Span> spans;
+  for (std::size_t k = 0; k < p.detouring.size() && k < p.distance.size(); ++k) {
+    if (!p.detouring[k]) continue;
+    if (k == 0 || !p.detouring[k - 1]) spans.push_back({p.distance[k], p.distance[k]});
+    spans.back().to_m = p.distance[k];
+  }
+  return spans;
+}
+
+/// Shades a repeat's detours and draws a line at each of its obstacle stops and turn backs,
+/// from y0 to y1 of the axes (under the error curves).
+void markEvents(Axes& ax, const PassTrack& p, double y0, double y1) {
+  for (const Span& s : detourSpans(p)) ax.rect(s.from_m, y0, s.to_m, y1, kDetour);
+  for (double d : p.obstacle_stops_m) ax.polyline({d, d}, {y0, y1}, kObstacleStop, 2.0);
+  for (double d : p.turn_backs_m) ax.polyline({d, d}, {y0, y1}, kTurnBack, 2.0);
+}
+
+/// The legend entries of the marks some repeat has.
+void eventLegend(const std::vector<PassTrack>& repeats, std::vector<std::string>& names,
+                 std::vector<Colour>& colours) {
+  bool detour = false, stop = false, back = false;
+  for (const PassTrack& p : repeats) {
+    detour = detour || !detourSpans(p).empty();
+    stop = stop || !p.obstacle_stops_m.empty();
+    back = back || !p.turn_backs_m.empty();
+  }
+  if (detour) names.push_back("detour"), colours.push_back(kDetour);
+  if (stop) names.push_back("obstacle stop"), colours.push_back(kObstacleStop);
+  if (back) names.push_back("turn back"), colours.push_back(kTurnBack);
+}
 
 std::vector<double> concat(const std::vector<double>& a,
                            const std::vector<std::vector<double>>& rest) {
@@ -82,8 +122,10 @@ void errorFigure(const std::filesystem::path& file, const RepeatReport& r) {
   }
   auto [l0, l1] = paddedRange(concat({}, lat));
   auto [h0, h1] = paddedRange(concat({}, head));
-  Axes top(page, 70, 40, 1300, 300, 0, len, std::min(l0, -0.2), std::max(l1, 0.2));
-  Axes bottom(page, 70, 420, 1300, 300, 0, len, std::min(h0, -5.0), std::max(h1, 5.0));
+  l0 = std::min(l0, -0.2), l1 = std::max(l1, 0.2), h0 = std::min(h0, -5.0), h1 = std::max(h1, 5.0);
+  Axes top(page, 70, 40, 1300, 300, 0, len, l0, l1);
+  Axes bottom(page, 70, 420, 1300, 300, 0, len, h0, h1);
+  for (const PassTrack& p : r.repeats) markEvents(top, p, l0, l1), markEvents(bottom, p, h0, h1);
   std::vector<std::string> names;
   std::vector<Colour> colours;
   for (std::size_t i = 0; i < r.repeats.size(); ++i) {
@@ -97,6 +139,7 @@ void errorFigure(const std::filesystem::path& file, const RepeatReport& r) {
   top.frame("Lateral error to the teach track (ground truth); red: +-0.10 m", "distance driven (m)",
             "m");
   bottom.frame("Heading error to the teach track (ground truth)", "distance driven (m)", "deg");
+  eventLegend(r.repeats, names, colours);
   top.legend(names, colours);
   page.writePng(file.string());
 }
@@ -164,6 +207,28 @@ std::string htmlTable(const std::vector<RepeatSummary>& summaries) {
   return h + "</table>\n";
 }
 
+/// Where each repeat drove a detour, stopped for an obstacle or turned back, as a list under
+/// the error figure ("" when none did).
+std::string eventsHtml(const std::vector<PassTrack>& repeats) {
+  std::string items;
+  for (const PassTrack& p : repeats) {
+    std::string what;
+    const auto add = [&what](const std::string& text) {
+      what += (what.empty() ? "" : "; ") + text;
+    };
+    for (const Span& s : detourSpans(p))
+      add("detour " + fixed(s.from_m, 1) + "-" + fixed(s.to_m, 1) + " m");
+    for (double d : p.obstacle_stops_m) add("obstacle stop at " + fixed(d, 1) + " m");
+    for (double d : p.turn_backs_m) add("turned back at " + fixed(d, 1) + " m");
+    if (!what.empty()) items += "<li>" + p.name + ": " + what + "</li>";
+  }
+  if (items.empty()) return "";
+  return "<p>Along the distance driven: shaded green, driven on a detour around an obstacle; "
+         "magenta line, stopped for an obstacle; black line, turned back (the repeat back "
+         "drives on from there).</p><ul>" +
+         items + "</ul>\n";
+}
+
 /// The long run's figures and their section of index.html ("" when it has none).
 std::string longRunSection(const std::filesystem::path& dir, const RepeatReport& r) {
   std::string html;
@@ -211,9 +276,8 @@ void writeRepeatReport(const std::filesystem::path& dir, const RepeatReport& r) 
       htmlTable(r.summaries) + "<pre>" + r.notes +
       "</pre>\n<h2>Teach corridor (paper Fig. 9)</h2><img src=\"corridor.png\">\n"
       "<h2>Pitch and roll (paper Fig. 8)</h2><img src=\"pitch_roll.png\">\n"
-      "<h2>Tracking errors</h2><img src=\"errors.png\">\n"
-      "<h2>Cost per frame</h2><img src=\"cost.png\">\n" +
-      long_run +
+      "<h2>Tracking errors</h2><img src=\"errors.png\">\n" +
+      eventsHtml(r.repeats) + "<h2>Cost per frame</h2><img src=\"cost.png\">\n" + long_run +
       "<p>Files: summary.json, teach_gt.tum and repeat_*_gt.tum (TUM: t x y z qx qy qz qw, "
       "vehicle frame in the world), repeat_*.csv (per-frame logs).</p></body></html>\n";
   writeText(dir / "index.html", html);

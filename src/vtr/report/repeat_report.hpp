@@ -5,7 +5,8 @@
 //   corridor.png   the teach track widened by +-2 m, every repeat track overlaid,
 //                  localization dropouts in red (Fig. 9)
 //   pitch_roll.png pitch and roll of the teach pass along the route (Fig. 8)
-//   errors.png     ground-truth lateral and heading error against distance
+//   errors.png     ground-truth lateral and heading error against distance, the stretches
+//                  driven on a detour shaded, obstacle stops and turn backs as lines
 //   cost.png       processing cost per frame by stage (mean ms), per repeat
 // and, for the long run (vtr demo --long), the figures of long_run_figures.hpp.
 #include <filesystem>

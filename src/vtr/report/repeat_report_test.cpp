@@ -1,12 +1,15 @@
 // Unit tests of writeRepeatReport(): the four figures at their page sizes, summary.json as
-// serialize::summaryJson() writes it, one HTML table row per repeat, and a clear error when the
-// folder cannot be written.
+// serialize::summaryJson() writes it, one HTML table row per repeat, a repeat's detours,
+// obstacle stops and turn backs marked on the error figure and listed, and a clear error when
+// the folder cannot be written.
 #include "vtr/report/repeat_report.hpp"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -71,6 +74,25 @@ std::pair<int, int> pngSize(const fs::path& file) {
   return size;
 }
 
+struct Rgb {
+  int r = -1, g = -1, b = -1;
+};
+
+/// The colour of pixel (x, y) of an opaque PNG.
+Rgb pixel(const fs::path& file, int x, int y) {
+  cairo_surface_t* png = cairo_image_surface_create_from_png(file.c_str());
+  Rgb c;
+  if (cairo_surface_status(png) == CAIRO_STATUS_SUCCESS) {
+    cairo_surface_flush(png);
+    const unsigned char* row =
+        cairo_image_surface_get_data(png) + y * cairo_image_surface_get_stride(png);
+    const std::uint32_t argb = reinterpret_cast<const std::uint32_t*>(row)[x];
+    c = {int((argb >> 16) & 0xff), int((argb >> 8) & 0xff), int(argb & 0xff)};
+  }
+  cairo_surface_destroy(png);
+  return c;
+}
+
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -128,6 +150,53 @@ TEST(RepeatReport, TheLongRunAddsItsThreeFiguresAndSummaryFields) {
   EXPECT_EQ(count(html, "<img src="), 7u);
   EXPECT_NE(html.find("paper Fig. 6"), std::string::npos);
   EXPECT_NE(html.find("1.79 m"), std::string::npos) << "the final error, |(0.8, 1.6)| m";
+}
+
+TEST(RepeatReport, MarksDetoursObstacleStopsAndTurnBacksAlongTheDistance) {
+  const io::testing::TestFolder dir("report");
+  RepeatReport r = report();
+  eval::PassTrack& p = r.repeats[0];  // 0.5 m per frame, 0 to 49.5 m
+  p.detouring.assign(p.distance.size(), false);
+  for (std::size_t k = 20; k <= 40; ++k) p.detouring[k] = true;  // 10 to 20 m
+  p.obstacle_stops_m = {25.0};
+  p.turn_backs_m = {35.0};
+  writeRepeatReport(dir.path(), r);
+  const fs::path errors = dir.path() / "errors.png";
+  // The panels: lateral at pixels (70, 40, 1300, 300), heading at (70, 420, 1300, 300), both
+  // over 0 to 49.5 m; a line 2 px wide at u covers the whole pixel floor(u).
+  const auto u = [](double m) { return int(std::floor(70.0 + m * 1300.0 / 49.5)); };
+  for (int y : {337, 717}) {  // near the bottom of each panel, clear of the curves
+    const Rgb shaded = pixel(errors, u(15.0), y);
+    EXPECT_NEAR(shaded.r, 204, 3) << y;  // green at 25 % over white
+    EXPECT_NEAR(shaded.g, 236, 3) << y;
+    EXPECT_NEAR(shaded.b, 210, 3) << y;
+    const Rgb plain = pixel(errors, u(22.0), y);
+    EXPECT_EQ(plain.r + plain.g + plain.b, 3 * 255) << "no detour at 22 m";
+    const Rgb stop = pixel(errors, u(25.0), y);
+    EXPECT_GT(stop.r, 150) << y;  // magenta
+    EXPECT_LT(stop.g, 100) << y;
+    EXPECT_GT(stop.b, 80) << y;
+    const Rgb back = pixel(errors, u(35.0), y);
+    EXPECT_LT(std::max({back.r, back.g, back.b}), 100) << y;  // black
+  }
+  // The legend, top right: the two repeats, then detour, obstacle stop and turn back.
+  const Rgb legend_stop = pixel(errors, 1229, 40 + 14 + 16 * 3 - 4);
+  EXPECT_GT(legend_stop.r, 200);
+  EXPECT_LT(legend_stop.g, 30);
+  const Rgb legend_back = pixel(errors, 1229, 40 + 14 + 16 * 4 - 4);
+  EXPECT_LT(legend_back.r, 40);
+  const std::string html = readText(dir.path() / "index.html");
+  EXPECT_NE(html.find("<li>repeat 1: detour 10.0-20.0 m; obstacle stop at 25.0 m; turned back "
+                      "at 35.0 m</li>"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(html.find("repeat 2:"), std::string::npos) << "nothing happened to repeat 2";
+
+  const io::testing::TestFolder none("report");
+  writeRepeatReport(none.path(), report());
+  const Rgb unmarked = pixel(none.path() / "errors.png", u(15.0), 337);
+  EXPECT_EQ(unmarked.r + unmarked.g + unmarked.b, 3 * 255);
+  EXPECT_EQ(readText(none.path() / "index.html").find("detour around"), std::string::npos);
 }
 
 TEST(RepeatReport, UnwritableFolderThrowsNamingTheFile) {
