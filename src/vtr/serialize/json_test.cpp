@@ -64,7 +64,8 @@ TEST(Json, SummaryJsonKeepsItsFieldsAndEscapesAnyText) {
                                            "collisions",
                                            "obstacle_stops",
                                            "closest_approach_m",
-                                           "detours"};
+                                           "detours",
+                                           "rejoin_m"};
   ASSERT_EQ(r.size(), fields.size());
   std::size_t i = 0;
   for (const auto& [key, value] : r.items()) EXPECT_EQ(key, fields[i++]) << "in the old order";
