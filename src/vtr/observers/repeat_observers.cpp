@@ -49,6 +49,7 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   stage_sums_[1] += s->times.odometry_ms;
   stage_sums_[2] += s->times.localize_ms;
   stage_sums_[3] += s->times.control_ms;
+  noteEvents(*s, r);
   handoffs_ = r.handoffs;
   obstacle_stops_ = r.obstacle.stops;
   detours_ = r.obstacle.detours;
@@ -71,6 +72,29 @@ void RepeatMetricsObserver::trackRejoin(const std::optional<double>& past, doubl
   if (std::abs(lateral) < eval::kRejoinLateral) {
     rejoined_ = true;
     rejoin_ = std::max(*rejoin_, *past);
+  }
+}
+
+void RepeatMetricsObserver::noteEvents(const runtime::Snapshot& s,
+                                       const navigation::RepeatFrame& r) {
+  const navigation::ObstacleStatus& o = r.obstacle;
+  // A skipped frame carries the last record: the vehicle drives on along the same path.
+  detouring_.push_back(o.state == navigation::ObstacleState::kDetouring || o.detour_offset != 0.0);
+  if (s.processed) {
+    const bool stopped = o.state == navigation::ObstacleState::kStopped;
+    if (stopped && !obstacle_stopped_) obstacle_stops_m_.push_back(driven_);
+    obstacle_stopped_ = stopped;
+  }
+  // The pass asks to turn back on its last frame; a turn back by command shows only in the
+  // outcome of the pass it ended, which the first frames of the repeat back carry.
+  const runtime::PassOutcome* last = s.last_outcome.get();
+  if (s.processed && r.turn_back && s.pass != turned_back_) {
+    turn_backs_m_.push_back(driven_);
+    turned_back_ = s.pass;
+  } else if (last && last->code == runtime::StopCode::kTurnedBack && last->pass != s.pass &&
+             last->route == s.route && last->pass != turned_back_) {
+    turn_backs_m_.push_back(driven_);
+    turned_back_ = last->pass;
   }
 }
 
@@ -98,6 +122,9 @@ RepeatResult RepeatMetricsObserver::result() const {
     out.track.heading_deg.push_back(sample.heading_true * kDeg);
     out.track.localized.push_back(sample.localized);
   }
+  out.track.detouring = detouring_;
+  out.track.obstacle_stops_m = obstacle_stops_m_;
+  out.track.turn_backs_m = turn_backs_m_;
   const double n = double(std::max<std::size_t>(1, samples_.size()));
   out.track.stage_mean_ms = {{"extract", stage_sums_[0] / n},
                              {"odometry", stage_sums_[1] / n},
@@ -116,7 +143,8 @@ RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
          "est_heading,true_x,true_y,true_z,true_yaw,true_lateral,true_heading,true_s,v,omega,"
          "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
          "render_ms,experience_inliers,experiences_selected,carried,reason,status,obstacle_state,"
-         "obstacle_distance,obstacle_points,true_obstacle_clearance,true_collisions\n";
+         "obstacle_distance,obstacle_points,true_obstacle_clearance,true_collisions,detour_offset,"
+         "obstacle_check_ms,detour_plan_ms\n";
 }
 
 RepeatLogObserver::~RepeatLogObserver() {
@@ -137,14 +165,17 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const std::string why = skipped ? "frame skipped: " + s->frame_fault : r.localization_reason;
   const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
-  char obstacle[160];
+  char obstacle[256];
   const navigation::ObstacleStatus& o = r.obstacle;
   const std::optional<double>& clearance = s->truth->obstacle_clearance_m;
-  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu\n",
+  char detour[96] = ",,,";  // a skipped frame was not checked
+  if (!skipped)
+    std::snprintf(detour, sizeof detour, ",%.3f,%.3f,%.3f", o.detour_offset, o.check_ms, o.plan_ms);
+  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu%s\n",
                 skipped ? "" : std::string(navigation::toString(o.state)).c_str(),
                 !skipped && o.distance_m ? std::to_string(*o.distance_m).c_str() : "",
                 skipped ? 0 : o.points, clearance ? std::to_string(*clearance).c_str() : "",
-                s->truth->collisions);
+                s->truth->collisions, detour);
   if (skipped) {  // what happened to it: no pose, no localization, only the truth
     std::snprintf(line, sizeof(line),
                   "%zu,%.3f,,,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,%.4f,%.4f,%s,,,,,,,,"
