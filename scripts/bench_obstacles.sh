@@ -28,8 +28,13 @@ done
 vtr=${VTR:-build/current/apps/vtr/vtr}  # VTR=path: another build
 [ -x "$vtr" ] || { echo "bench_obstacles: $vtr not built (run scripts/setup.sh)" >&2; exit 2; }
 mkdir -p "$out"
-printf 'repeat:\n  obstacles:\n    wait_timeout_s: 3.0\n' >"$out/config.yaml"
-config="$out/config.yaml"
+# The stop on its own for `obstacle` (detours off: an object centred on the path that happens
+# to leave room is not gone around), detours on for obstacle-side.
+config="$out/config-$changes.yaml"
+detour=false
+[ "$changes" = obstacle-side ] && detour=true
+printf 'repeat:\n  obstacles:\n    wait_timeout_s: 3.0\n    detour:\n      enabled: %s\n' "$detour" \
+  >"$config"
 bad=0 runs=0
 for w in "${worlds[@]}"; do
   map="$out/${w//[:\/]/_}.vtrmap"
