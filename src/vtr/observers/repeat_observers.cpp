@@ -51,8 +51,15 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   stage_sums_[3] += s->times.control_ms;
   noteEvents(*s, r);
   handoffs_ = r.handoffs;
-  obstacle_stops_ = r.obstacle.stops;
-  detours_ = r.obstacle.detours;
+  // A turn back starts a new pass whose counts start from 0: carry the forward pass's.
+  if (r.obstacle.stops < pass_stops_ || r.obstacle.detours < pass_detours_) {
+    earlier_stops_ += pass_stops_;
+    earlier_detours_ += pass_detours_;
+  }
+  pass_stops_ = r.obstacle.stops;
+  pass_detours_ = r.obstacle.detours;
+  obstacle_stops_ = earlier_stops_ + pass_stops_;
+  detours_ = earlier_detours_ + pass_detours_;
   if (!first_collisions_) first_collisions_ = s->truth->collisions;
   collisions_ = s->truth->collisions - *first_collisions_;
   if (const auto& c = s->truth->obstacle_clearance_m)

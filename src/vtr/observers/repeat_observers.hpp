@@ -64,6 +64,8 @@ class RepeatMetricsObserver final : public runtime::Observer {
   std::size_t handoffs_ = 0;
   std::size_t obstacle_stops_ = 0;
   std::size_t detours_ = 0;
+  std::size_t pass_stops_ = 0, pass_detours_ = 0;        ///< of the pass on now
+  std::size_t earlier_stops_ = 0, earlier_detours_ = 0;  ///< of passes before a turn back
   std::vector<bool> detouring_;                          ///< per sample
   std::vector<double> obstacle_stops_m_, turn_backs_m_;  ///< driven_ where they happened
   bool obstacle_stopped_ = false;                        ///< on the last processed frame

@@ -67,7 +67,8 @@ TEST(LiveCamera, DropsFramesWhenProcessingIsSlowerThanTheCameraAndStillCompletes
       in.pair.left = r.pair.left;
       in.pair.right = r.pair.right;
       in.pair.stamp = r.pair.stamp;
-      in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c, r.collisions, r.obstacle_clearance_m};
+      in.truth = runtime::GroundTruth{r.T_w_v, r.T_w_c, r.collisions, r.obstacle_clearance_m,
+                                      r.past_obstacle_m};
       replaced += rt.push(std::move(in)) == runtime::PushResult::kReplacedWaiting;
       next += kFramePeriod;
       std::this_thread::sleep_until(next);

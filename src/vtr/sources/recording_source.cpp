@@ -54,7 +54,8 @@ std::optional<runtime::StereoInput> RecordingSource::next() {
   }
   if (config_.truth)
     if (const auto T_w_c = config_.truth->at(input.pair.stamp))
-      input.truth = runtime::GroundTruth{*T_w_c * config_.T_v_c.inverse(), *T_w_c, 0, std::nullopt};
+      input.truth = runtime::GroundTruth{*T_w_c * config_.T_v_c.inverse(), *T_w_c, 0, std::nullopt,
+                                         std::nullopt};
   const std::lock_guard lock(mutex_);
   ++next_;
   return input;
