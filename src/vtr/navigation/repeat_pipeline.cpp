@@ -499,8 +499,13 @@ void RepeatPipeline::checkObstacles(const vision::StereoFrame& frame) {
   }
 }
 
-double RepeatPipeline::vehicleRouteS() const {
-  return geometry_.distanceAlong(chainIndex(current_->id), route_.status().s);
+double RepeatPipeline::vehicleRouteS() const { return vehicle_route_s_; }
+
+const RouteStatus& RepeatPipeline::updateRoute(bool localized, double distance_step) {
+  const RouteStatus& s = route_.update(observation(localized, distance_step));
+  // Only here do the submap and s agree: a handoff swaps the submap and keeps the old s.
+  vehicle_route_s_ = geometry_.distanceAlong(s.route_index, s.s);
+  return s;
 }
 
 RouteObservation RepeatPipeline::observation(bool localized, double distance_step) const {
@@ -531,7 +536,7 @@ control::VelocityCommand RepeatPipeline::limitForObstacles(control::VelocityComm
 RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double distance_step,
                                              const TrackedFrame& frame) {
   Driven out;
-  const RouteStatus* status = &route_.update(observation(localized, distance_step));
+  const RouteStatus* status = &updateRoute(localized, distance_step);
   // A frame may pass the middle of the submap it was just handed to (a long step, short
   // submaps): hand over again, each time to the next submap of the chain, until none is due.
   while (status->state == RouteState::kHandoffDue) {
@@ -542,7 +547,7 @@ RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double d
       out.handoff_waited = true;
       ++handoff_waits_;
     }
-    status = &route_.update(observation(localized, 0.0));
+    status = &updateRoute(localized, 0.0);
   }
   if (!route_.finished()) checkObstacles(frame.frame);
   if (!hold_ && !route_.finished()) {

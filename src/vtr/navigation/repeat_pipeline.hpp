@@ -138,6 +138,8 @@ class RepeatPipeline {
   void checkObstacles(const vision::StereoFrame& frame);
   /// Where the vehicle is along the whole route (m), from the route manager's last update.
   double vehicleRouteS() const;
+  /// route_.update() of a frame (with the detour's offset), noting vehicleRouteS().
+  const RouteStatus& updateRoute(bool localized, double distance_step);
   /// The route manager's observation of a frame, with the detour's offset at the vehicle.
   RouteObservation observation(bool localized, double distance_step) const;
   /// The route manager's projection moved onto the detour being driven (detour_profile.hpp).
@@ -176,6 +178,7 @@ class RepeatPipeline {
   Corridor corridor_;                  ///< the taught path ahead, in the current submap's frame
   bool corridor_has_next_ = false;     ///< the corridor runs on into the next submap
   bool stopped_for_obstacle_ = false;  ///< on the last frame checked
+  double vehicle_route_s_ = 0.0;       ///< m along the route, at the last route update
   Executor preload_;                   ///< where the next submap loads
   std::optional<ExperienceRecorder> recorder_;
   std::optional<map::PassId> pass_;
