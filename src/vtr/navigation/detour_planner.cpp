@@ -45,7 +45,8 @@ const DetourProfile& DetourPlanner::update(const std::vector<ObstacleCell>& cell
     if (!active()) ++detours_;
     profile_ = std::move(*p);
   } else if (active() && vehicle_s < profile_.begin()) {
-    profile_ = {};  // not begun: stop before it on the taught path
+    profile_ = {};  // not begun: stop before it on the taught path, and it was no detour
+    --detours_;
   }
   last_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -130,6 +130,7 @@ TEST(DetourPlanner, WaitsUntilTheRampMustBeginAndDropsADetourNotBegunWhenNoneFit
   EXPECT_TRUE(r.frame({left_half, right_half}, 1.1).empty());
   EXPECT_TRUE(r.planner.noRoom());
   EXPECT_DOUBLE_EQ(r.planner.profile().offsetAt(3.0), 0.0);  // on the taught path, to stop
+  EXPECT_EQ(r.planner.detours(), 0u);                        // none was driven
 }
 
 TEST(DetourPlanner, ADetourUnderWayKeepsItsSideAndGrowsWithWhatComesIntoView) {
