@@ -27,6 +27,10 @@ struct OdometryConfig {
   double keyframe_min_translation_m = 0.25;
   double keyframe_min_rotation_deg = 3.0;
   double keyframe_min_match_fraction = 0.3;
+  /// With a motion prior (the command): a fit whose inliers cover fewer cells than this of
+  /// a 4 x 4 grid over the image is too poorly constrained to trust and is predicted through
+  /// by the prior. (Without one there is nothing better than the fit to go by: it is kept.)
+  int min_inlier_cells = 3;
   /// Points farther than this (depth, m) are not used for motion estimation.
   double max_depth_m = 80.0;
   /// Refine matched positions to subpixel against the keyframe image (KLT).

@@ -65,6 +65,9 @@ struct VisualOdometry::State {
                                     FrameEstimate& out);
   std::optional<RansacResult> estimate(const std::vector<Correspondence>& cs,
                                        const geometry::Transform& prior, FrameEstimate& out);
+  /// Why a fit is not to be trusted given the commanded motion (empty: trusted).
+  std::string untrusted(const RansacResult& fit, const std::vector<Correspondence>& cs,
+                        const geometry::Transform& T_prev_kf, const MotionPrior& prior) const;
   void continueFillTracks(const vision::StereoFrame& frame, const geometry::Transform& T_c_kf,
                           FrameEstimate& out) const;
 };
@@ -105,6 +108,28 @@ std::optional<RansacResult> VisualOdometry::State::estimate(const std::vector<Co
   return ransac;
 }
 
+std::string VisualOdometry::State::untrusted(const RansacResult& fit,
+                                             const std::vector<Correspondence>& cs,
+                                             const geometry::Transform& T_prev_kf,
+                                             const MotionPrior& prior) const {
+  // Inliers bunched in a corner (a lit patch in the dark) constrain the motion poorly.
+  constexpr int kGrid = 4;
+  std::vector<bool> covered(kGrid * kGrid, false);
+  for (int i : fit.inliers) {
+    const int cx = std::clamp(int(cs[i].obs_c.u * kGrid / rig.width), 0, kGrid - 1);
+    const int cy = std::clamp(int(cs[i].obs_c.v * kGrid / rig.height), 0, kGrid - 1);
+    covered[cy * kGrid + cx] = true;
+  }
+  const int cells = static_cast<int>(std::count(covered.begin(), covered.end(), true));
+  if (cells < config.min_inlier_cells)
+    return "its " + std::to_string(fit.inliers.size()) + " inliers cover " + std::to_string(cells) +
+           " of 16 image cells";
+  // T_prev_c = T_prev_kf T_kf_c: the fit's motion since the last frame.
+  const MotionDisagreement d = compare(prior, T_prev_kf * fit.T_c_r.inverse());
+  if (d.ratio > 1.0) return "the fit is " + d.text();
+  return {};
+}
+
 // Matches the fill features of the keyframe and the frame under the estimated motion
 // and gives those consistent with it their keyframe feature's track id.
 void VisualOdometry::State::continueFillTracks(const vision::StereoFrame& frame,
@@ -130,7 +155,7 @@ VisualOdometry::~VisualOdometry() = default;
 VisualOdometry::VisualOdometry(VisualOdometry&&) noexcept = default;
 VisualOdometry& VisualOdometry::operator=(VisualOdometry&&) noexcept = default;
 
-FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
+FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame, const MotionPrior* prior) {
   State& s = *state_;
   const auto t_start = Clock::now();
   FrameEstimate out;
@@ -143,17 +168,28 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
     return out;
   }
   const geometry::Transform T_prev_kf = s.T_o_prev.inverse() * s.T_o_kf;
-  const geometry::Transform prior_T_c_kf = s.T_c_prev_velocity * T_prev_kf;
+  // T_c_kf = T_c_prev T_prev_kf, T_c_prev from the command or from constant velocity.
+  const geometry::Transform T_c_prev = prior ? prior->T_prev_c().inverse() : s.T_c_prev_velocity;
+  const geometry::Transform prior_T_c_kf = T_c_prev * T_prev_kf;
   const bool lost = s.consecutive_failures > 0;
+  std::string refused;  // why the last fit was not trusted
+  auto check = [&](std::optional<RansacResult>& fit, const std::vector<Correspondence>& with) {
+    if (!fit || !prior) return;
+    refused = s.untrusted(*fit, with, T_prev_kf, *prior);
+    if (!refused.empty()) fit.reset();
+  };
   std::vector<Correspondence> cs = s.match(
       frame, prior_T_c_kf, lost ? s.config.search_radius_lost_px : s.config.search_radius_px, out);
   std::optional<RansacResult> est = s.estimate(cs, prior_T_c_kf, out);
+  check(est, cs);
   if (!est && !lost) {
     // A sudden change of motion the constant-velocity prior cannot know (a ramp's edge
     // pitches the camera ~7 degrees, 50 px, in one frame at 0.2 m a frame): the wide window
     // on this frame at once, rather than predicting through and keying a wrong pose.
+    refused.clear();
     cs = s.match(frame, prior_T_c_kf, s.config.search_radius_lost_px, out);
     est = s.estimate(cs, prior_T_c_kf, out);
+    check(est, cs);
   }
   geometry::Transform T_c_kf = prior_T_c_kf;
   out.track_ids.assign(frame.size(), TrackId{});
@@ -167,9 +203,11 @@ FrameEstimate VisualOdometry::process(const vision::StereoFrame& frame) {
   } else {
     out.status = TrackingStatus::kPredicted;
     out.failure_reason =
-        cs.size() < std::size_t(s.config.min_inliers)
+        !refused.empty() ? "fit refused: " + refused
+        : cs.size() < std::size_t(s.config.min_inliers)
             ? "too few matches (" + std::to_string(cs.size()) + ")"
             : "no consistent motion among " + std::to_string(cs.size()) + " matches";
+    if (prior) out.failure_reason += "; predicted by the command";
     ++s.consecutive_failures;
   }
   for (auto& id : out.track_ids)

@@ -6,10 +6,16 @@
 // 3D-2D stereo correspondences gives an outlier-free set; Gauss-Newton on the
 // stereo reprojection error (u, v, uR) with a Cauchy loss refines the motion.
 // A bad frame (few matches, failed RANSAC) is reported and predicted through.
+//
+// Given the motion the vehicle was commanded to make (motion_prior.hpp), the search is
+// centred on it instead of on constant velocity, and a fit is refused when it disagrees with
+// it beyond its tolerances or when its inliers bunch in a corner of the image: that frame is
+// predicted by the command, so an estimate never jumps where the vehicle cannot have gone.
 #include <memory>
 
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/odometry/frame_estimate.hpp"
+#include "vtr/odometry/motion_prior.hpp"
 #include "vtr/odometry/odometry_config.hpp"
 #include "vtr/vision/stereo_frame.hpp"
 
@@ -22,8 +28,9 @@ class VisualOdometry {
   VisualOdometry(VisualOdometry&&) noexcept;
   VisualOdometry& operator=(VisualOdometry&&) noexcept;
 
-  /// Processes the next frame of the sequence.
-  FrameEstimate process(const vision::StereoFrame& frame);
+  /// Processes the next frame of the sequence. prior: the commanded motion since the last
+  /// frame (nullptr: none, constant velocity).
+  FrameEstimate process(const vision::StereoFrame& frame, const MotionPrior* prior = nullptr);
 
  private:
   struct State;
