@@ -48,6 +48,9 @@ class StereoTopicsSource final : public session::FrameSource {
   std::string describe() const override;
   camera::StereoRig rig() const override { return rig_; }
   std::optional<geometry::Transform> mount() const override { return T_v_c_; }
+  /// The node commands the robot that carries the camera (a bag played into the node does
+  /// not: give it repeat.odometry.use_command: false).
+  bool executesCommands() const override { return true; }
   std::optional<runtime::StereoInput> next() override;
   void interrupt() override;
 

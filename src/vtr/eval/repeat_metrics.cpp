@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -66,6 +67,35 @@ ErrorStats errorStats(std::vector<double> a) {
   return s;
 }
 
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+/// The largest |estimated - true heading| on a started, processed frame VO tracked, after
+/// turning each submap's frame onto the world by its median difference on localized frames.
+double trackedHeadingErrorMax(const std::vector<RepeatSample>& samples) {
+  std::map<std::int64_t, std::vector<double>> differences;
+  for (const RepeatSample& s : samples)
+    if (s.processed && s.started && s.localized)
+      differences[s.submap].push_back(wrap(s.estimate_heading - s.true_yaw));
+  std::map<std::int64_t, double> offset;
+  for (auto& [submap, d] : differences) {
+    // Unwrapped around the first, so a median near +-pi is not split.
+    for (double& x : d) x = d.front() + wrap(x - d.front());
+    offset[submap] = quantile(d, 0.5);
+  }
+  double worst = 0.0;
+  for (const RepeatSample& s : samples) {
+    if (!s.processed || !s.started || s.vo_predicted || s.vo_lost) continue;
+    const auto it = offset.find(s.submap);
+    if (it == offset.end()) continue;  // a submap never localized: nothing to compare with
+    worst = std::max(worst, std::abs(wrap(s.estimate_heading - s.true_yaw - it->second)));
+  }
+  return worst;
+}
+
+}  // namespace
+
 void summarizeRepeat(const std::vector<RepeatSample>& samples, RepeatSummary& out) {
   std::vector<double> lateral, heading, ms;
   std::size_t localized = 0;
@@ -74,11 +104,17 @@ void summarizeRepeat(const std::vector<RepeatSample>& samples, RepeatSummary& ou
   bool in_dropout = false;
   out.longest_dropout_m = 0.0;
   out.handoff_waits = 0;
+  out.vo_predicted = out.vo_lost = 0;
+  out.max_tracked_heading_error_deg = trackedHeadingErrorMax(samples) * 180.0 / std::numbers::pi;
   for (const RepeatSample& s : samples) {
     lateral.push_back(s.lateral_true);
     heading.push_back(s.heading_true * 180.0 / std::numbers::pi);
     if (s.processed) ms.push_back(s.processing_ms);
     if (s.handoff_waited) ++out.handoff_waits;
+    if (s.processed) {
+      out.vo_predicted += s.vo_predicted;
+      out.vo_lost += s.vo_lost;
+    }
     const double step = s.distance - previous;
     previous = s.distance;
     if (s.localized) {

@@ -5,6 +5,7 @@
 // error = vehicle yaw minus the track heading there; RMS, 95th percentile and max;
 // fraction of frames localized and the longest dropout in metres driven; ms per frame.
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,13 @@ struct RepeatSample {
   bool handoff_waited = false;
   /// false: skipped for a sensor fault (the rover moved, nothing was localized or timed)
   bool processed = true;
+  /// Visual odometry's state on the frame (navigation/odometry_watch.hpp): predicted by the
+  /// command, lost, or else tracked; the estimated heading in the submap's ground frame and
+  /// the true one in the world (rad), once the start is localized (started).
+  bool vo_predicted = false, vo_lost = false;
+  bool started = true;
+  std::int64_t submap = 0;
+  double estimate_heading = 0.0, true_yaw = 0.0;
 };
 
 struct ErrorStats {
@@ -77,6 +85,12 @@ struct RepeatSummary {
   std::optional<double> closest_approach_m;
   std::size_t detours = 0;
   std::optional<double> rejoin_m;
+  // Visual odometry: frames it predicted by the command and frames it was lost, and the
+  // largest difference of the estimated heading from the true one on a frame it tracked
+  // (each submap's frame turned onto the world's by the median difference over its localized
+  // frames: what is left is the estimate's own error).
+  std::size_t vo_predicted = 0, vo_lost = 0;
+  double max_tracked_heading_error_deg = 0.0;
 };
 
 /// m from the taught path (true) that counts as back on it after an obstacle.

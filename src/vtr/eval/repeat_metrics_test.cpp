@@ -68,5 +68,34 @@ TEST(RepeatMetrics, FramesStandingStillAtTheStartDoNotCountAgainstLocalization) 
   EXPECT_NEAR(summary.longest_dropout_m, 0.0, 1e-12);
 }
 
+TEST(RepeatMetrics, VoStatesAndTheTrackedHeadingErrorAfterEachSubmapsFrameIsTurnedOntoTheWorld) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  auto sample = [](std::int64_t submap, double est_deg, double true_deg, bool localized) {
+    RepeatSample s;
+    s.localized = localized;
+    s.submap = submap;
+    s.estimate_heading = est_deg * kDeg;
+    s.true_yaw = true_deg * kDeg;
+    return s;
+  };
+  // Submap 1's frame is turned 30 degrees from the world, submap 2's -170 (across +-pi).
+  std::vector<RepeatSample> samples = {sample(1, 30, 0, true),    sample(1, 40, 10, true),
+                                       sample(1, 31, 0, true),    sample(2, -170, 0, true),
+                                       sample(2, 178, -15, true), sample(2, 173, -15, false)};
+  RepeatSample predicted = sample(2, 150, -15, false);  // 32 degrees off, but predicted
+  predicted.vo_predicted = true;
+  samples.push_back(predicted);
+  RepeatSample starting = sample(1, 0, 0, false);  // before the start was localized
+  starting.started = false;
+  samples.push_back(starting);
+  RepeatSummary s;
+  summarizeRepeat(samples, s);
+  EXPECT_EQ(s.vo_predicted, 1u);
+  EXPECT_EQ(s.vo_lost, 0u);
+  // Submap 2's offset is the median of -170, -167: -168.5; the unlocalized frame at 173
+  // - (-15) = 188 = -172 is 3.5 off; submap 1's median 30 leaves 1.
+  EXPECT_NEAR(s.max_tracked_heading_error_deg, 3.5, 1e-9);
+}
+
 }  // namespace
 }  // namespace vtr::eval

@@ -18,6 +18,13 @@ std::string summaryTable(const std::vector<RepeatSummary>& summaries) {
                   s.localized_percent, s.longest_dropout_m, s.median_ms, s.handoff_waits);
     out += row;
     if (!s.completed) out += "    stop: " + s.outcome + "\n";
+    if (s.vo_predicted > 0 || s.vo_lost > 0) {
+      std::snprintf(row, sizeof(row),
+                    "    odometry: %zu frames predicted by the command, %zu lost; heading within "
+                    "%.1f deg of the truth while tracked\n",
+                    s.vo_predicted, s.vo_lost, s.max_tracked_heading_error_deg);
+      out += row;
+    }
     if (s.collisions > 0 || s.obstacle_stops > 0 || s.detours > 0 || s.closest_approach_m) {
       std::snprintf(row, sizeof(row), "    obstacles: %zu stops, %zu detours, %zu collisions",
                     s.obstacle_stops, s.detours, s.collisions);

@@ -28,6 +28,10 @@ struct TrackedFrame {
   odometry::FrameEstimate estimate;
   double extract_ms = 0.0;   ///< detection + stereo matching
   double odometry_ms = 0.0;  ///< visual odometry
+  /// What image conditioning found and did (vision/image_conditioning.hpp).
+  double image_noise = 0.0;  ///< grey levels, left image
+  double image_gain = 1.0;
+  bool denoised = false;
 };
 
 class FrontEnd {
@@ -35,8 +39,10 @@ class FrontEnd {
   FrontEnd(const camera::StereoRig& rig, const FrontEndConfig& config = {});
 
   /// Throws std::invalid_argument for an empty image, one that is not 8-bit grayscale or
-  /// one of another size than the rig's.
-  TrackedFrame process(const cv::Mat& left, const cv::Mat& right, double timestamp);
+  /// one of another size than the rig's. prior: the motion commanded since the last frame
+  /// (visual_odometry.hpp; nullptr: none).
+  TrackedFrame process(const cv::Mat& left, const cv::Mat& right, double timestamp,
+                       const odometry::MotionPrior* prior = nullptr);
 
   const camera::StereoRig& rig() const { return extractor_.rig(); }
 

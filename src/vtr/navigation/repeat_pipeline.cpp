@@ -119,6 +119,7 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       close_guard_(config_.localization),
       gate_refusals_(config_.localization, config_.relocalize_after_refusals),
       obstacles_(config_.obstacles, rig),
+      odometry_(config_.odometry, store_->metadata().T_v_c),
       preload_(std::move(preload)) {
   report_.recording = config_.experiences.record && store_->writable();
   if (config_.experiences.record && !store_->writable())
@@ -432,6 +433,26 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
   return out;
 }
 
+std::optional<odometry::MotionPrior> RepeatPipeline::motionPrior(double dt) const {
+  if (!config_.odometry.use_command) return std::nullopt;
+  return odometry_.prior(dt);
+}
+
+bool RepeatPipeline::odometryAllowsDriving() {
+  const bool lost = odometry_.state() == VoState::kLost;
+  if (lost && !vo_lost_) tracker_.reset();  // ramp up from standstill once it is had again
+  vo_lost_ = lost;
+  if (odometry_.timedOut() && !route_.finished()) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "visual odometry lost for %.0f s (odometry.lost_timeout_s) after %.2f m on the "
+                  "command's prediction, and the map does not localize",
+                  odometry_.lostSeconds(), odometry_.predictedDistance());
+    route_.stop(why, StopReason::kLocalizationLost);
+  }
+  return !lost;
+}
+
 void RepeatPipeline::setHold(bool hold) {
   if (hold_ && !hold) tracker_.reset();  // ramp up from standstill
   hold_ = hold;
@@ -550,7 +571,8 @@ RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double d
     status = &updateRoute(localized, 0.0);
   }
   if (!route_.finished()) checkObstacles(frame.frame);
-  if (!hold_ && !route_.finished()) {
+  const bool may_drive = odometryAllowsDriving();
+  if (!hold_ && may_drive && !route_.finished()) {
     const control::TrackerOutput step =
         tracker_.stepProjected(detourProjection(), dt > 0 ? dt : 0.1);
     out.command = limitForObstacles(route_.gate(step.command));
@@ -573,10 +595,20 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
       if (pass != map::kTeachPass) record.experience_inliers += n;
     record.experiences_selected =
         selector_.blocks().empty() ? 0 : static_cast<int>(selector_.blocks().size()) - 1;
+    record.vo_state =
+        odometry_.observe(tracked.estimate.status, loc.result.localized, loc.distance_step, dt);
+    record.predicted_distance = odometry_.predictedDistance();
     report_.length_m += loc.distance_step;
     if (loc.result.localized) localized_m_ += loc.distance_step;
     recordExperience(tracked, loc.result, loc.distance_step, current_->id);
   }
+  if (tracked.estimate.status == odometry::TrackingStatus::kPredicted) {
+    record.vo_reason = tracked.estimate.failure_reason;
+    if (record.starting) record.vo_state = VoState::kPredicted;
+  }
+  record.image_noise = tracked.image_noise;
+  record.image_gain = tracked.image_gain;
+  record.denoised = tracked.denoised;
   record.index = frames_++;
   record.timestamp = tracked.frame.timestamp;
   record.submap = current_->id;
@@ -593,6 +625,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
     if (driven.handoff && recorder_ && pass_) storeFinished(recorder_->takeFinished());
     if (route_.finished()) closePass(route_.status().message);
     record.command = driven.command;
+    odometry_.commanded(driven.command);
     times.control_ms = msSince(control_start);
     record.submap = current_->id;
     record.route_index = chainIndex(current_->id);

@@ -87,6 +87,10 @@ class RepeatPipeline {
   /// is bad.
   RepeatFrame process(const TrackedFrame& frame, double dt);
 
+  /// VO's prior for the next frame: the motion the last command makes over dt (s), nothing
+  /// when odometry.use_command is off (odometry_watch.hpp).
+  std::optional<odometry::MotionPrior> motionPrior(double dt) const;
+
   /// Held: frames are still localized and followed along the route, but the command is zero
   /// and the tracker ramps up from standstill on release (pause / resume).
   void setHold(bool hold);
@@ -135,6 +139,8 @@ class RepeatPipeline {
     control::VelocityCommand command;  ///< zero while held or stopped
   };
   Driven drive(double dt, bool localized, double distance_step, const TrackedFrame& frame);
+  /// Whether this frame may drive: not when VO is lost (a stop once lost too long).
+  bool odometryAllowsDriving();
   void checkObstacles(const vision::StereoFrame& frame);
   /// Where the vehicle is along the whole route (m), from the route manager's last update.
   double vehicleRouteS() const;
@@ -175,9 +181,11 @@ class RepeatPipeline {
   CloseFitGuard close_guard_;          ///< close-tier fits stay near VO since the last full fit
   GateRefusals gate_refusals_;         ///< a wrong prior, refused fit after fit
   ObstacleGuard obstacles_;            ///< what is in the way ahead
+  OdometryWatch odometry_;             ///< tracked, predicted or lost
   Corridor corridor_;                  ///< the taught path ahead, in the current submap's frame
   bool corridor_has_next_ = false;     ///< the corridor runs on into the next submap
   bool stopped_for_obstacle_ = false;  ///< on the last frame checked
+  bool vo_lost_ = false;               ///< on the last frame
   double vehicle_route_s_ = 0.0;       ///< m along the route, at the last route update
   Executor preload_;                   ///< where the next submap loads
   std::optional<ExperienceRecorder> recorder_;

@@ -16,6 +16,7 @@
 #include "vtr/map/submap_id.hpp"
 #include "vtr/navigation/experience_config.hpp"
 #include "vtr/navigation/obstacle_guard.hpp"
+#include "vtr/navigation/odometry_watch.hpp"
 #include "vtr/navigation/route_types.hpp"
 #include "vtr/navigation/start_search_config.hpp"
 
@@ -27,7 +28,7 @@ struct RepeatConfig {
   control::PathTrackerConfig tracker;
   RouteManagerConfig route;
   localization::LocalizationConfig localization;
-  double max_start_distance_m = 1.0;  ///< refuse a start farther than this from the path
+  double max_start_distance_m = 1.5;  ///< refuse a start farther than this from the path
   /// After a dropout, frames are still localized as while tracking (narrow search, normal
   /// inliers and gates: VO drifts ~1 %, so the prior stays good to a centimetre or two) until
   /// the vehicle has driven this far on VO alone; then the wide relocalizing search and gates.
@@ -45,6 +46,9 @@ struct RepeatConfig {
   /// What is in the way ahead: slow down, stop before it, drive on once it has gone
   /// (obstacle_guard.hpp); forward repeats only (in reverse the camera faces away).
   ObstacleConfig obstacles;
+  /// The commanded motion as VO's prior and check: tracked, predicted or lost
+  /// (odometry_watch.hpp).
+  OdometryWatchConfig odometry;
   /// Longest a handoff waits for the next submap's preload (s); then the pass stops, the map
   /// unusable (a store that hangs: a network disk gone, a lock held elsewhere).
   double preload_timeout_s = 20.0;
@@ -109,7 +113,13 @@ struct RepeatFrame {
   /// The vehicle's motion since the last frame from visual odometry alone (identity when not
   /// measured): a continuous odometry (a ROS odom frame) is the product of these.
   geometry::Transform T_vprev_v = geometry::Transform::Identity();
-  double unlocalized_distance = 0.0;   ///< m driven on VO alone since the last localized frame
+  double unlocalized_distance = 0.0;     ///< m driven on VO alone since the last localized frame
+  VoState vo_state = VoState::kTracked;  ///< how VO's motion was had (odometry_watch.hpp)
+  double predicted_distance = 0.0;  ///< m on the command's prediction, since tracked or localized
+  std::string vo_reason;            ///< why VO predicted (the fit refused, too few matches)
+  double image_noise = 0.0;         ///< grey levels (vision/image_conditioning.hpp)
+  double image_gain = 1.0;          ///< brightened by (1: not)
+  bool denoised = false;
   double route_distance = 0.0;         ///< m along the route from its start (driving direction)
   double route_to_go = 0.0;            ///< m left to the end of the route
   bool handoff = false;                ///< a handoff happened this frame

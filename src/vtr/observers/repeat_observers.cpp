@@ -44,7 +44,9 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const bool processed = s->processed;
   samples_.push_back({driven_, p.x(), p.y(), truth.projection.lateral, truth.heading_error,
                       processed && r.localized, s->times.pipeline_ms, processed && r.handoff_waited,
-                      processed});
+                      processed, r.vo_state == navigation::VoState::kPredicted,
+                      r.vo_state == navigation::VoState::kLost, !r.starting, r.submap.value,
+                      r.pose_p.theta, truth.yaw});
   stage_sums_[0] += s->times.extract_ms;
   stage_sums_[1] += s->times.odometry_ms;
   stage_sums_[2] += s->times.localize_ms;
@@ -151,7 +153,8 @@ RepeatLogObserver::RepeatLogObserver(const std::filesystem::path& file,
          "state,handoff,handoff_waited,extract_ms,odometry_ms,localize_ms,control_ms,total_ms,"
          "render_ms,experience_inliers,experiences_selected,carried,reason,status,obstacle_state,"
          "obstacle_distance,obstacle_points,true_obstacle_clearance,true_collisions,detour_offset,"
-         "obstacle_check_ms,detour_plan_ms\n";
+         "obstacle_check_ms,detour_plan_ms,vo_state,predicted_distance,vo_reason,image_noise,"
+         "image_gain,denoised\n";
 }
 
 RepeatLogObserver::~RepeatLogObserver() {
@@ -172,17 +175,22 @@ void RepeatLogObserver::onSnapshot(const runtime::SnapshotPtr& s) {
   const std::string why = skipped ? "frame skipped: " + s->frame_fault : r.localization_reason;
   const std::string reason = why + " " + (s->mode == runtime::Mode::kStopped ? s->stop_reason : "");
   char line[1024];
-  char obstacle[256];
+  char obstacle[640];
   const navigation::ObstacleStatus& o = r.obstacle;
   const std::optional<double>& clearance = s->truth->obstacle_clearance_m;
   char detour[96] = ",,,";  // a skipped frame was not checked
   if (!skipped)
     std::snprintf(detour, sizeof detour, ",%.3f,%.3f,%.3f", o.detour_offset, o.check_ms, o.plan_ms);
-  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu%s\n",
+  char vo[320] = ",,,,,,";
+  if (!skipped)
+    std::snprintf(vo, sizeof vo, ",%s,%.3f,\"%s\",%.2f,%.2f,%d", navigation::toString(r.vo_state),
+                  r.predicted_distance, r.vo_reason.c_str(), r.image_noise, r.image_gain,
+                  r.denoised);
+  std::snprintf(obstacle, sizeof obstacle, ",%s,%s,%d,%s,%zu%s%s\n",
                 skipped ? "" : std::string(navigation::toString(o.state)).c_str(),
                 !skipped && o.distance_m ? std::to_string(*o.distance_m).c_str() : "",
                 skipped ? 0 : o.points, clearance ? std::to_string(*clearance).c_str() : "",
-                s->truth->collisions, detour);
+                s->truth->collisions, detour, vo);
   if (skipped) {  // what happened to it: no pose, no localization, only the truth
     std::snprintf(line, sizeof(line),
                   "%zu,%.3f,,,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,%.4f,%.4f,%s,,,,,,,,"

@@ -156,20 +156,21 @@ TEST(RepeatLogObserver, TheLogEndsWithTheDetourColumns) {
   const std::vector<std::string> csv = lines(file);
   ASSERT_EQ(csv.size(), 3u);
   const std::vector<std::string> header = fields(csv[0]);
-  ASSERT_GE(header.size(), 6u);
-  EXPECT_EQ(
-      std::vector<std::string>(header.end() - 6, header.end()),
-      (std::vector<std::string>{"obstacle_points", "true_obstacle_clearance", "true_collisions",
-                                "detour_offset", "obstacle_check_ms", "detour_plan_ms"}));
+  ASSERT_GE(header.size(), 12u);
+  EXPECT_EQ(std::vector<std::string>(header.end() - 12, header.end()),
+            (std::vector<std::string>{"obstacle_points", "true_obstacle_clearance",
+                                      "true_collisions", "detour_offset", "obstacle_check_ms",
+                                      "detour_plan_ms", "vo_state", "predicted_distance",
+                                      "vo_reason", "image_noise", "image_gain", "denoised"}));
   const std::vector<std::string> row = fields(csv[1]);
   ASSERT_EQ(row.size(), header.size());
-  EXPECT_EQ(std::vector<std::string>(row.end() - 8, row.end()),
+  EXPECT_EQ(std::vector<std::string>(row.end() - 14, row.end()),
             (std::vector<std::string>{"detouring", "2.500000", "17", "", "0", "-0.800", "1.250",
-                                      "0.375"}));
+                                      "0.375", "tracked", "0.000", "\"\"", "0.00", "1.00", "0"}));
   const std::vector<std::string> skipped = fields(csv[2]);
   ASSERT_EQ(skipped.size(), header.size()) << "a skipped frame has every column, empty";
-  EXPECT_EQ(std::vector<std::string>(skipped.end() - 8, skipped.end()),
-            (std::vector<std::string>{"", "", "0", "", "0", "", "", ""}));
+  EXPECT_EQ(std::vector<std::string>(skipped.end() - 14, skipped.end()),
+            (std::vector<std::string>{"", "", "0", "", "0", "", "", "", "", "", "", "", "", ""}));
 }
 
 }  // namespace

@@ -121,8 +121,9 @@ class RepeatPass final : public Pass {
   }
 
   PassFrame process(const StereoInput& input, double dt) override {
-    const navigation::TrackedFrame tracked =
-        front_.process(input.pair.left, input.pair.right, input.pair.stamp);
+    const std::optional<odometry::MotionPrior> prior = repeat_.motionPrior(dt);
+    const navigation::TrackedFrame tracked = front_.process(
+        input.pair.left, input.pair.right, input.pair.stamp, prior ? &*prior : nullptr);
     auto f = std::make_shared<navigation::RepeatFrame>(repeat_.process(tracked, dt));
     PassFrame out;
     out.sends_command = true;

@@ -65,7 +65,10 @@ TEST(Json, SummaryJsonKeepsItsFieldsAndEscapesAnyText) {
                                            "obstacle_stops",
                                            "closest_approach_m",
                                            "detours",
-                                           "rejoin_m"};
+                                           "rejoin_m",
+                                           "vo_predicted_frames",
+                                           "vo_lost_frames",
+                                           "vo_tracked_heading_error_max_deg"};
   ASSERT_EQ(r.size(), fields.size());
   std::size_t i = 0;
   for (const auto& [key, value] : r.items()) EXPECT_EQ(key, fields[i++]) << "in the old order";

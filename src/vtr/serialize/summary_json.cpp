@@ -69,7 +69,10 @@ Json toJson(const eval::RepeatSummary& s) {
            s.closest_approach_m ? rounded(*s.closest_approach_m, 3) : Json(nullptr)},
           {"detours", s.detours},
           {"rejoin_m", s.rejoin_m && std::isfinite(*s.rejoin_m) ? Json(rounded(*s.rejoin_m, 2))
-                                                                : Json(nullptr)}};
+                                                                : Json(nullptr)},
+          {"vo_predicted_frames", s.vo_predicted},
+          {"vo_lost_frames", s.vo_lost},
+          {"vo_tracked_heading_error_max_deg", rounded(s.max_tracked_heading_error_deg, 2)}};
 }
 
 Json toJson(const eval::LocalizationSummary& s) {

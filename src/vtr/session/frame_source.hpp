@@ -30,6 +30,10 @@ class FrameSource {
   /// answer to the one before: the session waits until a frame is processed, then calls
   /// afterFrame with the snapshot before it asks for the next.
   virtual bool lockstep() const { return false; }
+  /// Whether the commands the runtime sends move the camera (a robot, the simulator), or the
+  /// frames were recorded and move as they were driven then. Only then does a repeat take the
+  /// commanded motion as visual odometry's prior (repeat.odometry.use_command).
+  virtual bool executesCommands() const { return false; }
   virtual void afterFrame(const runtime::Snapshot& /*processed*/) {}
   /// Makes a next() that waits return soon (the session is stopping). Any thread.
   virtual void interrupt() {}

@@ -92,6 +92,8 @@ runtime::RuntimeSetup runtimeSetup(const FrameSource& source, SessionSetup& setu
   r.rig = source.rig();
   r.T_v_c = source.mount().value_or(setup.T_v_c.value_or(geometry::Transform::Identity()));
   r.config = setup.config;
+  // Recorded frames move as they were driven, not as this pass commands.
+  if (!source.executesCommands()) r.config.repeat.odometry.use_command = false;
   r.sink = setup.sink;
   r.factory = setup.factory;
   return r;

@@ -82,6 +82,7 @@ class SimRobot final : public session::FrameSource {
   std::optional<geometry::Transform> mount() const override;
   std::optional<runtime::StereoInput> next() override;
   bool lockstep() const override { return true; }
+  bool executesCommands() const override { return true; }
   void afterFrame(const runtime::Snapshot& processed) override;
   void interrupt() override;
   void close() override;
