@@ -8,6 +8,8 @@
 //
 //   vtr_bench_appearance_matching [--world NAME] [--changes LIST] [--seed S] [--every M]
 //                                 [--lateral M] [--heading DEG] [--features orb|orb-upright]
+//                                 [--conditioning on|off]
+// --conditioning off: the front end without image_conditioning.hpp, for a side-by-side.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -113,6 +115,8 @@ int main(int argc, char** argv) {
       o.lateral = std::stod(v);
     else if (k == "--heading")
       o.heading_deg = std::stod(v);
+    else if (k == "--conditioning")
+      g_extractor.conditioning.enabled = v != "off";
     else if (k == "--features")
       g_extractor.feature_type =
           v == "orb" ? vtr::vision::FeatureType::kOrb : vtr::vision::FeatureType::kOrbUpright;
@@ -156,11 +160,13 @@ int main(int argc, char** argv) {
               100.0 * all.repeatable / std::max<std::size_t>(1, all.teach),
               percentile(all.hamming, 0.5), 100.0 * all.passes / n, 100.0 * all.unique / n);
   std::printf(
-      "world %s, changes %s (seed %llu), offset %.2f m %.1f deg; repeat%% = teach "
+      "world %s, changes %s (seed %llu), offset %.2f m %.1f deg, conditioning %s; repeat%% = "
+      "teach "
       "features found again within 1.5 px; pass%% = of those within Hamming %d; "
       "unique%% = and best and ratio test in %0.f px\n",
       o.world.c_str(), o.changes.c_str(), static_cast<unsigned long long>(o.seed), o.lateral,
-      o.heading_deg, vtr::localization::LandmarkMatchConfig{}.max_distance,
+      o.heading_deg, g_extractor.conditioning.enabled ? "on" : "off",
+      vtr::localization::LandmarkMatchConfig{}.max_distance,
       vtr::localization::LandmarkMatchConfig{}.search_radius_px);
   return 0;
 }

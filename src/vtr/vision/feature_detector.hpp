@@ -22,6 +22,9 @@ class FeatureDetector {
   /// keypoints the descriptor cannot cover are removed from `keypoints`.
   virtual cv::Mat describe(const cv::Mat& image, std::vector<cv::KeyPoint>& keypoints) = 0;
   virtual FeatureType type() const = 0;
+  /// FAST threshold of the next detect() (grey levels; image_conditioning.hpp raises it on a
+  /// noisy pair).
+  virtual void setFastThreshold(int threshold) = 0;
   /// Scale between pyramid levels (octave o has scale factor^o).
   virtual double scaleFactor() const = 0;
 };

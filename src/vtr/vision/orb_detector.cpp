@@ -44,6 +44,9 @@ class OrbDetector final : public FeatureDetector {
     return upright_ ? FeatureType::kOrbUpright : FeatureType::kOrb;
   }
   double scaleFactor() const override { return config_.scale_factor; }
+  void setFastThreshold(int threshold) override {
+    if (threshold != orb_->getFastThreshold()) orb_->setFastThreshold(threshold);
+  }
 
  private:
   OrbConfig config_;

@@ -41,11 +41,18 @@ StereoExtractor::StereoExtractor(const camera::StereoRig& rig, const StereoExtra
   camera::validateOrThrow(rig, "stereo extractor");
 }
 
-StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, double timestamp,
-                                     ExtractionTimes* times) {
-  checkImage(left, "left", rig_);
-  checkImage(right, "right", rig_);
+StereoFrame StereoExtractor::extract(const cv::Mat& left_in, const cv::Mat& right_in,
+                                     double timestamp, ExtractionTimes* times) {
+  checkImage(left_in, "left", rig_);
+  checkImage(right_in, "right", rig_);
   const auto t0 = Clock::now();
+  const Conditioned pair = conditionPair(left_in, right_in, config_.orb.fast_threshold,
+                                         config_.grid.fill_threshold, config_.conditioning);
+  const cv::Mat& left = pair.left;
+  const cv::Mat& right = pair.right;
+  detector_->setFastThreshold(pair.fast_threshold);
+  GridConfig grid = config_.grid;
+  grid.fill_threshold = pair.fill_threshold;
   // Detect many candidates, spread them over the grid, then describe only those kept:
   // a view dominated by strong texture (gravel) no longer crowds weak but stable texture
   // (walls, far terrain) out of the candidates, and descriptors cost only what is kept.
@@ -54,15 +61,14 @@ StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, 
   cv::Mat right_desc;
   if (config_.method == StereoMethod::kDescriptor)
     detector_->detectAndDescribe(right, right_kps, right_desc);
-  const std::vector<int> kept = bucketKeypoints(left_all, rig_.width, rig_.height, config_.grid);
+  const std::vector<int> kept = bucketKeypoints(left_all, rig_.width, rig_.height, grid);
   std::vector<cv::KeyPoint> left_kps;
   left_kps.reserve(kept.size());
   for (int i : kept) left_kps.push_back(left_all[static_cast<std::size_t>(i)]);
   const CellFillOptions fill{.border = config_.orb.edge_threshold,
                              .size = static_cast<float>(config_.orb.patch_size),
                              .oriented = detector_->type() == FeatureType::kOrb};
-  for (const cv::KeyPoint& k : fillSparseCells(left, left_kps, config_.grid, fill))
-    left_kps.push_back(k);
+  for (const cv::KeyPoint& k : fillSparseCells(left, left_kps, grid, fill)) left_kps.push_back(k);
   // describe() may reorder the keypoints (ORB groups them by level).
   const cv::Mat left_desc = detector_->describe(left, left_kps);
   const auto t1 = Clock::now();
@@ -95,6 +101,9 @@ StereoFrame StereoExtractor::extract(const cv::Mat& left, const cv::Mat& right, 
   if (times) {
     times->detect_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     times->stereo_ms = msSince(t1);
+    times->noise_sigma = pair.noise_sigma;
+    times->gain = pair.gain;
+    times->denoised = pair.denoised;
   }
   return frame;
 }

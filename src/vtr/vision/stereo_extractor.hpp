@@ -1,5 +1,6 @@
 #pragma once
-// The stereo front end: a rectified pair in, a StereoFrame out. Detects keypoints,
+// The stereo front end: a rectified pair in, a StereoFrame out. Conditions a dark, noisy
+// pair (image_conditioning.hpp), detects keypoints,
 // spreads the left ones over a grid, fills the cells the detector left sparse with
 // weaker corners of their own (cell_fill.hpp, marked StereoFeature::fill), describes
 // what is kept, matches it along epipolar rows and triangulates each match.
@@ -9,6 +10,7 @@
 #include "vtr/camera/stereo_rig.hpp"
 #include "vtr/vision/feature_detector.hpp"
 #include "vtr/vision/grid_bucketing.hpp"
+#include "vtr/vision/image_conditioning.hpp"
 #include "vtr/vision/patch_stereo_matcher.hpp"
 #include "vtr/vision/stereo_frame.hpp"
 #include "vtr/vision/stereo_matcher.hpp"
@@ -25,6 +27,8 @@ struct StereoExtractorConfig {
   FeatureType feature_type = FeatureType::kOrbUpright;
   OrbConfig orb;
   GridConfig grid;
+  /// Denoise, brighten and raise the FAST thresholds on a dark, noisy pair.
+  ConditioningConfig conditioning;
   StereoMethod method = StereoMethod::kPatch;
   PatchStereoConfig patch;
   StereoMatchConfig stereo;
@@ -32,8 +36,11 @@ struct StereoExtractorConfig {
 };
 
 struct ExtractionTimes {
-  double detect_ms = 0.0;
+  double detect_ms = 0.0;  ///< conditioning included
   double stereo_ms = 0.0;
+  double noise_sigma = 0.0;  ///< what conditioning found and did (image_conditioning.hpp)
+  double gain = 1.0;
+  bool denoised = false;
 };
 
 class StereoExtractor {
