@@ -52,7 +52,7 @@ TEST(ConfigFile, OneSectionChangesOnlyItsKeys) {
   EXPECT_EQ(c.repeat.start.max_frames, 9);
   EXPECT_EQ(c.repeat.start.neighbours, 1);
   EXPECT_EQ(c.repeat.localization.ransac.max_iterations, 300);
-  EXPECT_EQ(c.repeat.max_start_distance_m, 1.0);
+  EXPECT_EQ(c.repeat.max_start_distance_m, 1.5);
   EXPECT_EQ(c.teach.builder.path_length_m, 5.0);
   EXPECT_EQ(c.front_end.extractor.orb.max_features, 1500);
 }

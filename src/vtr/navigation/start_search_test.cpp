@@ -103,11 +103,25 @@ TEST_F(StartSearchTest, FindsAnOffsetStartThroughItsHypotheses) {
   fake_.T_w_c = taught_ * pose(0, 0.35, 7);  // 0.35 m left, 7 deg: outside the basin
   // of the unmoved prior, inside that of the grid's (0.25 m, 5 deg)
   StartSearch search(candidates(), taught_, T_v_c_, StartSearchConfig{});
-  EXPECT_EQ(search.hypothesisCount(), 75u);  // 3 submaps x 5 across x 5 turns
+  EXPECT_EQ(search.hypothesisCount(), 189u);  // 3 submaps x 9 across x 7 turns
   const StartOutcome out = run(search);
   ASSERT_EQ(out.state, StartOutcome::State::kFound) << out.reason;
   EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);
   EXPECT_LE(search.frames(), 2);  // the start submap's hypotheses come first
+}
+
+TEST_F(StartSearchTest, FindsAStartOneMetreAnd15DegreesOffEitherWay) {
+  for (const auto& [left, turn] :
+       {std::pair{1.0, 15.0}, {-1.0, -15.0}, {1.0, -15.0}, {-0.9, 14.0}}) {
+    fake_.calls = 0;
+    fake_.T_w_c = taught_ * pose(0, left, turn);
+    StartSearch search(candidates(), taught_, T_v_c_, StartSearchConfig{});
+    const StartOutcome out = run(search);
+    ASSERT_EQ(out.state, StartOutcome::State::kFound)
+        << left << " m, " << turn << " deg: " << out.reason;
+    EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);
+    EXPECT_LE(search.frames(), 8) << "the start submap's 63 hypotheses, 9 a frame";
+  }
 }
 
 TEST_F(StartSearchTest, RefusesAfterMaxFramesWithTheBestTry) {
@@ -119,7 +133,7 @@ TEST_F(StartSearchTest, RefusesAfterMaxFramesWithTheBestTry) {
   ASSERT_EQ(out.state, StartOutcome::State::kRefused);
   EXPECT_EQ(search.frames(), 12);
   EXPECT_EQ(fake_.calls, 12 * config.hypotheses_per_frame);
-  EXPECT_NE(out.reason.find("75 start hypotheses on 3 submaps"), std::string::npos) << out.reason;
+  EXPECT_NE(out.reason.find("189 start hypotheses on 3 submaps"), std::string::npos) << out.reason;
   EXPECT_NE(out.reason.find("need 40"), std::string::npos) << out.reason;
 }
 
