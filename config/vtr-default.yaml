@@ -34,6 +34,22 @@ extractor:
     fill_per_cell: 5
     # FAST threshold of the fill (grey levels); in [0, 255]
     fill_threshold: 7
+  # features in the dark: noise, gain and thresholds per pair
+  conditioning:
+    # fit the FAST thresholds to the pair's contrast and noise; denoise, brighten a dark pair
+    enabled: true
+    # grey levels (upper quartile of the grid cells' deviation): at or above it the configured thresholds, below it lowered in proportion; in [0, 255]
+    reference_contrast: 12.5
+    # lowered to this share of them at most; in [0, 1]
+    min_scale: 0.5
+    # grey levels of noise (left image) above which both images get a 3 x 3 Gaussian; in [0, 255]
+    denoise_above_sigma: 2.5
+    # grey level: a left image darker than this on average is brightened to it; in [0, 255]
+    dark_mean: 60.0
+    # at most this gain; in [1, 16]
+    max_gain: 2.5
+    # FAST thresholds (orb and fill) at least this many sigmas of the noise left; in [0, 100]
+    noise_sigmas: 2.0
   # stereo matching: SAD patch search, or descriptors in both images; one of patch, descriptor
   method: patch
   # method patch: SAD search along the row
@@ -101,6 +117,8 @@ odometry:
   max_depth_m: 80.0
   # refine matches to subpixel against the keyframe image (KLT)
   subpixel_refinement: true
+  # with the commanded motion as prior: a fit whose inliers cover fewer cells of a 4 x 4 image grid is predicted through; in [0, 16]
+  min_inlier_cells: 3
   # RANSAC seed
   random_seed: 42
 
@@ -261,7 +279,7 @@ route_manager:
 # repeat: the start
 repeat:
   # refuse a start farther than this from the path (m); in (0, 1000]
-  max_start_distance_m: 1.0
+  max_start_distance_m: 1.5
   # after a dropout, the wide relocalizing search only once this far on VO alone (m); in [0, 100000]
   relocalize_after_m: 5.0
   # frames in a row whose well-supported fit was refused only by the tracking gate, with the same correction, before the next relocalizes (the prior is wrong); 0 = never; in [0, 100000]
@@ -273,17 +291,17 @@ repeat:
     # frames standing still before a refusal; in [1, 100000]
     max_frames: 40
     # searches per frame; in [1, 121]
-    hypotheses_per_frame: 6
+    hypotheses_per_frame: 10
     # submaps either side of the start submap also searched; in [0, 20]
     neighbours: 1
     # start hypotheses moved across the path in steps of this (m); in [0, 1000]
     lateral_m: 0.25
     # steps either side of the path; in [0, 10]
-    lateral_steps: 2
+    lateral_steps: 4
     # and turned in steps of this (deg); in [0, 180]
     heading_deg: 5.0
     # steps either way; in [0, 10]
-    heading_steps: 2
+    heading_steps: 3
     # two frames that agree, each with at least this many inliers, also start; in [3, 20000]
     agree_min_inliers: 25
     # agreement in translation (m); in (0, 1000]
@@ -374,6 +392,28 @@ repeat:
       max_speed: 0.3
       # m between the offsets tried; in [0.01, 1000]
       step: 0.05
+  # VO state: the commanded motion as VO's prior and check
+  odometry:
+    # search around, check VO against and predict by the commanded motion (a unicycle); else constant velocity and no lost state
+    use_command: true
+    # m per frame the forward motion may differ from the command's; in [0, 1000]
+    along_noise_m: 0.02
+    # and this fraction of it (slip); in [0, 10]
+    slip_speed_fraction: 0.25
+    # m per frame the vehicle may move sideways; in [0, 1000]
+    lateral_noise_m: 0.02
+    # and this fraction of its forward motion (skid); in [0, 10]
+    lateral_slip_fraction: 0.15
+    # deg per frame the heading change may differ from the command's; in [0, 180]
+    yaw_noise_deg: 0.6
+    # and this fraction of it (skid); in [0, 10]
+    yaw_slip_fraction: 0.3
+    # and rad/s of turning the command did not ask for; in [0, 10]
+    yaw_rate_slip: 0.1
+    # m driven on the command's prediction, not localized, before VO is lost (command zero until VO or the map has the pose again); in (0, 100000]
+    max_predicted_m: 3.0
+    # s lost before the pass stops (localization_lost); in (0, 600]
+    lost_timeout_s: 10.0
 
 # navigation runtime: frame delivery and timeouts
 runtime:

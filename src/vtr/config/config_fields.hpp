@@ -123,10 +123,30 @@ void fields(V& v, vision::StereoMatchConfig& c) {
 }
 
 template <class V>
+void fields(V& v, vision::ConditioningConfig& c) {
+  v.field(
+      "enabled", c.enabled,
+      "fit the FAST thresholds to the pair's contrast and noise; denoise, brighten a dark pair");
+  v.field("reference_contrast", c.reference_contrast, closed(0.0, 255.0),
+          "grey levels (upper quartile of the grid cells' deviation): at or above it the "
+          "configured thresholds, below it lowered in proportion");
+  v.field("min_scale", c.min_scale, closed(0.0, 1.0), "lowered to this share of them at most");
+  v.field("denoise_above_sigma", c.denoise_above_sigma, closed(0.0, 255.0),
+          "grey levels of noise (left image) above which both images get a 3 x 3 Gaussian");
+  v.field("dark_mean", c.dark_mean, closed(0.0, 255.0),
+          "grey level: a left image darker than this on average is brightened to it");
+  v.field("max_gain", c.max_gain, closed(1.0, 16.0), "at most this gain");
+  v.field("noise_sigmas", c.noise_sigmas, closed(0.0, 100.0),
+          "FAST thresholds (orb and fill) at least this many sigmas of the noise left");
+}
+
+template <class V>
 void fields(V& v, vision::StereoExtractorConfig& c) {
   v.field("feature_type", c.feature_type, kFeatureTypes, "keypoint detector and descriptor");
   v.section("orb", "ORB detector", [&] { fields(v, c.orb); });
   v.section("grid", "spreads left keypoints over the image", [&] { fields(v, c.grid); });
+  v.section("conditioning", "features in the dark: noise, gain and thresholds per pair",
+            [&] { fields(v, c.conditioning); });
   v.field("method", c.method, kStereoMethods,
           "stereo matching: SAD patch search, or descriptors in both images");
   v.section("patch", "method patch: SAD search along the row", [&] { fields(v, c.patch); });
@@ -163,6 +183,9 @@ void fields(V& v, odometry::OdometryConfig& c) {
           "farther points are not used for motion (m)");
   v.field("subpixel_refinement", c.subpixel_refinement,
           "refine matches to subpixel against the keyframe image (KLT)");
+  v.field("min_inlier_cells", c.min_inlier_cells, closed(0, 16),
+          "with the commanded motion as prior: a fit whose inliers cover fewer cells of a 4 x 4 "
+          "image grid is predicted through");
   v.field("random_seed", c.random_seed, "RANSAC seed");
 }
 
@@ -432,6 +455,32 @@ void fields(V& v, navigation::ObstacleConfig& c) {
   v.check([&] { return navigation::validationError(c); });
 }
 
+template <class V>
+void fields(V& v, navigation::OdometryWatchConfig& c) {
+  v.field("use_command", c.use_command,
+          "search around, check VO against and predict by the commanded motion (a unicycle); "
+          "else constant velocity and no lost state");
+  v.field("along_noise_m", c.along_noise_m, closed(0.0, kMaxDistanceM),
+          "m per frame the forward motion may differ from the command's");
+  v.field("slip_speed_fraction", c.slip_speed_fraction, closed(0.0, 10.0),
+          "and this fraction of it (slip)");
+  v.field("lateral_noise_m", c.lateral_noise_m, closed(0.0, kMaxDistanceM),
+          "m per frame the vehicle may move sideways");
+  v.field("lateral_slip_fraction", c.lateral_slip_fraction, closed(0.0, 10.0),
+          "and this fraction of its forward motion (skid)");
+  v.field("yaw_noise_deg", c.yaw_noise_deg, closed(0.0, 180.0),
+          "deg per frame the heading change may differ from the command's");
+  v.field("yaw_slip_fraction", c.yaw_slip_fraction, closed(0.0, 10.0),
+          "and this fraction of it (skid)");
+  v.field("yaw_rate_slip", c.yaw_rate_slip, closed(0.0, 10.0),
+          "and rad/s of turning the command did not ask for");
+  v.field("max_predicted_m", c.max_predicted_m, openClosed(0.0, kMaxRouteM),
+          "m driven on the command's prediction, not localized, before VO is lost (command "
+          "zero until VO or the map has the pose again)");
+  v.field("lost_timeout_s", c.lost_timeout_s, openClosed(0.0, kMaxWaitS),
+          "s lost before the pass stops (localization_lost)");
+}
+
 /// Only the start of a repeat; its tracker, route and localization are sections of their own.
 template <class V>
 void fields(V& v, navigation::RepeatConfig& c) {
@@ -452,6 +501,8 @@ void fields(V& v, navigation::RepeatConfig& c) {
             [&] { fields(v, c.experiences); });
   v.section("obstacles", "obstacles: stop before what is in the way, go on once it has gone",
             [&] { fields(v, c.obstacles); });
+  v.section("odometry", "VO state: the commanded motion as VO's prior and check",
+            [&] { fields(v, c.odometry); });
 }
 
 template <class V>
