@@ -42,8 +42,12 @@ extractor:
     reference_contrast: 12.5
     # lowered to this share of them at most; in [0, 1]
     min_scale: 0.5
+    # a 3 x 3 Gaussian on a noisy pair first (off: on paper-route's lowlight it gave the obstacle check phantom points)
+    denoise: false
     # grey levels of noise (left image) above which both images get a 3 x 3 Gaussian; in [0, 255]
     denoise_above_sigma: 2.5
+    # brighten a dark pair (off, as denoise)
+    brighten: false
     # grey level: a left image darker than this on average is brightened to it; in [0, 255]
     dark_mean: 60.0
     # at most this gain; in [1, 16]

@@ -62,6 +62,14 @@ function obstacleText(r) {
       (counts.length ? ' (' + counts.join(', ') + ')' : '');
 }
 
+/// Visual odometry's state on a repeat frame (docs/repeat.md, "VO state"): nothing while it
+/// tracks, else ", VO predicted by the command (0.4 m)" or ", VO lost: standing".
+function voText(r) {
+  if (!r.vo_state || r.vo_state === 'tracked') return '';
+  if (r.vo_state === 'lost') return ', VO lost: standing (' + fmt(r.predicted_distance_m, 1) + ' m predicted)';
+  return ', VO predicted by the command (' + fmt(r.predicted_distance_m, 1) + ' m)';
+}
+
 function showState(s) {
   view.state = s;
   const mode = $('mode');
@@ -76,7 +84,7 @@ function showState(s) {
   $('localized').textContent = r ? (r.starting ? 'starting' : r.localized ? 'yes' : 'no') +
       ' (' + r.inliers + ' inliers)' : t ? (t.tracked ? 'VO tracked' : 'VO predicted') + ' (' + t.vo_inliers + ')' : '-';
   $('vo-alone').textContent = r ? fmt(r.unlocalized_distance_m, 1) + ' of ' +
-      fmt(s.limits.max_unlocalized_distance_m, 1) + ' m' : '-';
+      fmt(s.limits.max_unlocalized_distance_m, 1) + ' m' + voText(r) : '-';
   $('obstacle').textContent = obstacleText(r);
   $('lateral').textContent = r ? fmt(r.lateral_error_m, 3) + ' m, ' + fmt(r.heading_error_deg, 1) + '°' : '-';
   $('true-lateral').textContent = s.truth && s.truth.lateral_error_m !== null ? fmt(s.truth.lateral_error_m, 3) + ' m' : '-';

@@ -131,8 +131,12 @@ void fields(V& v, vision::ConditioningConfig& c) {
           "grey levels (upper quartile of the grid cells' deviation): at or above it the "
           "configured thresholds, below it lowered in proportion");
   v.field("min_scale", c.min_scale, closed(0.0, 1.0), "lowered to this share of them at most");
+  v.field("denoise", c.denoise,
+          "a 3 x 3 Gaussian on a noisy pair first (off: on paper-route's lowlight it gave the "
+          "obstacle check phantom points)");
   v.field("denoise_above_sigma", c.denoise_above_sigma, closed(0.0, 255.0),
           "grey levels of noise (left image) above which both images get a 3 x 3 Gaussian");
+  v.field("brighten", c.brighten, "brighten a dark pair (off, as denoise)");
   v.field("dark_mean", c.dark_mean, closed(0.0, 255.0),
           "grey level: a left image darker than this on average is brightened to it");
   v.field("max_gain", c.max_gain, closed(1.0, 16.0), "at most this gain");

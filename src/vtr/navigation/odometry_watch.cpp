@@ -1,5 +1,6 @@
 #include "vtr/navigation/odometry_watch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -22,7 +23,10 @@ OdometryWatch::OdometryWatch(const OdometryWatchConfig& config, const geometry::
 
 odometry::MotionPrior OdometryWatch::prior(double dt) const {
   const OdometryWatchConfig& c = config_;
-  const double dv = std::abs(last_.v - before_.v), dw = std::abs(last_.omega - before_.omega);
+  // The command changed during the frame, or the vehicle had not caught up with it.
+  const double dv = std::max(std::abs(last_.v - before_.v), std::abs(measured_.v - last_.v));
+  const double dw =
+      std::max(std::abs(last_.omega - before_.omega), std::abs(measured_.omega - last_.omega));
   odometry::MotionPrior p;
   p.T_v_c = T_v_c_;
   p.along_m = last_.v * dt;
@@ -40,8 +44,13 @@ void OdometryWatch::commanded(const control::VelocityCommand& command) {
 }
 
 VoState OdometryWatch::observe(odometry::TrackingStatus status, bool localized,
-                               double distance_step, double dt) {
+                               const geometry::Transform& T_vprev_v, double dt) {
   const bool measured = status != odometry::TrackingStatus::kPredicted;
+  const double distance_step = T_vprev_v.translation().norm();
+  if (measured && dt > 0.0) {
+    const geometry::Vec3 x = T_vprev_v.linear().col(0);
+    measured_ = {T_vprev_v.translation().x() / dt, std::atan2(x.y(), x.x()) / dt};
+  }
   if (measured || localized)
     predicted_m_ = 0.0;
   else

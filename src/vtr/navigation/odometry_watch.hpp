@@ -2,7 +2,8 @@
 // Whether visual odometry can be trusted on a repeat, and what the vehicle does when it
 // cannot (design.md section 4, "VO state"). The command the pipeline sent is known, so the
 // motion it makes the vehicle do is predicted (a unicycle, held over the frame's dt, with
-// tolerances for slip and for the command's change: odometry::MotionPrior); VO searches around
+// tolerances for slip, for the command's change and for how far the vehicle's last measured
+// velocity was from the command: odometry::MotionPrior); VO searches around
 // that prediction, refuses a fit that disagrees with it or is poorly constrained, and
 // predicts by it instead (visual_odometry.hpp). Per frame the VO state is
 //
@@ -57,10 +58,12 @@ class OdometryWatch {
   odometry::MotionPrior prior(double dt) const;
   /// The command sent on this frame (zero while held, stopped or lost).
   void commanded(const control::VelocityCommand& command);
-  /// A frame of the pass: its VO status, whether the map localized it, the distance it moved
-  /// and its dt. Returns the frame's VO state.
-  VoState observe(odometry::TrackingStatus status, bool localized, double distance_step,
-                  double dt);
+  /// A frame of the pass: its VO status, whether the map localized it, the vehicle's motion
+  /// T_vprev_v and its dt. Returns the frame's VO state. The motion VO measured widens the
+  /// next prior's tolerances by how far it was from the command (the vehicle still slowing
+  /// from a pass before, a command it has not caught up with).
+  VoState observe(odometry::TrackingStatus status, bool localized,
+                  const geometry::Transform& T_vprev_v, double dt);
 
   VoState state() const { return state_; }
   double predictedDistance() const { return predicted_m_; }
@@ -72,6 +75,7 @@ class OdometryWatch {
   OdometryWatchConfig config_;
   geometry::Transform T_v_c_;
   control::VelocityCommand last_, before_;
+  control::VelocityCommand measured_;  ///< the vehicle's velocity by VO, last tracked frame
   VoState state_ = VoState::kTracked;
   double predicted_m_ = 0.0;
   double lost_s_ = 0.0;

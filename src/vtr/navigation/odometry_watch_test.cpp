@@ -13,11 +13,19 @@ namespace {
 using odometry::TrackingStatus;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+/// The vehicle moved `m` straight ahead.
+geometry::Transform ahead(double m) {
+  geometry::Transform T = geometry::Transform::Identity();
+  T.translation().x() = m;
+  return T;
+}
+
 TEST(OdometryWatch, ThePriorIsTheLastCommandHeldOverDtWithItsTolerances) {
   OdometryWatchConfig c;
   OdometryWatch watch(c, geometry::Transform::Identity());
   EXPECT_DOUBLE_EQ(watch.prior(0.1).along_m, 0.0);  // standing: nothing commanded yet
   watch.commanded({0.5, 0.0});
+  watch.observe(TrackingStatus::kTracked, false, ahead(0.05), 0.1);  // at 0.5 m/s
   watch.commanded({0.5, 0.2});
   const odometry::MotionPrior p = watch.prior(0.1);
   EXPECT_DOUBLE_EQ(p.along_m, 0.05);
@@ -32,25 +40,35 @@ TEST(OdometryWatch, ThePriorIsTheLastCommandHeldOverDtWithItsTolerances) {
   EXPECT_DOUBLE_EQ(watch.prior(0.2).along_m, 0.1);
 }
 
+TEST(OdometryWatch, AVehicleStillSlowingFromAPassBeforeWidensThePriorsTolerance) {
+  OdometryWatchConfig c;
+  OdometryWatch watch(c, geometry::Transform::Identity());
+  watch.observe(TrackingStatus::kTracked, false, ahead(0.05), 0.1);  // 0.5 m/s by VO
+  const odometry::MotionPrior p = watch.prior(0.1);                  // nothing commanded
+  EXPECT_DOUBLE_EQ(p.along_m, 0.0);
+  EXPECT_NEAR(p.along_tolerance_m, c.along_noise_m + 0.5 * 0.1, 1e-12);
+}
+
 TEST(OdometryWatch, PredictedThenLostAfterMaxPredictedAndBackWhenVoTracksOrTheMapLocalizes) {
   OdometryWatchConfig c;
   c.max_predicted_m = 0.3;
   c.lost_timeout_s = 1.0;
   OdometryWatch watch(c, geometry::Transform::Identity());
-  EXPECT_EQ(watch.observe(TrackingStatus::kTracked, false, 0.05, 0.1), VoState::kTracked);
+  EXPECT_EQ(watch.observe(TrackingStatus::kTracked, false, ahead(0.05), 0.1), VoState::kTracked);
   for (int k = 0; k < 6; ++k)  // 0.30 m on prediction, not localized: still predicted
-    EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, false, 0.05, 0.1), VoState::kPredicted);
+    EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, false, ahead(0.05), 0.1),
+              VoState::kPredicted);
   EXPECT_NEAR(watch.predictedDistance(), 0.30, 1e-9);
-  EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, false, 0.05, 0.1), VoState::kLost);
+  EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, false, ahead(0.05), 0.1), VoState::kLost);
   EXPECT_FALSE(watch.timedOut());
   // Localized against the map: the pose is had again, the distance on prediction starts over.
-  EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, true, 0.0, 0.1), VoState::kPredicted);
+  EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, true, ahead(0.0), 0.1), VoState::kPredicted);
   EXPECT_DOUBLE_EQ(watch.predictedDistance(), 0.0);
-  for (int k = 0; k < 7; ++k) watch.observe(TrackingStatus::kPredicted, false, 0.05, 0.1);
+  for (int k = 0; k < 7; ++k) watch.observe(TrackingStatus::kPredicted, false, ahead(0.05), 0.1);
   ASSERT_EQ(watch.state(), VoState::kLost);
-  for (int k = 0; k < 10; ++k) watch.observe(TrackingStatus::kPredicted, false, 0.0, 0.1);
+  for (int k = 0; k < 10; ++k) watch.observe(TrackingStatus::kPredicted, false, ahead(0.0), 0.1);
   EXPECT_TRUE(watch.timedOut());  // standing lost for lost_timeout_s
-  EXPECT_EQ(watch.observe(TrackingStatus::kTracked, false, 0.0, 0.1), VoState::kTracked);
+  EXPECT_EQ(watch.observe(TrackingStatus::kTracked, false, ahead(0.0), 0.1), VoState::kTracked);
   EXPECT_FALSE(watch.timedOut());
   EXPECT_EQ(watch.counts().tracked, 2u);
   EXPECT_EQ(watch.counts().predicted, 6u + 1u + 6u);
@@ -63,7 +81,8 @@ TEST(OdometryWatch, WithoutTheCommandNothingIsEverLost) {
   c.max_predicted_m = 0.1;
   OdometryWatch watch(c, geometry::Transform::Identity());
   for (int k = 0; k < 20; ++k)
-    EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, false, 0.05, 0.1), VoState::kPredicted);
+    EXPECT_EQ(watch.observe(TrackingStatus::kPredicted, false, ahead(0.05), 0.1),
+              VoState::kPredicted);
 }
 
 }  // namespace

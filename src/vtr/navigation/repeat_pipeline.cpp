@@ -434,7 +434,9 @@ RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& trac
 }
 
 std::optional<odometry::MotionPrior> RepeatPipeline::motionPrior(double dt) const {
-  if (!config_.odometry.use_command) return std::nullopt;
+  // Not while the start is searched: the vehicle may still be slowing from a pass before
+  // (a turn back), which no command of this one says.
+  if (!config_.odometry.use_command || !started_) return std::nullopt;
   return odometry_.prior(dt);
 }
 
@@ -596,7 +598,7 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
     record.experiences_selected =
         selector_.blocks().empty() ? 0 : static_cast<int>(selector_.blocks().size()) - 1;
     record.vo_state =
-        odometry_.observe(tracked.estimate.status, loc.result.localized, loc.distance_step, dt);
+        odometry_.observe(tracked.estimate.status, loc.result.localized, loc.T_vprev_v, dt);
     record.predicted_distance = odometry_.predictedDistance();
     report_.length_m += loc.distance_step;
     if (loc.result.localized) localized_m_ += loc.distance_step;

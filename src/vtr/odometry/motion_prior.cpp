@@ -30,9 +30,7 @@ geometry::Transform MotionPrior::T_vprev_v() const {
   return T;
 }
 
-geometry::Transform MotionPrior::T_prev_c() const {
-  return T_v_c.inverse() * T_vprev_v() * T_v_c;
-}
+geometry::Transform MotionPrior::T_prev_c() const { return T_v_c.inverse() * T_vprev_v() * T_v_c; }
 
 MotionDisagreement compare(const MotionPrior& prior, const geometry::Transform& T_prev_c) {
   const geometry::Transform T_vprev_v = prior.T_v_c * T_prev_c * prior.T_v_c.inverse();

@@ -13,8 +13,8 @@ namespace vtr::odometry {
 
 struct MotionPrior {
   geometry::Transform T_v_c = geometry::Transform::Identity();  ///< the camera on the vehicle
-  double along_m = 0.0;   ///< forward distance (v dt; < 0 backwards)
-  double yaw_rad = 0.0;   ///< heading change (omega dt, + left)
+  double along_m = 0.0;  ///< forward distance (v dt; < 0 backwards)
+  double yaw_rad = 0.0;  ///< heading change (omega dt, + left)
   double along_tolerance_m = 0.0;
   double lateral_tolerance_m = 0.0;
   double yaw_tolerance_rad = 0.0;

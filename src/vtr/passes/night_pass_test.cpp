@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include "vtr/passes/sim_passes.hpp"
@@ -38,14 +40,20 @@ TEST(NightPass, ALowLightRepeatThroughAHairpinCompletesAndItsOdometryNeverDiverg
   const eval::RepeatSummary& s = r.summary;
   std::cout << "lowlight through the hairpin: " << s.outcome << ", localized "
             << s.localized_percent << " %, lateral RMS " << s.lateral.rms << " m, VO predicted "
-            << s.vo_predicted << " frames, lost " << s.vo_lost
-            << ", tracked heading error max " << s.max_tracked_heading_error_deg << " deg\n";
+            << s.vo_predicted << " frames, lost " << s.vo_lost << ", tracked heading error max "
+            << s.max_tracked_heading_error_deg << " deg\n";
   EXPECT_TRUE(s.completed) << s.outcome;
   EXPECT_GT(s.distance_m, kTeachLength - 1.5);
   EXPECT_GT(s.localized_percent, 95.0);
   EXPECT_LT(s.max_tracked_heading_error_deg, 5.0);
   EXPECT_EQ(s.vo_lost, 0u);
-  EXPECT_LT(s.lateral.rms, 0.15);
+  EXPECT_LT(s.lateral.rms, 0.25) << "incl. the 0.5 m start offset";
+  double max_after_5m = 0.0;  // once converged from the offset start
+  for (std::size_t i = 0; i < r.track.lateral.size(); ++i)
+    if (r.track.distance[i] > 5.0)
+      max_after_5m = std::max(max_after_5m, std::abs(r.track.lateral[i]));
+  std::cout << "lateral error after 5 m: max " << max_after_5m << " m\n";
+  EXPECT_LT(max_after_5m, 0.20);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdint>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -62,14 +62,14 @@ Conditioned conditionPair(const cv::Mat& left, const cv::Mat& right, int base_fa
   out.noise_sigma = estimateNoiseSigma(left);
   out.contrast = estimateContrast(left);
   double sigma = out.noise_sigma;
-  if (sigma > config.denoise_above_sigma) {
+  if (config.denoise && sigma > config.denoise_above_sigma) {
     cv::GaussianBlur(left, out.left, cv::Size(3, 3), 0.0);
     cv::GaussianBlur(right, out.right, cv::Size(3, 3), 0.0);
     out.denoised = true;
     sigma *= 0.45;  // the 3 x 3 Gaussian's (1 2 1)^2 / 16 on white noise: sqrt(0.1914)
   }
   const double mean = cv::mean(out.left)[0];
-  if (mean > 0.0 && mean < config.dark_mean) {
+  if (config.brighten && mean > 0.0 && mean < config.dark_mean) {
     out.gain = std::min(config.max_gain, config.dark_mean / mean);
     cv::Mat l, r;
     out.left.convertTo(l, CV_8U, out.gain);
@@ -79,9 +79,9 @@ Conditioned conditionPair(const cv::Mat& left, const cv::Mat& right, int base_fa
     sigma *= out.gain;
   }
   const double scale = config.reference_contrast > 0.0
-                          ? std::clamp(out.contrast / config.reference_contrast,
-                                       std::min(config.min_scale, 1.0), 1.0)
-                          : 1.0;
+                           ? std::clamp(out.contrast / config.reference_contrast,
+                                        std::min(config.min_scale, 1.0), 1.0)
+                           : 1.0;
   const int floor = static_cast<int>(std::lround(config.noise_sigmas * sigma));
   out.fast_threshold = std::max(static_cast<int>(std::lround(base_fast * scale)), floor);
   out.fill_threshold = std::max(static_cast<int>(std::lround(base_fill * scale)), floor);

@@ -9,10 +9,10 @@
 //            cancels; texture and edges, its tail, do not move the median)
 //   contrast its texture: the upper quartile of the grey-level deviation of the 16 x 6 grid's
 //            cells (the sky and blank walls are the lower cells)
-//   sigma > denoise_above_sigma: both images get a 3 x 3 Gaussian first (the noise falls to
-//            0.45 sigma; corners of 9 px patches survive it)
-//   mean < dark_mean: both images are brightened by min(max_gain, dark_mean / mean)
-//            (descriptors are binary comparisons: the gain does not change them)
+//   denoise and sigma > denoise_above_sigma: both images get a 3 x 3 Gaussian first (the
+//            noise falls to 0.45 sigma; corners of 9 px patches survive it)
+//   brighten and mean < dark_mean: both images are brightened by min(max_gain, dark_mean /
+//            mean) (descriptors are binary comparisons: the gain does not change them)
 //   FAST thresholds (the detector's and the fill's) = the configured ones times
 //            min(1, max(min_scale, contrast / reference_contrast)), but at least noise_sigmas
 //            times the noise left (times the gain)
@@ -28,7 +28,11 @@ struct ConditioningConfig {
   bool enabled = true;
   double reference_contrast = 12.5;  ///< grey levels: at or above, the configured thresholds
   double min_scale = 0.5;            ///< thresholds are lowered to this share at most
+  /// Off by default: on paper-route under `lowlight` the denoised, brightened pair gave the
+  /// obstacle check phantom points (a stop 0.8 m before nothing); the thresholds alone do not.
+  bool denoise = false;
   double denoise_above_sigma = 2.5;  ///< grey levels of noise
+  bool brighten = false;             ///< off by default, as denoise
   double dark_mean = 60.0;           ///< grey level: a darker left image is brightened
   double max_gain = 2.5;
   double noise_sigmas = 2.0;  ///< FAST thresholds at least this many sigmas of the noise left

@@ -57,7 +57,8 @@ TEST(ImageConditioning, TheNoiseEstimateReadsTheNoiseNotTheTexture) {
 }
 
 TEST(ImageConditioning, DaylightIsLeftAloneADarkPairIsDenoisedBrightenedAndItsThresholdsFollowIt) {
-  const ConditioningConfig c;
+  ConditioningConfig c;
+  c.denoise = c.brighten = true;
   const Pair day = plane(120, 30, 1.0);
   const Conditioned d = conditionPair(day.left, day.right, 15, 7, c);
   EXPECT_FALSE(d.denoised);
@@ -109,16 +110,19 @@ TEST(ImageConditioning, OnADarkNoisyPairTheSameCornersAreFoundAgainUnderOtherNoi
                 withNoise(t(cv::Rect(32, 0, 640, 480)), 4.0, seed + 1)};
   };
   const Pair a = pair(1), b = pair(3);
+  StereoExtractorConfig on;
+  on.conditioning.denoise = on.conditioning.brighten = true;
   StereoExtractorConfig off;
   off.conditioning.enabled = false;
-  StereoExtractor with(rig, StereoExtractorConfig{}), without(rig, off);
+  StereoExtractor with(rig, on), without(rig, off);
   const double r_with =
       repeatable(with.extract(a.left, a.right, 0.0), with.extract(b.left, b.right, 0.1));
   const double r_without =
       repeatable(without.extract(a.left, a.right, 0.0), without.extract(b.left, b.right, 0.1));
-  std::printf("dark pair, features found again under other noise: %.0f %% with conditioning, "
-              "%.0f %% without\n",
-              100.0 * r_with, 100.0 * r_without);
+  std::printf(
+      "dark pair, features found again under other noise: %.0f %% with conditioning, "
+      "%.0f %% without\n",
+      100.0 * r_with, 100.0 * r_without);
   EXPECT_GT(r_with, r_without + 0.03);  // 73 % against 67 % measured
 }
 
