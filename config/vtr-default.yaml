@@ -273,6 +273,10 @@ route_manager:
   max_unlocalized_distance: 15.0
   # m from the reference path; in (0, 1000]
   max_lateral_error: 0.75
+  # m from it at the start; from farther off than max_lateral_error the limit follows the vehicle in (0.25 m behind) until it is within max_lateral_error; in (0, 1000]
+  max_approach_error: 1.5
+  # rad from the path's heading while approaching it from such a start; in (0, 3.141592653589793]
+  max_approach_heading_error: 0.8726646259971648
   # rad; in (0, 3.141592653589793]
   max_heading_error: 0.5235987755982988
   # m before the last pose that counts as arrived; keep >= tracker.goal_tolerance; in (0, 1000]

@@ -344,6 +344,11 @@ void fields(V& v, navigation::RouteManagerConfig& c) {
           "m driven on VO alone before a stop");
   v.field("max_lateral_error", c.max_lateral_error, openClosed(0.0, kMaxDistanceM),
           "m from the reference path");
+  v.field("max_approach_error", c.max_approach_error, openClosed(0.0, kMaxDistanceM),
+          "m from it at the start; from farther off than max_lateral_error the limit follows "
+          "the vehicle in (0.25 m behind) until it is within max_lateral_error");
+  v.field("max_approach_heading_error", c.max_approach_heading_error, openClosed(0.0, kPi),
+          "rad from the path's heading while approaching it from such a start");
   v.field("max_heading_error", c.max_heading_error, openClosed(0.0, kPi), "rad");
   v.field("end_tolerance", c.end_tolerance, openClosed(0.0, kMaxDistanceM),
           "m before the last pose that counts as arrived; keep >= tracker.goal_tolerance");

@@ -1,5 +1,6 @@
 #include "vtr/eval/repeat_metrics.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -69,27 +70,31 @@ ErrorStats errorStats(std::vector<double> a) {
 
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
-
-/// The largest |estimated - true heading| on a started, processed frame VO tracked, after
-/// turning each submap's frame onto the world by its median difference on localized frames.
+/// The largest turn about the vehicle's up axis between the estimated and the true attitude
+/// on a started, processed frame VO tracked, each submap's frame turned onto the world by the
+/// mean rotation R_w_m over its localized frames (the chordal mean: the sum's nearest rotation).
 double trackedHeadingErrorMax(const std::vector<RepeatSample>& samples) {
-  std::map<std::int64_t, std::vector<double>> differences;
+  std::map<std::int64_t, Eigen::Matrix3d> sums;
   for (const RepeatSample& s : samples)
-    if (s.processed && s.started && s.localized)
-      differences[s.submap].push_back(wrap(s.estimate_heading - s.true_yaw));
-  std::map<std::int64_t, double> offset;
-  for (auto& [submap, d] : differences) {
-    // Unwrapped around the first, so a median near +-pi is not split.
-    for (double& x : d) x = d.front() + wrap(x - d.front());
-    offset[submap] = quantile(d, 0.5);
+    if (s.processed && s.started && s.localized) {
+      auto [it, added] = sums.try_emplace(s.submap, Eigen::Matrix3d::Zero());
+      it->second += s.R_w_v * s.R_m_v.transpose();
+    }
+  std::map<std::int64_t, Eigen::Matrix3d> R_w_m;
+  for (const auto& [submap, sum] : sums) {
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+    d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+    R_w_m[submap] = svd.matrixU() * d * svd.matrixV().transpose();
   }
   double worst = 0.0;
   for (const RepeatSample& s : samples) {
     if (!s.processed || !s.started || s.vo_predicted || s.vo_lost) continue;
-    const auto it = offset.find(s.submap);
-    if (it == offset.end()) continue;  // a submap never localized: nothing to compare with
-    worst = std::max(worst, std::abs(wrap(s.estimate_heading - s.true_yaw - it->second)));
+    const auto it = R_w_m.find(s.submap);
+    if (it == R_w_m.end()) continue;  // a submap never localized: nothing to compare with
+    // The true vehicle's forward axis seen in the estimated vehicle frame.
+    const Eigen::Vector3d x = (it->second * s.R_m_v).transpose() * s.R_w_v.col(0);
+    worst = std::max(worst, std::abs(std::atan2(x.y(), x.x())));
   }
   return worst;
 }

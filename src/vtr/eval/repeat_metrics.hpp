@@ -5,6 +5,7 @@
 // error = vehicle yaw minus the track heading there; RMS, 95th percentile and max;
 // fraction of frames localized and the longest dropout in metres driven; ms per frame.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -47,12 +48,12 @@ struct RepeatSample {
   /// false: skipped for a sensor fault (the rover moved, nothing was localized or timed)
   bool processed = true;
   /// Visual odometry's state on the frame (navigation/odometry_watch.hpp): predicted by the
-  /// command, lost, or else tracked; the estimated heading in the submap's ground frame and
-  /// the true one in the world (rad), once the start is localized (started).
+  /// command, lost, or else tracked; the estimated attitude of the vehicle in its submap's
+  /// frame and the true one in the world, once the start is localized (started).
   bool vo_predicted = false, vo_lost = false;
   bool started = true;
   std::int64_t submap = 0;
-  double estimate_heading = 0.0, true_yaw = 0.0;
+  Eigen::Matrix3d R_m_v = Eigen::Matrix3d::Identity(), R_w_v = Eigen::Matrix3d::Identity();
 };
 
 struct ErrorStats {
@@ -86,9 +87,9 @@ struct RepeatSummary {
   std::size_t detours = 0;
   std::optional<double> rejoin_m;
   // Visual odometry: frames it predicted by the command and frames it was lost, and the
-  // largest difference of the estimated heading from the true one on a frame it tracked
-  // (each submap's frame turned onto the world's by the median difference over its localized
-  // frames: what is left is the estimate's own error).
+  // largest difference of the estimated heading from the true one on a frame it tracked: the
+  // turn about the vehicle's up axis left between the two attitudes once each submap's frame
+  // is turned onto the world by the mean rotation between them over its localized frames.
   std::size_t vo_predicted = 0, vo_lost = 0;
   double max_tracked_heading_error_deg = 0.0;
 };

@@ -70,31 +70,39 @@ TEST(RepeatMetrics, FramesStandingStillAtTheStartDoNotCountAgainstLocalization) 
 
 TEST(RepeatMetrics, VoStatesAndTheTrackedHeadingErrorAfterEachSubmapsFrameIsTurnedOntoTheWorld) {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  auto sample = [](std::int64_t submap, double est_deg, double true_deg, bool localized) {
+  auto rot = [](double yaw_deg, double pitch_deg) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitY()));
+  };
+  // Submap 1's frame is the world turned 30 degrees; submap 2's is tilted 20 degrees (a slope):
+  // a yaw compared in the plane would read its tilt as heading error, the attitudes do not.
+  const Eigen::Matrix3d R_w_m1 = rot(30, 0), R_w_m2 = rot(-170, 20);
+  auto sample = [](std::int64_t submap, const Eigen::Matrix3d& R_w_m, const Eigen::Matrix3d& R_w_v,
+                   double error_deg, bool localized) {
     RepeatSample s;
     s.localized = localized;
     s.submap = submap;
-    s.estimate_heading = est_deg * kDeg;
-    s.true_yaw = true_deg * kDeg;
+    s.R_w_v = R_w_v;
+    s.R_m_v = R_w_m.transpose() * R_w_v *
+              Eigen::Matrix3d(Eigen::AngleAxisd(error_deg * kDeg, Eigen::Vector3d::UnitZ()));
     return s;
   };
-  // Submap 1's frame is turned 30 degrees from the world, submap 2's -170 (across +-pi).
-  std::vector<RepeatSample> samples = {sample(1, 30, 0, true),    sample(1, 40, 10, true),
-                                       sample(1, 31, 0, true),    sample(2, -170, 0, true),
-                                       sample(2, 178, -15, true), sample(2, 173, -15, false)};
-  RepeatSample predicted = sample(2, 150, -15, false);  // 32 degrees off, but predicted
-  predicted.vo_predicted = true;
+  std::vector<RepeatSample> samples = {
+      sample(1, R_w_m1, rot(0, 0), 0.0, true), sample(1, R_w_m1, rot(10, 2), 0.0, true),
+      sample(2, R_w_m2, rot(60, 5), 0.0, true), sample(2, R_w_m2, rot(80, -3), 0.0, true),
+      sample(2, R_w_m2, rot(95, 0), 3.5, false)};  // tracked, unlocalized, 3.5 degrees off
+  RepeatSample predicted = sample(2, R_w_m2, rot(95, 0), 30.0, false);
+  predicted.vo_predicted = true;  // 30 degrees off, but predicted: not counted
   samples.push_back(predicted);
-  RepeatSample starting = sample(1, 0, 0, false);  // before the start was localized
-  starting.started = false;
+  RepeatSample starting = sample(1, R_w_m1, rot(0, 0), 40.0, false);
+  starting.started = false;  // before the start was localized
   samples.push_back(starting);
   RepeatSummary s;
   summarizeRepeat(samples, s);
   EXPECT_EQ(s.vo_predicted, 1u);
   EXPECT_EQ(s.vo_lost, 0u);
-  // Submap 2's offset is the median of -170, -167: -168.5; the unlocalized frame at 173
-  // - (-15) = 188 = -172 is 3.5 off; submap 1's median 30 leaves 1.
-  EXPECT_NEAR(s.max_tracked_heading_error_deg, 3.5, 1e-9);
+  // Only localized frames make a submap's rotation: the worst is the tracked frame's 3.5.
+  EXPECT_NEAR(s.max_tracked_heading_error_deg, 3.5, 1e-6);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -50,6 +51,8 @@ void RouteManager::start(RouteSubmapId id, const std::vector<control::Pose2D>& p
   if (it == route_.end())
     throw std::logic_error("RouteManager::start: " + submapName(id) + " is not in the route");
   setPath(static_cast<std::size_t>(it - route_.begin()), path_p);
+  approaching_ = true;
+  approach_limit_ = std::max(config_.max_approach_error, config_.max_lateral_error);
 }
 
 void RouteManager::setPath(std::size_t index, const std::vector<control::Pose2D>& path_p) {
@@ -116,19 +119,34 @@ bool RouteManager::checkLimits() {
   const bool detour = status_.path_offset != 0.0;
   const double off_path =
       detour ? std::abs(status_.lateral_error - status_.path_offset) : status_.distance_to_path;
-  if (off_path > config_.max_lateral_error) {
+  // A start up to max_start_distance_m off the path: the limit closes in behind the vehicle
+  // as it converges (a growing distance on the approach still stops it).
+  constexpr double kApproachMargin = 0.25;
+  double limit = config_.max_lateral_error;
+  const double heading_error =
+      std::remainder(status_.heading_error - path_offset_heading_, 2 * M_PI);
+  if (approaching_ && off_path <= limit && std::abs(heading_error) <= config_.max_heading_error)
+    approaching_ = false;
+  if (approaching_) {
+    approach_limit_ = std::min(approach_limit_, off_path + kApproachMargin);
+    limit = approach_limit_;
+  }
+  if (off_path > limit) {
     makeStop(StopReason::kLateralError,
              formatMetres(off_path) +
                  (detour ? " from the detour path" : " from the reference path") + " (limit " +
-                 formatMetres(config_.max_lateral_error) + ")" + where);
+                 formatMetres(limit) + (approaching_ ? " on the approach from the start" : "") +
+                 ")" + where);
     return false;
   }
-  const double heading_error =
-      std::remainder(status_.heading_error - path_offset_heading_, 2 * M_PI);
-  if (std::abs(heading_error) > config_.max_heading_error) {
-    makeStop(StopReason::kHeadingError, "heading error " + formatDegrees(heading_error) +
-                                            " (limit " + formatDegrees(config_.max_heading_error) +
-                                            ")" + where);
+  const double heading_limit =
+      approaching_ ? std::max(config_.max_heading_error, config_.max_approach_heading_error)
+                   : config_.max_heading_error;
+  if (std::abs(heading_error) > heading_limit) {
+    makeStop(StopReason::kHeadingError,
+             "heading error " + formatDegrees(heading_error) + " (limit " +
+                 formatDegrees(heading_limit) +
+                 (approaching_ ? " on the approach from the start" : "") + ")" + where);
     return false;
   }
   return true;

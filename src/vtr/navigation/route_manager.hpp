@@ -94,6 +94,10 @@ class RouteManager {
   RouteStatus status_;
   control::PathProjection projection_;
   double path_offset_heading_ = 0.0;  // of the last observation
+  // From a start farther off the path than max_lateral_error: the limit follows the distance
+  // down (plus kApproachMargin) until the vehicle is within max_lateral_error once.
+  bool approaching_ = false;
+  double approach_limit_ = 0.0;
 };
 
 }  // namespace vtr::navigation

@@ -177,6 +177,25 @@ TEST(RouteManager, StopsOnLateralError) {
   }
 }
 
+TEST(RouteManager, AStartFartherOffThanTheLimitClosesInAsTheVehicleConverges) {
+  RouteManager manager = straightRoute();
+  // 1.0 m off at the start, beyond max_lateral_error (0.75): driven on while it converges.
+  EXPECT_EQ(manager.update({{0.1, 1.00, 0.0}, true, 0.1}).state, RouteState::kFollowing);
+  EXPECT_EQ(manager.update({{0.3, 0.90, 0.0}, true, 0.1}).state, RouteState::kFollowing);
+  // Moving away by more than 0.25 m on the approach stops it.
+  RouteManager away = straightRoute();
+  away.update({{0.1, 1.00, 0.0}, true, 0.1});
+  away.update({{0.2, 1.10, 0.0}, true, 0.1});
+  const RouteStatus& st = away.update({{0.3, 1.26, 0.0}, true, 0.1});
+  EXPECT_EQ(st.stop_reason, StopReason::kLateralError);
+  EXPECT_TRUE(contains(st.message, "on the approach from the start")) << st.message;
+  // Turning in to the path at 40 degrees on the approach is driven on.
+  EXPECT_EQ(manager.update({{0.4, 0.85, -40.0 * kDeg}, true, 0.1}).state, RouteState::kFollowing);
+  // Once within both limits, the limits are max_lateral_error and max_heading_error again.
+  EXPECT_EQ(manager.update({{0.5, 0.70, -20.0 * kDeg}, true, 0.1}).state, RouteState::kFollowing);
+  EXPECT_EQ(manager.update({{0.7, 0.76, 0.0}, true, 0.1}).stop_reason, StopReason::kLateralError);
+}
+
 TEST(RouteManager, StopsOnHeadingError) {
   for (const double sign : {1.0, -1.0}) {
     RouteManager manager = straightRoute();
@@ -206,7 +225,7 @@ TEST(RouteManager, StopsWhenTheHandoffNeverHappens) {
 TEST(RouteManager, RefusesABadStartBeforeAnyCommand) {
   RouteManager manager = straightRoute();
   EXPECT_EQ(manager.gate({0.5, 0.0}).v, 0.5);
-  const RouteStatus& st = manager.update({{-1.0, 0.3, 0.0}, true, 0.0});  // 1.04 m off
+  const RouteStatus& st = manager.update({{-1.0, 1.3, 0.0}, true, 0.0});  // 1.64 m off
   EXPECT_EQ(st.stop_reason, StopReason::kLateralError);
   EXPECT_EQ(manager.gate({0.5, 0.0}).v, 0.0);
 }

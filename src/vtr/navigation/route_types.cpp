@@ -10,6 +10,8 @@ std::optional<std::string> validationError(const RouteManagerConfig& c) {
   const std::pair<const char*, double> positive[] = {
       {"max_unlocalized_distance", c.max_unlocalized_distance},
       {"max_lateral_error", c.max_lateral_error},
+      {"max_approach_error", c.max_approach_error},
+      {"max_approach_heading_error", c.max_approach_heading_error},
       {"max_heading_error", c.max_heading_error},
       {"end_tolerance", c.end_tolerance}};
   for (const auto& [name, value] : positive) {

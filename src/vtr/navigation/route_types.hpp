@@ -46,7 +46,13 @@ struct RouteManagerConfig {
   // so 15 m of VO alone stays within ~0.2 m, half of max_lateral_error; the paper's rover was
   // carried through the hills (gravel moved, blur) by VO the same way (~9 m dropouts here).
   double max_unlocalized_distance = 15.0;
-  double max_lateral_error = 0.75;                             // m from the reference path
+  double max_lateral_error = 0.75;  // m from the reference path
+  // m from it at the start (repeat.max_start_distance_m): from a start farther off than
+  // max_lateral_error the limit closes in behind the vehicle as it converges.
+  double max_approach_error = 1.5;
+  // rad from the path's heading while approaching it from such a start (the tracker turns in
+  // to the path at up to ~35 degrees from 1 m off); then max_heading_error again.
+  double max_approach_heading_error = 50.0 * std::numbers::pi / 180.0;
   double max_heading_error = 30.0 * std::numbers::pi / 180.0;  // rad
   // m before the route's last pose that counts as arrived. Keep it >= the path tracker's
   // goal_tolerance (its stop profile reaches zero speed there), so the end is not cut short.

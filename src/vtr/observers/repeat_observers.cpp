@@ -46,7 +46,7 @@ void RepeatMetricsObserver::onSnapshot(const runtime::SnapshotPtr& s) {
                       processed && r.localized, s->times.pipeline_ms, processed && r.handoff_waited,
                       processed, r.vo_state == navigation::VoState::kPredicted,
                       r.vo_state == navigation::VoState::kLost, !r.starting, r.submap.value,
-                      r.pose_p.theta, truth.yaw});
+                      r.T_m_v.linear(), s->truth->T_w_v.linear()});
   stage_sums_[0] += s->times.extract_ms;
   stage_sums_[1] += s->times.odometry_ms;
   stage_sums_[2] += s->times.localize_ms;

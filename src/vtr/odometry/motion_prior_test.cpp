@@ -110,8 +110,9 @@ TEST(VisualOdometry, FitsThatDisagreeWithTheCommandArePredictedByItInstead) {
     const bool refused = k == 6 || k == 7 || k == 10 || k == 11;
     EXPECT_EQ(f.status, refused ? TrackingStatus::kPredicted : TrackingStatus::kTracked)
         << "frame " << k << ": " << f.failure_reason;
-    if (refused)
+    if (refused) {
       EXPECT_NE(f.failure_reason.find("commanded motion"), std::string::npos) << f.failure_reason;
+    }
   }
   EXPECT_LT(run.max_heading_error_deg, 0.5);
 }
