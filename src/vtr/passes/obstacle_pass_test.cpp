@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "vtr/passes/sim_passes.hpp"
+#include "vtr/passes/testing/shared_teach.hpp"
 #include "vtr/sim/world_file.hpp"
 
 namespace vtr::passes {
@@ -23,16 +24,9 @@ constexpr double kBoxAt = 15.0;  // m along the route
 
 struct Taught {
   sim::WorldSpec world = sim::loadWorld("paper-route");
-  fs::path map =
-      fs::temp_directory_path() / ("vtr_obstacle_pass_" + std::to_string(::getpid()) + ".vtrmap");
-  SimTeachResult teach;
-  Taught() {
-    SimTeachOptions o;
-    o.max_length_m = kTeachLength;
-    o.progress = false;
-    teach = teachInSim(world, map, o);
-  }
-  ~Taught() { fs::remove(map); }
+  testing::SharedTeach teach = testing::sharedTeach(
+      "paper-route", kTeachLength,
+      fs::temp_directory_path() / ("vtr_obstacle_pass_" + std::to_string(::getpid()) + ".vtrmap"));
 };
 
 const Taught& taught() {
@@ -61,7 +55,7 @@ sim::Obstacle boxOnTheRoute(const sim::WorldSpec& spec, bool clears, double widt
 observers::RepeatResult repeatWithBox(bool clears, bool return_home = false) {
   const Taught& t = taught();
   SimRepeatOptions o;
-  o.map = t.map;
+  o.map = t.teach.map;
   o.changes = clears ? "obstacle-clears (test box)" : "obstacle (test box)";
   sim::AppearanceConfig appearance;
   appearance.obstacles = {boxOnTheRoute(t.world, clears)};
@@ -117,7 +111,7 @@ TEST(ObstaclePass, ABoxThatStaysTurnsTheRoverBackHomeWithReturnHome) {
 TEST(ObstaclePass, ABoxThatLeavesRoomIsDrivenAroundAndTheRoverRejoinsThePath) {
   const Taught& t = taught();
   SimRepeatOptions o;
-  o.map = t.map;
+  o.map = t.teach.map;
   o.changes = "obstacle-side (test box)";
   sim::AppearanceConfig appearance;
   appearance.obstacles = {boxOnTheRoute(t.world, false, 0.5, 0.45)};  // near edge 0.2 m left
@@ -143,7 +137,7 @@ TEST(ObstaclePass, ABoxThatLeavesRoomIsDrivenAroundAndTheRoverRejoinsThePath) {
 TEST(ObstaclePass, ATurnBackHalfWayBringsTheRoverBackToTheStart) {
   const Taught& t = taught();
   SimRepeatOptions o;
-  o.map = t.map;
+  o.map = t.teach.map;
   o.progress = false;
   o.turn_back_at = 0.5;
   const observers::RepeatResult r = repeatInSim(t.world, t.teach.gt, o);

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "vtr/passes/sim_passes.hpp"
+#include "vtr/passes/testing/shared_teach.hpp"
 #include "vtr/sim/world_file.hpp"
 #include "vtr/sources/frame_faults.hpp"
 
@@ -42,23 +43,15 @@ struct FaultRun {
 class SimFaults : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    map_ = new fs::path(fs::temp_directory_path() /
-                        ("vtr_sim_faults_" + std::to_string(::getpid()) + ".vtrmap"));
-    SimTeachOptions teach;
-    teach.max_length_m = kTeachLength;
-    teach.progress = false;
-    teach_gt_ = new std::vector<io::StampedPose>(
-        teachInSim(sim::loadWorld("paper-route"), *map_, teach).gt);
+    teach_ = new testing::SharedTeach(testing::sharedTeach(
+        "paper-route", kTeachLength,
+        fs::temp_directory_path() / ("vtr_sim_faults_" + std::to_string(::getpid()) + ".vtrmap")));
   }
-  static void TearDownTestSuite() {
-    fs::remove(*map_);
-    delete map_;
-    delete teach_gt_;
-  }
+  static void TearDownTestSuite() { delete teach_; }
 
   static FaultRun repeatWith(std::vector<sources::FaultWindow> windows) {
     SimRepeatOptions o;
-    o.map = *map_;
+    o.map = teach_->map;
     o.seed = 5;
     o.progress = false;
     o.config.repeat.experiences.record = false;  // every test repeats the same map
@@ -66,7 +59,7 @@ class SimFaults : public ::testing::Test {
     o.filter = FaultInjector::filter(injector);
     auto log = std::make_shared<SnapshotLog>();
     FaultRun run;
-    run.result = repeatInSim(sim::loadWorld("paper-route"), *teach_gt_, o, {log});
+    run.result = repeatInSim(sim::loadWorld("paper-route"), teach_->gt, o, {log});
     run.snapshots = log->all;
     run.injected = injector->injected();
     const eval::PassTrack& t = run.result.track;
@@ -78,12 +71,10 @@ class SimFaults : public ::testing::Test {
     return run;
   }
 
-  static fs::path* map_;
-  static std::vector<io::StampedPose>* teach_gt_;
+  static testing::SharedTeach* teach_;
 };
 
-fs::path* SimFaults::map_ = nullptr;
-std::vector<io::StampedPose>* SimFaults::teach_gt_ = nullptr;
+testing::SharedTeach* SimFaults::teach_ = nullptr;
 
 bool finite(const control::VelocityCommand& c) {
   return std::isfinite(c.v) && std::isfinite(c.omega);
