@@ -40,7 +40,8 @@ fs::path testBinary() { return fs::read_symlink("/proc/self/exe"); }
 
 /// "<world>-<decimetres>-<binary mtime>": equal keys teach equal maps.
 std::string cacheKey(const std::string& world, double length_m, const fs::path& binary) {
-  const auto stamp = static_cast<std::uint64_t>(fs::last_write_time(binary).time_since_epoch().count());
+  const auto stamp =
+      static_cast<std::uint64_t>(fs::last_write_time(binary).time_since_epoch().count());
   const std::string name = fs::path(world).stem().string();
   return name + "-" + std::to_string(std::lround(length_m * 10.0)) + "dm-" + std::to_string(stamp);
 }

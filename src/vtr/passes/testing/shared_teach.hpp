@@ -8,6 +8,7 @@
 // time: a rebuilt binary teaches again and the stale entries are removed.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vtr/io/trajectory_io.hpp"
@@ -15,14 +16,17 @@
 namespace vtr::passes::testing {
 
 struct SharedTeach {
-  std::filesystem::path map;         ///< the caller's own copy; removed by the destructor
-  std::vector<io::StampedPose> gt;   ///< true T_w_v per teach frame
-  bool taught_here = false;          ///< this call taught it (false: read from the cache)
+  std::filesystem::path map;        ///< the caller's own copy; removed by the destructor
+  std::vector<io::StampedPose> gt;  ///< true T_w_v per teach frame
+  bool taught_here = false;         ///< this call taught it (false: read from the cache)
   SharedTeach() = default;
   SharedTeach(const SharedTeach&) = delete;
   SharedTeach& operator=(const SharedTeach&) = delete;
-  SharedTeach(SharedTeach&&) = default;
-  SharedTeach& operator=(SharedTeach&&) = default;
+  SharedTeach(SharedTeach&& other) noexcept
+      : map(std::exchange(other.map, {})),
+        gt(std::move(other.gt)),
+        taught_here(other.taught_here) {}
+  SharedTeach& operator=(SharedTeach&&) = delete;
   ~SharedTeach();
 };
 
