@@ -8,8 +8,6 @@
 #include <cstdio>
 
 #include "vtr/map/projection_frame.hpp"
-#include "vtr/navigation/start_search.hpp"
-#include "vtr/navigation/submap_localizer_adapter.hpp"
 
 namespace vtr::navigation {
 namespace {
@@ -18,11 +16,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-std::unique_ptr<MapLocalizer> makeLocalizer(const camera::StereoRig& rig,
-                                            const RepeatConfig& config) {
-  return std::make_unique<SubmapLocalizerAdapter>(rig, config.localization);
 }
 
 std::vector<RouteSubmapId> routeIds(const std::vector<map::SubmapId>& chain) {
@@ -108,24 +101,16 @@ RepeatPipeline::RepeatPipeline(map::MapStore store, const camera::StereoRig& rig
       rig_(rig),
       direction_(direction),
       config_(std::move(config)),
-      localizer_(localizer ? std::move(localizer) : makeLocalizer(rig, config_)),
       chain_(checked(routeChain(*store_), *store_, rig)),
       geometry_(*store_, chain_, direction),
       start_place_(startPlace(geometry_, start, direction, store_->file().string())),
       route_(routeIds(chain_), direction, config_.route),
       tracker_(config_.tracker),
       T_c_v_(store_->metadata().T_v_c.inverse()),
-      selector_(config_.experiences),
-      close_guard_(config_.localization),
-      gate_refusals_(config_.localization, config_.relocalize_after_refusals),
+      policy_(config_, rig, store_->metadata().T_v_c, std::move(localizer)),
       obstacles_(config_.obstacles, rig),
-      odometry_(config_.odometry, store_->metadata().T_v_c),
-      preload_(std::move(preload)) {
-  report_.recording = config_.experiences.record && store_->writable();
-  if (config_.experiences.record && !store_->writable())
-    report_.errors.push_back("experiences not stored: map " + store_->file().string() +
-                             " is opened read-only");
-}
+      preload_(std::move(preload)),
+      recorder_(store_, config_.experiences) {}
 
 RepeatPipeline::~RepeatPipeline() {
   try {
@@ -135,8 +120,7 @@ RepeatPipeline::~RepeatPipeline() {
 }
 
 void RepeatPipeline::describePass(std::string label, std::string changes) {
-  pass_label_ = std::move(label);
-  pass_changes_ = std::move(changes);
+  recorder_.describe(std::move(label), std::move(changes));
 }
 
 void RepeatPipeline::stop(const std::string& why) {
@@ -160,99 +144,20 @@ RepeatPipeline::Loaded RepeatPipeline::load(map::SubmapId id) const {
 
 void RepeatPipeline::enterSubmap(Loaded loaded) {
   current_ = std::move(loaded.submap);
-  current_experiences_ = std::move(loaded.experiences);
-  selector_.setSubmap(current_, current_experiences_);
-  localizer_->setSubmap(current_);
-  tracked_matches_.forgetLandmarkIndices();
-  storeUses();
+  policy_.enterSubmap(current_, std::move(loaded.experiences));
+  recorder_.storeUses(policy_.selector().takeUses());
   corridor_ = {};
   corridor_has_next_ = false;
 }
 
-void RepeatPipeline::beginPass() {
-  if (!report_.recording) return;
-  map::PassInfo info;
-  info.kind = map::PassKind::kRepeat;
-  info.label = pass_label_;
-  info.changes = pass_changes_;
-  info.direction = direction_ == control::Direction::kForward ? map::PassDirection::kForward
-                                                              : map::PassDirection::kReverse;
-  try {
-    pass_ = store_->beginPass(info);
-    report_.pass = pass_->value;
-  } catch (const std::exception& e) {
-    report_.recording = false;
-    report_.errors.push_back(std::string("beginning the pass failed: ") + e.what());
-  }
-}
-
-void RepeatPipeline::recordExperience(const TrackedFrame& tracked,
-                                      const localization::LocalizationResult& result,
-                                      double distance_step, map::SubmapId submap) {
-  if (!pass_) return;
-  if (!recorder_)
-    recorder_.emplace(config_.experiences, tracked.frame.descriptors.cols > 0
-                                               ? tracked.frame.descriptors.cols
-                                               : store_->metadata().descriptor_bytes);
-  ExperienceFrame f;
-  f.submap = submap;
-  f.index = static_cast<std::int64_t>(frames_);
-  f.frame = &tracked.frame;
-  f.track_ids = &tracked.estimate.track_ids;
-  f.T_m_c = T_m_c_;
-  f.localized = result.localized;
-  f.correction_m = result.correction_m;
-  f.distance_step = distance_step;
-  try {
-    recorder_->add(f);
-  } catch (const std::invalid_argument& e) {  // a front end without track ids: not stored
-    if (report_.errors.size() < 10) report_.errors.push_back(e.what());
-  }
-}
-
-void RepeatPipeline::storeFinished(std::vector<map::SubmapExperience> experiences) {
-  for (map::SubmapExperience& e : experiences) {
-    e.pass = *pass_;
-    try {
-      report_.dropped += store_->appendExperience(e).size();
-      ++report_.stored;
-    } catch (const std::exception& ex) {
-      report_.errors.push_back("storing the experience of submap " +
-                               std::to_string(e.submap.value) + " failed: " + ex.what());
-    }
-  }
-  if (recorder_) report_.skipped = recorder_->stats().skipped;
-}
-
-void RepeatPipeline::storeUses() {
-  const std::vector<map::ExperienceUse> uses = selector_.takeUses();
-  if (uses.empty() || !pass_) return;
-  try {
-    store_->recordUse(uses);
-  } catch (const std::exception& e) {
-    report_.errors.push_back(std::string("counting experience uses failed: ") + e.what());
-  }
-}
-
 void RepeatPipeline::closePass(const std::string& why) {
-  if (!pass_) return;
-  if (recorder_) storeFinished(recorder_->flush());
-  const std::vector<map::ExperienceUse> uses = selector_.takeUses(true);
-  report_.localized_fraction = report_.length_m > 0.0 ? localized_m_ / report_.length_m : 0.0;
-  try {
-    if (!uses.empty()) store_->recordUse(uses);
-    if (route_.status().state == RouteState::kComplete)
-      store_->finishPass(*pass_, {report_.length_m, report_.localized_fraction});
-    else
-      store_->abortPass(*pass_, why, {report_.length_m, report_.localized_fraction});
-  } catch (const std::exception& e) {
-    report_.errors.push_back(std::string("closing the pass failed: ") + e.what());
-  }
-  pass_.reset();
+  if (!recorder_.open()) return;
+  recorder_.close(why, route_.status().state == RouteState::kComplete,
+                  policy_.selector().takeUses(true));
 }
 
 geometry::Pose2D RepeatPipeline::poseInP() const {
-  return map::projectTo2d(current_->T_m_p, T_m_c_ * T_c_v_);
+  return map::projectTo2d(current_->T_m_p, policy_.T_m_c() * T_c_v_);
 }
 
 std::size_t RepeatPipeline::chainIndex(map::SubmapId id) const {
@@ -310,9 +215,7 @@ std::optional<bool> RepeatPipeline::tryHandoff() {
                 std::to_string(next.submap->id.value));
     return std::nullopt;
   }
-  T_m_c_ = *T_mnew_mold * T_m_c_;  // T_mnew_c = T_mnew_mold * T_mold_c
-  tracked_matches_.moveTo(*T_mnew_mold);
-  close_guard_.moveTo(*T_mnew_mold);
+  policy_.moveTo(*T_mnew_mold);  // T_mnew_c = T_mnew_mold * T_mold_c
   enterSubmap(std::move(next));
   route_.completeHandoff(RouteSubmapId{current_->id.value}, referencePath2d(*current_));
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
@@ -369,15 +272,14 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
                         vision::toString(taught) + "' features, the front end makes '" +
                         vision::toString(tracked.frame.feature_type) +
                         "' (set extractor.feature_type in the config to repeat it)");
-  if (!search_) {
+  if (!policy_.searching()) {
     start_loaded_ = load(first);
     current_ = start_loaded_.submap;
     const std::size_t k = poseAt(*current_, start_place_.s, direction_);
-    search_ = std::make_unique<StartSearch>(startCandidates(start_place_.index, start_loaded_),
-                                            current_->T_m_v(k) * T_c_v_.inverse(), T_c_v_.inverse(),
-                                            config_.start);
+    policy_.beginStart(startCandidates(start_place_.index, start_loaded_),
+                       current_->T_m_v(k) * T_c_v_.inverse());
   }
-  const StartOutcome outcome = search_->step(tracked, *localizer_);
+  const StartOutcome outcome = policy_.startStep(tracked);
   RepeatFrame record = recordOf(outcome.result);
   if (outcome.state == StartOutcome::State::kSearching) {
     record.starting = true;  // search on the next frame, standing still
@@ -390,8 +292,6 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
                         std::to_string(first.value) + " of " + store_->file().string() + " (" +
                         outcome.reason + "); is the vehicle at the start of the route?");
   record.localized = true;
-  T_m_c_ = outcome.T_ms_c;
-  close_guard_.anchor(T_m_c_);
   route_.start(RouteSubmapId{first.value}, referencePath2d(*current_));
   const double distance = route_.currentPath().project(poseInP()).distance_to_path;
   if (distance > config_.max_start_distance_m)
@@ -399,57 +299,26 @@ RepeatFrame RepeatPipeline::startRoute(const TrackedFrame& tracked) {
                         " m from the taught path (limit " +
                         std::to_string(config_.max_start_distance_m) + " m)");
   tracker_.setPath(route_.currentPath(), direction_, route_.currentPathEnd());
-  started_ = true;
-  beginPass();
+  recorder_.begin(direction_);
   preloadNext();
   return record;
 }
 
-RepeatPipeline::Localized RepeatPipeline::localizeFrame(const TrackedFrame& tracked) {
-  const geometry::Transform& T_prev_c = tracked.estimate.T_prev_c;
-  const geometry::Transform prior = T_m_c_ * T_prev_c;  // T_m_c = T_m_c_prev * T_prev_c
-  Localized out;
-  if (std::shared_ptr<const map::Submap> landmarks = selector_.select(tracked.frame)) {
-    localizer_->setSubmap(std::move(landmarks));
-    tracked_matches_.forgetLandmarkIndices();  // indices of another set, the same frame m
-  }
-  const bool relocalizing =
-      (!last_localized_ && route_.status().unlocalized_distance > config_.relocalize_after_m) ||
-      gate_refusals_.relocalize();
-  const std::vector<odometry::TrackId>& tracks = tracked.estimate.track_ids;
-  const bool carry = config_.localization.carry_matches;
-  out.result = localizer_->localize(
-      tracked.frame, prior, relocalizing,
-      carry ? tracked_matches_.carried(tracks) : std::vector<localization::CarriedMatch>{});
-  close_guard_.propagate(T_prev_c);
-  close_guard_.check(out.result, prior);
-  gate_refusals_.observe(out.result, prior);
-  if (carry) tracked_matches_.update(tracks, out.result);
-  selector_.observe(out.result);
-  T_m_c_ = out.result.localized ? out.result.T_m_c : prior;  // VO alone when not localized
-  // Distance the vehicle origin moved: |r| of T_v_prev_v = T_v_c T_prev_c T_c_v.
-  out.T_vprev_v = T_c_v_.inverse() * T_prev_c * T_c_v_;
-  out.distance_step = out.T_vprev_v.translation().norm();
-  return out;
-}
-
 std::optional<odometry::MotionPrior> RepeatPipeline::motionPrior(double dt) const {
-  // Not while the start is searched: the vehicle may still be slowing from a pass before
-  // (a turn back), which no command of this one says.
-  if (!config_.odometry.use_command || !started_) return std::nullopt;
-  return odometry_.prior(dt);
+  return policy_.motionPrior(dt);
 }
 
 bool RepeatPipeline::odometryAllowsDriving() {
-  const bool lost = odometry_.state() == VoState::kLost;
+  const OdometryWatch& odometry = policy_.odometry();
+  const bool lost = odometry.state() == VoState::kLost;
   if (lost && !vo_lost_) tracker_.reset();  // ramp up from standstill once it is had again
   vo_lost_ = lost;
-  if (odometry_.timedOut() && !route_.finished()) {
+  if (odometry.timedOut() && !route_.finished()) {
     char why[200];
     std::snprintf(why, sizeof why,
                   "visual odometry lost for %.0f s (odometry.lost_timeout_s) after %.2f m on the "
                   "command's prediction, and the map does not localize",
-                  odometry_.lostSeconds(), odometry_.predictedDistance());
+                  odometry.lostSeconds(), odometry.predictedDistance());
     route_.stop(why, StopReason::kLocalizationLost);
   }
   return !lost;
@@ -505,8 +374,8 @@ void RepeatPipeline::checkObstacles(const vision::StereoFrame& frame) {
   }
   if (corridor_.empty() || (!corridor_has_next_ && next_id_)) buildCorridor();
   const RouteStatus& s = route_.status();
-  const ObstacleStatus& o =
-      obstacles_.check(frame, corridor_, T_m_c_, vehicleRouteS(), s.lateral_error, frame.timestamp);
+  const ObstacleStatus& o = obstacles_.check(frame, corridor_, policy_.T_m_c(), vehicleRouteS(),
+                                             s.lateral_error, frame.timestamp);
   const bool was_stopped = stopped_for_obstacle_;
   stopped_for_obstacle_ = o.state == ObstacleState::kStopped;
   if (was_stopped && !stopped_for_obstacle_) tracker_.reset();  // ramp up again
@@ -584,25 +453,21 @@ RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double d
 
 RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   const auto clock = Clock::now();
-  RepeatFrame record;
   RepeatStageTimes times{tracked.extract_ms, tracked.odometry_ms, 0.0, 0.0, 0.0};
-  if (!started_) {
+  RepeatFrame record;
+  if (!policy_.started()) {
     record = startRoute(tracked);
-  } else {
-    const Localized loc = localizeFrame(tracked);
+  } else {  // VO -> localize against the submap (or dead-reckon) -> the estimate T_m_c
+    const PolicyFrame loc = policy_.localize(tracked, route_.status().unlocalized_distance, dt);
     record = recordOf(loc.result);
     record.distance_step = loc.distance_step;
     record.T_vprev_v = loc.T_vprev_v;
-    for (const auto& [pass, n] : selector_.lastInliers())
-      if (pass != map::kTeachPass) record.experience_inliers += n;
-    record.experiences_selected =
-        selector_.blocks().empty() ? 0 : static_cast<int>(selector_.blocks().size()) - 1;
-    record.vo_state =
-        odometry_.observe(tracked.estimate.status, loc.result.localized, loc.T_vprev_v, dt);
-    record.predicted_distance = odometry_.predictedDistance();
-    report_.length_m += loc.distance_step;
-    if (loc.result.localized) localized_m_ += loc.distance_step;
-    recordExperience(tracked, loc.result, loc.distance_step, current_->id);
+    record.experience_inliers = loc.experience_inliers;
+    record.experiences_selected = loc.experiences_selected;
+    record.vo_state = loc.vo_state;
+    record.predicted_distance = loc.predicted_distance;
+    recorder_.record(tracked, loc.result, loc.T_m_c, loc.distance_step, current_->id,
+                     static_cast<std::int64_t>(frames_));
   }
   if (tracked.estimate.status == odometry::TrackingStatus::kPredicted) {
     record.vo_reason = tracked.estimate.failure_reason;
@@ -613,29 +478,31 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.denoised = tracked.denoised;
   record.index = frames_++;
   record.timestamp = tracked.frame.timestamp;
-  record.submap = current_->id;
-  record.route_index = chainIndex(current_->id);
-  record.route_submaps = chain_.size();
-  record.reverse = direction_ == control::Direction::kReverse;
   times.localize_ms = msSince(clock);
-  if (!record.starting) {
-    last_localized_ = record.localized;
+  if (!record.starting) {  // -> project to the ground plane -> route manager -> tracker
     const auto control_start = Clock::now();
     const Driven driven = drive(dt, record.localized, record.distance_step, tracked);
     record.handoff = driven.handoff;
     record.handoff_waited = driven.handoff_waited;
-    if (driven.handoff && recorder_ && pass_) storeFinished(recorder_->takeFinished());
+    if (driven.handoff) recorder_.storeFinished();
     if (route_.finished()) closePass(route_.status().message);
     record.command = driven.command;
-    odometry_.commanded(driven.command);
+    policy_.commanded(driven.command);
     times.control_ms = msSince(control_start);
-    record.submap = current_->id;
-    record.route_index = chainIndex(current_->id);
-    record.T_m_v = T_m_c_ * T_c_v_;
+    record.T_m_v = policy_.T_m_c() * T_c_v_;
     record.pose_p = poseInP();
   }
   times.total_ms = times.extract_ms + times.odometry_ms + times.localize_ms + times.control_ms;
   record.times = times;
+  describeRoute(record);
+  return record;
+}
+
+void RepeatPipeline::describeRoute(RepeatFrame& record) const {
+  record.submap = current_->id;
+  record.route_index = chainIndex(current_->id);
+  record.route_submaps = chain_.size();
+  record.reverse = direction_ == control::Direction::kReverse;
   const RouteStatus& s = route_.status();
   record.lateral_error = s.lateral_error;
   record.heading_error = s.heading_error;
@@ -649,11 +516,10 @@ RepeatFrame RepeatPipeline::process(const TrackedFrame& tracked, double dt) {
   record.obstacle = obstacles_.status();
   record.turn_back = record.obstacle.timed_out && !route_.finished() &&
                      config_.obstacles.on_blocked == ObstacleReaction::kReturnHome;
-  record.experiences_stored = report_.stored;
-  record.store_pass = report_.pass;
+  record.experiences_stored = recorder_.report().stored;
+  record.store_pass = recorder_.report().pass;
   if (!current_->reference.empty())
     record.submap_origin_stamp = current_->reference.front().timestamp;
-  return record;
 }
 
 }  // namespace vtr::navigation

@@ -8,6 +8,12 @@
 //     ──> T_m_v = T_m_c * T_c_v ──> (x, y, theta) in the submap's p frame (eqs. 9-11)
 //     ──> RouteManager (projection onto the path, handoff, stops) ──> PathTracker ──> (v, omega)
 //
+// The rules the estimate goes through (the start search, the experiences selected, the
+// carried matches, relocalizing, the close-fit guard, the gate refusals, VO's state) are
+// LocalizationPolicy's (localization_policy.hpp); the pass and its experiences in the store
+// are PassRecorder's (pass_recorder.hpp). This class is the loop around them: submaps in
+// and out of memory, the route manager, the obstacle check and the tracker.
+//
 // Handoff at the middle of the current path: the next submap (already loaded) replaces
 // the landmarks, the reference path and T_m_p, and the camera pose is carried across the
 // explicit edge between the two submaps, T_mnew_c = T_mnew_mold * T_mold_c, never
@@ -44,19 +50,15 @@
 
 #include "vtr/control/path_tracker.hpp"
 #include "vtr/map/map_store.hpp"
-#include "vtr/navigation/close_fit_guard.hpp"
 #include "vtr/navigation/executor.hpp"
-#include "vtr/navigation/experience_recorder.hpp"
-#include "vtr/navigation/experience_selector.hpp"
 #include "vtr/navigation/front_end.hpp"
-#include "vtr/navigation/gate_refusals.hpp"
+#include "vtr/navigation/localization_policy.hpp"
 #include "vtr/navigation/map_localizer.hpp"
 #include "vtr/navigation/obstacle_guard.hpp"
+#include "vtr/navigation/pass_recorder.hpp"
 #include "vtr/navigation/repeat_types.hpp"
 #include "vtr/navigation/route_geometry.hpp"
 #include "vtr/navigation/route_manager.hpp"
-#include "vtr/navigation/start_search.hpp"
-#include "vtr/navigation/tracked_matches.hpp"
 
 namespace vtr::navigation {
 
@@ -98,7 +100,7 @@ class RepeatPipeline {
   void stop(const std::string& why);
   /// Label and appearance changes stored with this pass (call before the first frame).
   void describePass(std::string label, std::string changes);
-  const ExperienceReport& experienceReport() const { return report_; }
+  const ExperienceReport& experienceReport() const { return recorder_.report(); }
 
   bool finished() const { return route_.finished(); }
   const RouteStatus& status() const { return route_.status(); }
@@ -120,25 +122,16 @@ class RepeatPipeline {
   static Loaded load(const map::MapStore& store, map::SubmapId id, bool experiences);
   Loaded load(map::SubmapId id) const;
   void enterSubmap(Loaded loaded);
-  void beginPass();
-  void recordExperience(const TrackedFrame& frame, const localization::LocalizationResult& result,
-                        double distance_step, map::SubmapId submap);
-  void storeFinished(std::vector<map::SubmapExperience> experiences);
-  void storeUses();
   void closePass(const std::string& why);
-  struct Localized {
-    localization::LocalizationResult result;
-    double distance_step = 0.0;
-    geometry::Transform T_vprev_v = geometry::Transform::Identity();  ///< VO increment
-  };
   RepeatFrame startRoute(const TrackedFrame& frame);
   std::vector<StartCandidate> startCandidates(std::size_t start_index, const Loaded& start);
-  Localized localizeFrame(const TrackedFrame& frame);
   struct Driven {
     bool handoff = false, handoff_waited = false;
     control::VelocityCommand command;  ///< zero while held or stopped
   };
   Driven drive(double dt, bool localized, double distance_step, const TrackedFrame& frame);
+  /// The route's part of a frame's record, after it drove.
+  void describeRoute(RepeatFrame& record) const;
   /// Whether this frame may drive: not when VO is lost (a stop once lost too long).
   bool odometryAllowsDriving();
   void checkObstacles(const vision::StereoFrame& frame);
@@ -164,43 +157,29 @@ class RepeatPipeline {
   camera::StereoRig rig_;
   control::Direction direction_;
   RepeatConfig config_;
-  std::unique_ptr<MapLocalizer> localizer_;
   std::vector<map::SubmapId> chain_;
   RouteGeometry geometry_;
   RouteGeometry::Place start_place_;
   RouteManager route_;
   control::PathTracker tracker_;
   geometry::Transform T_c_v_;
-  geometry::Transform T_m_c_ = geometry::Transform::Identity();
   std::shared_ptr<const map::Submap> current_;
   std::optional<map::SubmapId> next_id_;
-  std::shared_future<Loaded> next_;  ///< the preload of *next_id_
-  std::vector<std::shared_ptr<const map::SubmapExperience>> current_experiences_;
-  ExperienceSelector selector_;
-  TrackedMatches tracked_matches_;     ///< inliers carried along VO tracks
-  CloseFitGuard close_guard_;          ///< close-tier fits stay near VO since the last full fit
-  GateRefusals gate_refusals_;         ///< a wrong prior, refused fit after fit
+  std::shared_future<Loaded> next_;    ///< the preload of *next_id_
+  LocalizationPolicy policy_;          ///< the rules behind the localizer
   ObstacleGuard obstacles_;            ///< what is in the way ahead
-  OdometryWatch odometry_;             ///< tracked, predicted or lost
   Corridor corridor_;                  ///< the taught path ahead, in the current submap's frame
   bool corridor_has_next_ = false;     ///< the corridor runs on into the next submap
   bool stopped_for_obstacle_ = false;  ///< on the last frame checked
   bool vo_lost_ = false;               ///< on the last frame
   double vehicle_route_s_ = 0.0;       ///< m along the route, at the last route update
   Executor preload_;                   ///< where the next submap loads
-  std::optional<ExperienceRecorder> recorder_;
-  std::optional<map::PassId> pass_;
-  std::string pass_label_, pass_changes_;
-  ExperienceReport report_;
-  double localized_m_ = 0.0;
-  bool started_ = false;
-  bool last_localized_ = false;
+  PassRecorder recorder_;              ///< the pass and its experiences in the store
   bool hold_ = false;
   std::size_t frames_ = 0;
   std::size_t handoffs_ = 0;
   std::size_t handoff_waits_ = 0;
-  std::unique_ptr<StartSearch> search_;  ///< until the start is found
-  Loaded start_loaded_;                  ///< the start submap while searching
+  Loaded start_loaded_;  ///< the start submap while searching
 };
 
 /// The submap ids of a store in route order, following its explicit edges
