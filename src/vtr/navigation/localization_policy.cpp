@@ -80,7 +80,8 @@ PolicyFrame LocalizationPolicy::localize(const TrackedFrame& tracked, double unl
     if (pass != map::kTeachPass) out.experience_inliers += n;
   out.experiences_selected =
       selector_.blocks().empty() ? 0 : static_cast<int>(selector_.blocks().size()) - 1;
-  out.vo_state = odometry_.observe(tracked.estimate.status, out.result.localized, out.T_vprev_v, dt);
+  out.vo_state =
+      odometry_.observe(tracked.estimate.status, out.result.localized, out.T_vprev_v, dt);
   out.predicted_distance = odometry_.predictedDistance();
   return out;
 }

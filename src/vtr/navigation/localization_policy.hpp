@@ -38,10 +38,10 @@ namespace vtr::navigation {
 
 /// What the rules made of one frame after the start.
 struct PolicyFrame {
-  localization::LocalizationResult result;  ///< after the close-fit guard
-  geometry::Transform T_m_c = geometry::Transform::Identity();  ///< the estimate now
+  localization::LocalizationResult result;                          ///< after the close-fit guard
+  geometry::Transform T_m_c = geometry::Transform::Identity();      ///< the estimate now
   geometry::Transform T_vprev_v = geometry::Transform::Identity();  ///< VO increment, vehicle
-  double distance_step = 0.0;  ///< |r| of T_vprev_v (m)
+  double distance_step = 0.0;                                       ///< |r| of T_vprev_v (m)
   VoState vo_state = VoState::kTracked;
   double predicted_distance = 0.0;  ///< m on the command's prediction since VO last tracked
   int experience_inliers = 0;       ///< inliers on stored experiences' landmarks
@@ -91,10 +91,10 @@ class LocalizationPolicy {
   std::unique_ptr<MapLocalizer> localizer_;
   geometry::Transform T_m_c_ = geometry::Transform::Identity();
   ExperienceSelector selector_;
-  TrackedMatches tracked_matches_;  ///< inliers carried along VO tracks
-  CloseFitGuard close_guard_;       ///< close-tier fits stay near VO since the last full fit
-  GateRefusals gate_refusals_;      ///< a wrong prior, refused fit after fit
-  OdometryWatch odometry_;          ///< tracked, predicted or lost
+  TrackedMatches tracked_matches_;       ///< inliers carried along VO tracks
+  CloseFitGuard close_guard_;            ///< close-tier fits stay near VO since the last full fit
+  GateRefusals gate_refusals_;           ///< a wrong prior, refused fit after fit
+  OdometryWatch odometry_;               ///< tracked, predicted or lost
   std::unique_ptr<StartSearch> search_;  ///< until the start is found
   bool started_ = false;
   bool last_localized_ = false;

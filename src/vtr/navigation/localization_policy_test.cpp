@@ -141,9 +141,9 @@ TEST_F(LocalizationPolicyTest, RelocalizesOnlyAfterTooFarUnlocalized) {
   const geometry::Transform step = pose(0.05, 0.0, 0.0);
   localizer_->answers = {{false}, {false}, {false}};
   const double far = config_.relocalize_after_m + 0.1;
-  policy_->localize(frameMoving(step), far, 0.1);   // the start localized: not yet
-  policy_->localize(frameMoving(step), 0.5, 0.1);   // unlocalized, but not far
-  policy_->localize(frameMoving(step), far, 0.1);   // unlocalized and far: relocalize
+  policy_->localize(frameMoving(step), far, 0.1);  // the start localized: not yet
+  policy_->localize(frameMoving(step), 0.5, 0.1);  // unlocalized, but not far
+  policy_->localize(frameMoving(step), far, 0.1);  // unlocalized and far: relocalize
   ASSERT_EQ(localizer_->relocalizing.size(), 3u);
   EXPECT_FALSE(localizer_->relocalizing[0]);
   EXPECT_FALSE(localizer_->relocalizing[1]);
