@@ -366,6 +366,10 @@ repeat:
     cell: 0.25
     # stereo points a cell needs on a frame to be hit; in [1, 20000]
     min_points: 2
+    # only stereo points the frame before saw at the same place (VO's motion): a stereo mismatch moves with the camera
+    persistent_only: true
+    # m, at least, how far apart the two sightings may be (else 3 sigma of the depth); in [0, 1000]
+    persist_m: 0.02
     # frames in a row a cell must be hit in to block the way; in [1, 100000]
     confirm_frames: 2
     # frames a blocking cell must be seen empty to clear; in [1, 100000]

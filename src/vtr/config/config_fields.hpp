@@ -447,6 +447,11 @@ void fields(V& v, navigation::ObstacleConfig& c) {
   v.field("cell", c.cell, closed(0.01, kMaxDistanceM), "m, evidence cells along and across");
   v.field("min_points", c.min_points, closed(1, kMaxFeatures),
           "stereo points a cell needs on a frame to be hit");
+  v.field("persistent_only", c.persistent_only,
+          "only stereo points the frame before saw at the same place (VO's motion): a stereo "
+          "mismatch moves with the camera");
+  v.field("persist_m", c.persist_m, closed(0.0, kMaxDistanceM),
+          "m, at least, how far apart the two sightings may be (else 3 sigma of the depth)");
   v.field("confirm_frames", c.confirm_frames, closed(1, kMaxFrames),
           "frames in a row a cell must be hit in to block the way");
   v.field("clear_frames", c.clear_frames, closed(1, kMaxFrames),

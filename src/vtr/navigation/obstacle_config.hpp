@@ -39,11 +39,16 @@ struct ObstacleConfig {
   double max_height = 1.6;          ///< m: higher is passed under (roofs, lintels, branches)
   double cell = 0.25;               ///< m, evidence cells along and across the route
   int min_points = 2;               ///< stereo points a cell needs on a frame to be hit
-  int confirm_frames = 2;           ///< frames a cell must be hit in to block
-  int clear_frames = 5;             ///< frames a blocking cell must be seen empty to clear
-  double stop_distance = 0.8;       ///< m, front to obstacle, where the vehicle stands
-  double decel = 0.25;              ///< m/s^2, the speed limit's braking towards it
-  double wait_timeout_s = 30.0;     ///< s stopped before on_blocked applies
+  /// Only points the frame before saw at the same place, carried over by VO's motion, within
+  /// 3 sigma of their stereo depth and at least persist_m: a stereo mismatch (many in the
+  /// dark) moves with the camera, a surface does not.
+  bool persistent_only = true;
+  double persist_m = 0.02;
+  int confirm_frames = 2;        ///< frames a cell must be hit in to block
+  int clear_frames = 5;          ///< frames a blocking cell must be seen empty to clear
+  double stop_distance = 0.8;    ///< m, front to obstacle, where the vehicle stands
+  double decel = 0.25;           ///< m/s^2, the speed limit's braking towards it
+  double wait_timeout_s = 30.0;  ///< s stopped before on_blocked applies
   ObstacleReaction on_blocked = ObstacleReaction::kStop;
   DetourConfig detour;
 

@@ -25,7 +25,8 @@ std::string_view toString(ObstacleState state) {
 std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
                                           const geometry::Transform& T_m_c,
                                           const Corridor& corridor, double vehicle_route_s,
-                                          double lateral_error, const ObstacleConfig& c) {
+                                          double lateral_error, const ObstacleConfig& c,
+                                          const std::vector<bool>* use) {
   std::vector<CorridorPlace> out;
   if (corridor.empty()) return out;
   const double near = vehicle_route_s + c.vehicle_front;
@@ -38,7 +39,9 @@ std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
     right = std::min(right, -wide);
   }
   const double max_depth = c.vehicle_front + c.look_ahead + 2.0;  // camera to the far end
-  for (const vision::StereoFeature& f : frame.features) {
+  for (std::size_t i = 0; i < frame.features.size(); ++i) {
+    const vision::StereoFeature& f = frame.features[i];
+    if (use && !(*use)[i]) continue;
     // Cheap test first: in front of the camera, within reach.
     if (!(f.p_c.z() > 0.1 && f.p_c.z() < max_depth && std::abs(f.p_c.x()) < max_depth)) continue;
     const std::optional<CorridorPlace> at = corridor.locate(T_m_c * f.p_c);
@@ -172,13 +175,45 @@ std::optional<double> ObstacleGuard::nearestBlocking(
   return nearest;
 }
 
+std::vector<bool> ObstacleGuard::persistent(const vision::StereoFrame& frame,
+                                            const geometry::Transform& T_prev_c) {
+  const double max_depth = config_.vehicle_front + config_.look_ahead + 2.0;
+  const geometry::Transform T_c_prev = T_prev_c.inverse();
+  std::vector<Sighting> before;  // the last frame's points in this frame's camera frame
+  before.reserve(last_points_.size());
+  for (const Sighting& s : last_points_) before.push_back({T_c_prev * s.p_c, s.sigma});
+  std::vector<bool> seen(frame.features.size(), false);
+  std::vector<Sighting> now;
+  for (std::size_t i = 0; i < frame.features.size(); ++i) {
+    const vision::StereoFeature& f = frame.features[i];
+    if (!(f.p_c.z() > 0.1 && f.p_c.z() < max_depth && std::isfinite(f.p_c.squaredNorm()))) continue;
+    const double trace = f.cov_c.trace();
+    const Sighting s{f.p_c, std::isfinite(trace) && trace > 0.0 ? std::sqrt(trace) : 0.0};
+    for (const Sighting& b : before) {
+      const double gate =
+          std::max(config_.persist_m, 3.0 * std::sqrt(s.sigma * s.sigma + b.sigma * b.sigma));
+      if ((b.p_c - s.p_c).squaredNorm() <= gate * gate) {
+        seen[i] = true;
+        break;
+      }
+    }
+    now.push_back(s);
+  }
+  last_points_ = std::move(now);
+  return seen;
+}
+
 const ObstacleStatus& ObstacleGuard::check(const vision::StereoFrame& frame,
+                                           const geometry::Transform& T_prev_c,
                                            const Corridor& corridor,
                                            const geometry::Transform& T_m_c, double vehicle_route_s,
                                            double lateral_error, double stamp) {
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<bool> seen =
+      config_.persistent_only ? persistent(frame, T_prev_c) : std::vector<bool>{};
   const std::vector<CorridorPlace> points =
-      obstaclePoints(frame, T_m_c, corridor, vehicle_route_s, lateral_error, config_);
+      obstaclePoints(frame, T_m_c, corridor, vehicle_route_s, lateral_error, config_,
+                     config_.persistent_only ? &seen : nullptr);
   update(points, corridor, T_m_c, vehicle_route_s, lateral_error, stamp);
   status_.check_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -58,11 +58,13 @@ struct ObstacleStatus {
   double plan_ms = 0.0;        ///< this frame's detour planning (0 when none was needed)
 };
 
-/// A point of the frame inside the corridor ahead and above its ground.
+/// A point of the frame inside the corridor ahead and above its ground; with `use` (one
+/// flag per feature), only the features it flags.
 std::vector<CorridorPlace> obstaclePoints(const vision::StereoFrame& frame,
                                           const geometry::Transform& T_m_c,
                                           const Corridor& corridor, double vehicle_route_s,
-                                          double lateral_error, const ObstacleConfig& config);
+                                          double lateral_error, const ObstacleConfig& config,
+                                          const std::vector<bool>* use = nullptr);
 
 class ObstacleGuard {
  public:
@@ -74,14 +76,19 @@ class ObstacleGuard {
   const ObstacleStatus& update(const std::vector<CorridorPlace>& points, const Corridor& corridor,
                                const geometry::Transform& T_m_c, double vehicle_route_s,
                                double lateral_error, double stamp);
-  /// obstaclePoints() and update() of a frame, timed (status().check_ms).
-  const ObstacleStatus& check(const vision::StereoFrame& frame, const Corridor& corridor,
-                              const geometry::Transform& T_m_c, double vehicle_route_s,
-                              double lateral_error, double stamp);
+  /// obstaclePoints() and update() of a frame, timed (status().check_ms). T_prev_c: VO's
+  /// motion since the frame before (config.persistent_only: each point must have been seen
+  /// there; an identity with no frame before lets none through on the first frame).
+  const ObstacleStatus& check(const vision::StereoFrame& frame, const geometry::Transform& T_prev_c,
+                              const Corridor& corridor, const geometry::Transform& T_m_c,
+                              double vehicle_route_s, double lateral_error, double stamp);
   /// The path to follow: the detour being driven, or none (the taught path).
   const DetourProfile& detour() const { return planner_.profile(); }
   /// A frame on which nothing is checked (state kOff; the cells are kept).
-  void skip() { status_.state = ObstacleState::kOff; }
+  void skip() {
+    status_.state = ObstacleState::kOff;
+    last_points_.clear();
+  }
   const ObstacleStatus& status() const { return status_; }
   const ObstacleConfig& config() const { return config_; }
   /// The forward speed to send: v limited by the status (zero while stopped).
@@ -105,6 +112,14 @@ class ObstacleGuard {
   std::optional<double> nearestBlocking(double vehicle_route_s,
                                         const std::vector<ObstacleCell>& blocking) const;
   void setState(double stamp);
+  /// Which features the frame before saw at the same place (carried by T_prev_c); keeps
+  /// this frame's points for the next.
+  std::vector<bool> persistent(const vision::StereoFrame& frame,
+                               const geometry::Transform& T_prev_c);
+  struct Sighting {
+    geometry::Vec3 p_c = geometry::Vec3::Zero();
+    double sigma = 0.0;  ///< m, sqrt(trace(cov_c))
+  };
 
   ObstacleConfig config_;
   camera::StereoRig rig_;
@@ -112,6 +127,7 @@ class ObstacleGuard {
   ObstacleStatus status_;
   std::optional<double> stopped_since_;
   DetourPlanner planner_;
+  std::vector<Sighting> last_points_;  ///< the last checked frame's points, near enough
 };
 
 }  // namespace vtr::navigation

@@ -247,5 +247,41 @@ TEST(ObstacleGuard, SparsePointsBesideAnObstacleWidenItForTheDetour) {
   EXPECT_LE(s.detour_peak, -0.1 - 0.4 - 0.35);  // clear of the sparse edge too
 }
 
+/// Through check(): a box's points seen from a camera that moved 5 cm between frames
+/// persist; points matched at a wrong disparity that move with the camera (a stereo mismatch
+/// at a fixed offset from the camera) never block, however many frames in a row.
+TEST(ObstacleGuardPersistence, ASurfaceSeenTwiceBlocksAPointThatMovesWithTheCameraDoesNot) {
+  const ObstacleConfig config = noDetours();
+  const Corridor corridor = path();
+  auto drive = [&](ObstacleGuard& guard, bool phantom) {
+    ObstacleState state = ObstacleState::kClear;
+    geometry::Transform T_m_c_prev = seen({}, 0.0, 0.0).T_m_c;
+    for (int k = 0; k < 6; ++k) {
+      const double s = 0.05 * k;
+      // The phantom: always 1.5 m ahead of the vehicle, 0.4 m up, in the corridor.
+      const auto points = phantom ? std::vector<geometry::Vec3>{{s + 1.8, 0.0, 0.4},
+                                                                {s + 1.8, 0.1, 0.45},
+                                                                {s + 1.85, 0.05, 0.5}}
+                                  : box(3.0, 0.1);
+      Scene scene = seen(plus(ground(corridor, 0.5, 9.0), points), s, 0.1 * (k + 1));
+      for (vision::StereoFeature& f : scene.frame.features)
+        f.cov_c = geometry::Mat3::Identity() * 1e-6;  // 1 mm per axis
+      const geometry::Transform T_prev_c = T_m_c_prev.inverse() * scene.T_m_c;
+      T_m_c_prev = scene.T_m_c;
+      state =
+          guard.check(scene.frame, T_prev_c, corridor, scene.T_m_c, s, 0.0, scene.frame.timestamp)
+              .state;
+    }
+    return state;
+  };
+  ObstacleGuard box_guard(config, kRig), phantom_guard(config, kRig);
+  EXPECT_EQ(drive(box_guard, false), ObstacleState::kSlowing);
+  EXPECT_EQ(drive(phantom_guard, true), ObstacleState::kClear);
+  ObstacleConfig off = config;  // the rule off: the phantom blocks
+  off.persistent_only = false;
+  ObstacleGuard unfiltered(off, kRig);
+  EXPECT_NE(drive(unfiltered, true), ObstacleState::kClear);
+}
+
 }  // namespace
 }  // namespace vtr::navigation

@@ -367,15 +367,17 @@ void RepeatPipeline::buildCorridor() {
   corridor_ = Corridor(std::move(poses));
 }
 
-void RepeatPipeline::checkObstacles(const vision::StereoFrame& frame) {
+void RepeatPipeline::checkObstacles(const TrackedFrame& tracked) {
+  const vision::StereoFrame& frame = tracked.frame;
   if (!config_.obstacles.enabled || direction_ != control::Direction::kForward) {
     obstacles_.skip();
     return;
   }
   if (corridor_.empty() || (!corridor_has_next_ && next_id_)) buildCorridor();
   const RouteStatus& s = route_.status();
-  const ObstacleStatus& o = obstacles_.check(frame, corridor_, policy_.T_m_c(), vehicleRouteS(),
-                                             s.lateral_error, frame.timestamp);
+  const ObstacleStatus& o =
+      obstacles_.check(frame, tracked.estimate.T_prev_c, corridor_, policy_.T_m_c(),
+                       vehicleRouteS(), s.lateral_error, frame.timestamp);
   const bool was_stopped = stopped_for_obstacle_;
   stopped_for_obstacle_ = o.state == ObstacleState::kStopped;
   if (was_stopped && !stopped_for_obstacle_) tracker_.reset();  // ramp up again
@@ -441,7 +443,7 @@ RepeatPipeline::Driven RepeatPipeline::drive(double dt, bool localized, double d
     }
     status = &updateRoute(localized, 0.0);
   }
-  if (!route_.finished()) checkObstacles(frame.frame);
+  if (!route_.finished()) checkObstacles(frame);
   const bool may_drive = odometryAllowsDriving();
   if (!hold_ && may_drive && !route_.finished()) {
     const control::TrackerOutput step =

@@ -134,7 +134,7 @@ class RepeatPipeline {
   void describeRoute(RepeatFrame& record) const;
   /// Whether this frame may drive: not when VO is lost (a stop once lost too long).
   bool odometryAllowsDriving();
-  void checkObstacles(const vision::StereoFrame& frame);
+  void checkObstacles(const TrackedFrame& frame);
   /// Where the vehicle is along the whole route (m), from the route manager's last update.
   double vehicleRouteS() const;
   /// route_.update() of a frame (with the detour's offset), noting vehicleRouteS().
