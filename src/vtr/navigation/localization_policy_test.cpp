@@ -10,22 +10,15 @@
 #include <cmath>
 #include <deque>
 
+#include "vtr/navigation/testing/planar_poses.hpp"
+
 namespace vtr::navigation {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 const camera::StereoRig kRig{500, 500, 320, 240, 0.24, 640, 480};
 
-geometry::Transform pose(double x, double y, double yaw_deg) {
-  geometry::Transform T = geometry::Transform::Identity();
-  T.linear() = Eigen::AngleAxisd(yaw_deg * kDeg, geometry::Vec3::UnitZ()).toRotationMatrix();
-  T.translation() = geometry::Vec3(x, y, 0.0);
-  return T;
-}
-
-double distance(const geometry::Transform& a, const geometry::Transform& b) {
-  return (a.inverse() * b).translation().norm();
-}
+using testing::distanceBetween;
+using testing::planarPose;
 
 /// Answers each localize() with the next scripted result (T_m_c; localized with `inliers`,
 /// or not), noting the prior and the relocalizing flag it was given; search() always fits
@@ -88,7 +81,7 @@ class LocalizationPolicyTest : public ::testing::Test {
   LocalizationPolicyTest() {
     auto scripted = std::make_unique<ScriptedLocalizer>();
     localizer_ = scripted.get();
-    localizer_->found = pose(0.2, -0.1, 4.0);
+    localizer_->found = planarPose(0.2, -0.1, 4.0);
     policy_ = std::make_unique<LocalizationPolicy>(config_, kRig, geometry::Transform::Identity(),
                                                    std::move(scripted));
   }
@@ -116,29 +109,29 @@ TEST_F(LocalizationPolicyTest, TheStartSearchSetsTheEstimateAndStartsThePass) {
   start();
   EXPECT_TRUE(policy_->started());
   EXPECT_FALSE(policy_->searching());
-  EXPECT_LT(distance(policy_->T_m_c(), localizer_->found), 1e-9);
+  EXPECT_LT(distanceBetween(policy_->T_m_c(), localizer_->found), 1e-9);
   EXPECT_TRUE(policy_->motionPrior(0.1).has_value());
 }
 
 TEST_F(LocalizationPolicyTest, AFitIsTheEstimateAndAnUnlocalizedFrameIsDeadReckonedOnVo) {
   start();
-  const geometry::Transform step = pose(0.05, 0.0, 0.0);  // camera frame: 5 cm ahead
-  const geometry::Transform fit = localizer_->found * step * pose(0.01, 0.0, 0.0);
+  const geometry::Transform step = planarPose(0.05, 0.0, 0.0);  // camera frame: 5 cm ahead
+  const geometry::Transform fit = localizer_->found * step * planarPose(0.01, 0.0, 0.0);
   localizer_->answers = {{true, fit}, {false}};
   PolicyFrame f = policy_->localize(frameMoving(step), 0.0, 0.1);
   EXPECT_TRUE(f.result.localized);
-  EXPECT_LT(distance(f.T_m_c, fit), 1e-9);
-  EXPECT_LT(distance(localizer_->priors[0], localizer_->found * step), 1e-9);  // VO's prior
+  EXPECT_LT(distanceBetween(f.T_m_c, fit), 1e-9);
+  EXPECT_LT(distanceBetween(localizer_->priors[0], localizer_->found * step), 1e-9);  // VO's prior
   EXPECT_NEAR(f.distance_step, 0.05, 1e-9);
   f = policy_->localize(frameMoving(step), 0.0, 0.1);
   EXPECT_FALSE(f.result.localized);
-  EXPECT_LT(distance(f.T_m_c, fit * step), 1e-9);  // VO alone
+  EXPECT_LT(distanceBetween(f.T_m_c, fit * step), 1e-9);  // VO alone
   EXPECT_EQ(f.vo_state, VoState::kTracked);
 }
 
 TEST_F(LocalizationPolicyTest, RelocalizesOnlyAfterTooFarUnlocalized) {
   start();
-  const geometry::Transform step = pose(0.05, 0.0, 0.0);
+  const geometry::Transform step = planarPose(0.05, 0.0, 0.0);
   localizer_->answers = {{false}, {false}, {false}};
   const double far = config_.relocalize_after_m + 0.1;
   policy_->localize(frameMoving(step), far, 0.1);  // the start localized: not yet
@@ -152,26 +145,28 @@ TEST_F(LocalizationPolicyTest, RelocalizesOnlyAfterTooFarUnlocalized) {
 
 TEST_F(LocalizationPolicyTest, ACloseTierFitFarFromVoIsRefused) {
   start();
-  const geometry::Transform step = pose(0.05, 0.0, 0.0);
+  const geometry::Transform step = planarPose(0.05, 0.0, 0.0);
   const int few = config_.localization.min_inliers - 1;  // a close-tier fit
-  const geometry::Transform off = localizer_->found * step * pose(0.0, 0.5, 0.0);  // 0.5 m off
+  const geometry::Transform off =
+      localizer_->found * step * planarPose(0.0, 0.5, 0.0);  // 0.5 m off
   localizer_->answers = {{true, off, few}};
   const PolicyFrame f = policy_->localize(frameMoving(step), 0.0, 0.1);
   EXPECT_FALSE(f.result.localized);
   EXPECT_NE(f.result.reason.find("from VO since the last fit"), std::string::npos)
       << f.result.reason;
-  EXPECT_LT(distance(f.T_m_c, localizer_->found * step), 1e-9);  // VO's estimate kept
+  EXPECT_LT(distanceBetween(f.T_m_c, localizer_->found * step), 1e-9);  // VO's estimate kept
 }
 
 TEST_F(LocalizationPolicyTest, AHandoffCarriesTheEstimateOverTheEdge) {
   start();
-  const geometry::Transform T_mnew_mold = pose(-2.5, 0.3, -10.0);
+  const geometry::Transform T_mnew_mold = planarPose(-2.5, 0.3, -10.0);
   policy_->moveTo(T_mnew_mold);
-  EXPECT_LT(distance(policy_->T_m_c(), T_mnew_mold * localizer_->found), 1e-9);
+  EXPECT_LT(distanceBetween(policy_->T_m_c(), T_mnew_mold * localizer_->found), 1e-9);
   localizer_->answers = {{false}};
-  const geometry::Transform step = pose(0.05, 0.0, 0.0);
+  const geometry::Transform step = planarPose(0.05, 0.0, 0.0);
   policy_->localize(frameMoving(step), 0.0, 0.1);
-  EXPECT_LT(distance(localizer_->priors.back(), T_mnew_mold * localizer_->found * step), 1e-9);
+  EXPECT_LT(distanceBetween(localizer_->priors.back(), T_mnew_mold * localizer_->found * step),
+            1e-9);
 }
 
 TEST_F(LocalizationPolicyTest, ARefusedVoFrameCountsAsPredictedAndThePriorIsTheCommand) {
@@ -185,7 +180,7 @@ TEST_F(LocalizationPolicyTest, ARefusedVoFrameCountsAsPredictedAndThePriorIsTheC
   EXPECT_NEAR(prior->along_m, 0.05, 1e-9);  // v dt
   localizer_->answers = {{false}};
   const PolicyFrame f = policy_->localize(
-      frameMoving(pose(0.05, 0.0, 0.0), odometry::TrackingStatus::kPredicted), 0.0, 0.1);
+      frameMoving(planarPose(0.05, 0.0, 0.0), odometry::TrackingStatus::kPredicted), 0.0, 0.1);
   EXPECT_EQ(f.vo_state, VoState::kPredicted);
   EXPECT_NEAR(f.predicted_distance, 0.05, 1e-6);
 }

@@ -6,21 +6,15 @@
 #include <map>
 #include <set>
 
+#include "vtr/navigation/testing/planar_poses.hpp"
+
 namespace vtr::navigation {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-geometry::Transform pose(double x, double y, double yaw_deg) {
-  geometry::Transform T = geometry::Transform::Identity();
-  T.linear() = Eigen::AngleAxisd(yaw_deg * kDeg, geometry::Vec3::UnitZ()).toRotationMatrix();
-  T.translation() = geometry::Vec3(x, y, 0.0);
-  return T;
-}
-
-double distance(const geometry::Transform& a, const geometry::Transform& b) {
-  return (a.inverse() * b).translation().norm();
-}
+using testing::distanceBetween;
+using testing::planarPose;
 
 /// A localizer whose estimate converges only from a prior inside a small basin around the
 /// truth, and only on the submaps it "sees"; weak: inliers below the accept threshold,
@@ -78,7 +72,8 @@ std::shared_ptr<const map::Submap> submap(std::int64_t id) {
 class StartSearchTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    fake_.T_w_m = {{0, pose(0, 0, 0)}, {1, pose(2.5, 0.2, 3)}, {2, pose(-2.5, -0.1, -2)}};
+    fake_.T_w_m = {
+        {0, planarPose(0, 0, 0)}, {1, planarPose(2.5, 0.2, 3)}, {2, planarPose(-2.5, -0.1, -2)}};
     fake_.visible = {0, 1, 2};
   }
   /// Start submap 0, neighbours 1 and 2, carried by the world poses (as edges would).
@@ -95,18 +90,18 @@ class StartSearchTest : public ::testing::Test {
   }
 
   BasinLocalizer fake_;
-  const geometry::Transform taught_ = pose(0.5, 0, 0);  // taught start camera in submap 0
+  const geometry::Transform taught_ = planarPose(0.5, 0, 0);  // taught start camera in submap 0
   const geometry::Transform T_v_c_ = geometry::Transform::Identity();
 };
 
 TEST_F(StartSearchTest, FindsAnOffsetStartThroughItsHypotheses) {
-  fake_.T_w_c = taught_ * pose(0, 0.35, 7);  // 0.35 m left, 7 deg: outside the basin
+  fake_.T_w_c = taught_ * planarPose(0, 0.35, 7);  // 0.35 m left, 7 deg: outside the basin
   // of the unmoved prior, inside that of the grid's (0.25 m, 5 deg)
   StartSearch search(candidates(), taught_, T_v_c_, StartSearchConfig{});
   EXPECT_EQ(search.hypothesisCount(), 189u);  // 3 submaps x 9 across x 7 turns
   const StartOutcome out = run(search);
   ASSERT_EQ(out.state, StartOutcome::State::kFound) << out.reason;
-  EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);
+  EXPECT_LT(distanceBetween(out.T_ms_c, fake_.T_w_c), 0.006);
   EXPECT_LE(search.frames(), 2);  // the start submap's hypotheses come first
 }
 
@@ -114,18 +109,18 @@ TEST_F(StartSearchTest, FindsAStartOneMetreAnd15DegreesOffEitherWay) {
   for (const auto& [left, turn] :
        {std::pair{1.0, 15.0}, {-1.0, -15.0}, {1.0, -15.0}, {-0.9, 14.0}}) {
     fake_.calls = 0;
-    fake_.T_w_c = taught_ * pose(0, left, turn);
+    fake_.T_w_c = taught_ * planarPose(0, left, turn);
     StartSearch search(candidates(), taught_, T_v_c_, StartSearchConfig{});
     const StartOutcome out = run(search);
     ASSERT_EQ(out.state, StartOutcome::State::kFound)
         << left << " m, " << turn << " deg: " << out.reason;
-    EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);
+    EXPECT_LT(distanceBetween(out.T_ms_c, fake_.T_w_c), 0.006);
     EXPECT_LE(search.frames(), 8) << "the start submap's 63 hypotheses, 9 a frame";
   }
 }
 
 TEST_F(StartSearchTest, RefusesAfterMaxFramesWithTheBestTry) {
-  fake_.T_w_c = taught_ * pose(0, 1.5, 30);  // no hypothesis reaches it
+  fake_.T_w_c = taught_ * planarPose(0, 1.5, 30);  // no hypothesis reaches it
   StartSearchConfig config;
   config.max_frames = 12;
   StartSearch search(candidates(), taught_, T_v_c_, config);
@@ -139,12 +134,12 @@ TEST_F(StartSearchTest, RefusesAfterMaxFramesWithTheBestTry) {
 
 TEST_F(StartSearchTest, ANeighbourSubmapIsCarriedIntoTheStartSubmap) {
   fake_.visible = {1};  // only the submap ahead sees the start
-  fake_.T_w_c = taught_ * pose(0.1, 0.05, 1);
+  fake_.T_w_c = taught_ * planarPose(0.1, 0.05, 1);
   StartSearch search(candidates(), taught_, T_v_c_, StartSearchConfig{});
   const StartOutcome out = run(search);
   ASSERT_EQ(out.state, StartOutcome::State::kFound) << out.reason;
-  EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);      // submap 0's frame is the world's
-  EXPECT_GT(distance(out.result.T_m_c, fake_.T_w_c), 1.0);  // the result is in submap 1's
+  EXPECT_LT(distanceBetween(out.T_ms_c, fake_.T_w_c), 0.006);  // submap 0's frame is the world's
+  EXPECT_GT(distanceBetween(out.result.T_m_c, fake_.T_w_c), 1.0);  // the result is in submap 1's
 }
 
 TEST_F(StartSearchTest, TwoFramesWhoseWeakFitsAgreeStart) {
@@ -159,7 +154,7 @@ TEST_F(StartSearchTest, TwoFramesWhoseWeakFitsAgreeStart) {
   ASSERT_EQ(out.state, StartOutcome::State::kFound) << out.reason;
   EXPECT_EQ(search.frames(), 2);
   EXPECT_TRUE(out.result.localized);
-  EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);
+  EXPECT_LT(distanceBetween(out.T_ms_c, fake_.T_w_c), 0.006);
 }
 
 TEST_F(StartSearchTest, WeakFitsThatDisagreeAreRefused) {
@@ -190,13 +185,13 @@ TEST_F(StartSearchTest, VisualOdometryChainsFramesOfAVehicleThatCreeps) {
   config.heading_deg = 0.0;
   StartSearch search({{submap(0), geometry::Transform::Identity()}}, taught_, T_v_c_, config);
   TrackedFrame frame;
-  frame.estimate.T_prev_c = pose(0.04, 0, 0);  // 4 cm per frame: more than agree_m
+  frame.estimate.T_prev_c = planarPose(0.04, 0, 0);  // 4 cm per frame: more than agree_m
   fake_.T_w_c = taught_;
   EXPECT_EQ(search.step(frame, fake_).state, StartOutcome::State::kSearching);
   fake_.T_w_c = taught_ * frame.estimate.T_prev_c;
   const StartOutcome out = search.step(frame, fake_);
   ASSERT_EQ(out.state, StartOutcome::State::kFound) << out.reason;
-  EXPECT_LT(distance(out.T_ms_c, fake_.T_w_c), 0.006);  // the pose of this frame
+  EXPECT_LT(distanceBetween(out.T_ms_c, fake_.T_w_c), 0.006);  // the pose of this frame
 }
 
 TEST(StartSearchConfigTest, NamesTheBadValue) {
